@@ -99,7 +99,9 @@ CoolingState dominant_state(const std::vector<CoolingState>& states) {
                                                 : CoolingState::shear_bands;
     return first[clustering] < first[bands] ? CoolingState::clustering : CoolingState::shear_bands;
   }
-  if (counts[int(CoolingState::strong_shear)] > 0) return CoolingState::strong_shear;
+  for (std::size_t i = 1; i < states.size(); ++i)
+    if (states[i] == CoolingState::strong_shear && states[i - 1] == CoolingState::strong_shear)
+      return CoolingState::strong_shear;
   return CoolingState::homogeneous;
 }
 

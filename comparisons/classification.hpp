@@ -22,7 +22,9 @@
 //   else                                      ->  HC
 // Thresholds: for a homogeneous gas each S is exponentially distributed with mean 1 (a sum of
 // many random phases), so the mean over the 6 (2D) or 18+ (3D) modes exceeds 4 with
-// probability < 1e-5; a developed cluster or shear mode gives 10-1000.
+// probability < 1e-5; a developed cluster or shear mode gives 10-1000. Near the shear
+// instability the transverse modes of a homogeneous gas are enhanced (the mean reaches 2-5),
+// hence the persistence rule of dominant_state.
 #pragma once
 
 #include <string>
@@ -63,6 +65,10 @@ CoolingState classify(const StateMeasures& measures, const ClassificationCriteri
 // ranks above shear (SS), which ranks above HC: the shear mode grows first and turns into
 // clusters or bands (McNamara & Young 1996; the paper's figs. 55-57), and a transient cluster
 // phase (the repulsive case) is what marks such a system in the paper's phase diagram.
+// SS counts only when it holds in two consecutive samples: near the shear instability the
+// transverse modes of a gas that still cools homogeneously are enhanced and fluctuate, and a
+// single sample can pass the threshold (the paper's 2D system at r = 0.99, above its
+// r_c = 0.97, does so at one sample in 2 of 6 realizations); a developed shear state holds.
 CoolingState dominant_state(const std::vector<CoolingState>& states);
 
 }  // namespace freecool::comparisons

@@ -111,6 +111,7 @@ Engine<D>::Engine(const EngineParameters& parameters, std::span<const double> po
     p.time = 0.0;
     p.pair_time = never;
     p.cross_time = never;
+    for (int d = 0; d < D; ++d) p.axis_time[d] = never;
     p.last_core_time = -never;
     p.partner = -1;
     p.next_in_cell = p.previous_in_cell = -1;
@@ -543,11 +544,6 @@ std::array<double, D> Engine<D>::position_now(const Particle& p) const {
 
 template <int D>
 void Engine<D>::predict_cell_crossing(Particle& p) const {
-  // The earliest face: the smallest distance / |v| over the axes, compared by cross
-  // multiplication so that only the winner costs a division, and by selects rather than
-  // branches (which axis wins is unpredictable). Start: "never" as 1 / 0.
-  double best_distance = 1.0, best_speed = 0.0;
-  int direction = 0;
   for (int d = 0; d < D; ++d) {
     const double v = p.velocity[d];
     const bool forward = v > 0.0;
@@ -555,13 +551,23 @@ void Engine<D>::predict_cell_crossing(Particle& p) const {
     double distance = forward ? face - p.position[d] : p.position[d] - face;
     distance = distance < 0.0 ? 0.0 : distance;
     const double speed = std::abs(v);
-    const bool earlier = distance * best_speed < best_distance * speed;
-    best_distance = earlier ? distance : best_distance;
-    best_speed = earlier ? speed : best_speed;
-    direction = earlier ? (forward ? d + 1 : -(d + 1)) : direction;
+    p.axis_time[d] = speed > 0.0 ? p.time + distance / speed : never;
   }
-  p.cross_time = best_speed > 0.0 ? p.time + best_distance / best_speed : never;
-  p.cross_direction = std::int8_t(direction);
+  select_cell_crossing(p);
+}
+
+template <int D>
+void Engine<D>::select_cell_crossing(Particle& p) const {
+  // By selects rather than branches: which axis wins is unpredictable.
+  double best = p.axis_time[0];
+  int axis = 0;
+  for (int d = 1; d < D; ++d) {
+    const bool earlier = p.axis_time[d] < best;
+    best = earlier ? p.axis_time[d] : best;
+    axis = earlier ? d : axis;
+  }
+  p.cross_time = best;
+  p.cross_direction = std::int8_t(best < never ? (p.velocity[axis] > 0.0 ? axis + 1 : -(axis + 1)) : 0);
 }
 
 template <int D>
@@ -910,7 +916,10 @@ void Engine<D>::handle_cell_crossing(std::int32_t i) {
   ++counts_.cell_crossing;
   // Only the slab of cells that has just come into range can hold new partners.
   scan_neighbours(i, false, axis, side);
-  predict_cell_crossing(p);
+  // On the face now, so the next face along this axis is one cell side away; the other axes'
+  // crossings are unchanged.
+  p.axis_time[axis] = now_ + cell_side_ / std::abs(p.velocity[axis]);
+  select_cell_crossing(p);
   queue_update(i);
 }
 
@@ -984,6 +993,7 @@ void Engine<D>::maintenance() {
     p.time -= shift;
     p.pair_time -= shift;
     p.cross_time -= shift;
+    for (int d = 0; d < D; ++d) p.axis_time[d] -= shift;
     p.last_core_time -= shift;
   }
   window_last_time_ -= shift;
@@ -1296,7 +1306,7 @@ std::size_t Engine<D>::bytes() const {
 
 template <int D>
 void Engine<D>::save(BinaryWriter& w) const {
-  w.put(std::uint32_t(0x46434532));  // "FCE2"
+  w.put(std::uint32_t(0x46434533));  // "FCE3"
   w.put(std::int32_t(D));
   w.put(count_);
   w.put(parameters_);
@@ -1340,10 +1350,11 @@ void Engine<D>::save(BinaryWriter& w) const {
 template <int D>
 Engine<D>::Engine(const EngineParameters& parameters, BinaryReader& r) : parameters_(parameters) {
   const auto magic = r.get<std::uint32_t>();
-  if (magic == 0x46434531)
-    throw std::runtime_error("checkpoint: written by an older freecool (engine format FCE1); "
-                             "it cannot be resumed by this version, start the run again");
-  if (magic != 0x46434532 || r.get<std::int32_t>() != D)
+  if (magic == 0x46434531 || magic == 0x46434532)
+    throw std::runtime_error(fmt::format(
+        "checkpoint: written by an older freecool (engine format FCE{}); it cannot be resumed "
+        "by this version, start the run again", magic == 0x46434531 ? 1 : 2));
+  if (magic != 0x46434533 || r.get<std::int32_t>() != D)
     throw std::runtime_error("checkpoint: not an engine state of this dimension");
   count_ = r.get<std::int64_t>();
   const auto saved = r.get<EngineParameters>();

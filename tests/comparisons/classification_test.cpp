@@ -121,6 +121,10 @@ TEST(Classification, LabelsAndDominantState) {
   EXPECT_EQ(fc::dominant_state({S::strong_shear, S::strong_shear, S::strong_shear, S::clustering}),
             S::clustering);
   EXPECT_EQ(fc::dominant_state({S::clustering, S::shear_bands, S::shear_bands}), S::shear_bands);
-  EXPECT_EQ(fc::dominant_state({S::homogeneous, S::strong_shear, S::homogeneous}), S::strong_shear);
+  // Shear must hold in two consecutive samples; a single excursion is a fluctuation.
+  EXPECT_EQ(fc::dominant_state({S::homogeneous, S::strong_shear, S::homogeneous}), S::homogeneous);
+  EXPECT_EQ(fc::dominant_state({S::strong_shear, S::homogeneous, S::strong_shear}), S::homogeneous);
+  EXPECT_EQ(fc::dominant_state({S::homogeneous, S::strong_shear, S::strong_shear, S::homogeneous}),
+            S::strong_shear);
   EXPECT_EQ(fc::dominant_state({}), S::homogeneous);
 }
