@@ -111,7 +111,6 @@ Engine<D>::Engine(const EngineParameters& parameters, std::span<const double> po
     p.time = 0.0;
     p.pair_time = never;
     p.cross_time = never;
-    for (int d = 0; d < D; ++d) p.axis_time[d] = never;
     p.last_core_time = -never;
     p.partner = -1;
     p.next_in_cell = p.previous_in_cell = -1;
@@ -119,6 +118,8 @@ Engine<D>::Engine(const EngineParameters& parameters, std::span<const double> po
   }
   original_id_.resize(count_);
   for (std::int32_t i = 0; i < count_; ++i) original_id_[i] = i;
+  axis_time_.assign(count_, {});
+  for (auto& t : axis_time_) t.fill(never);
   velocity_scale_ = 1.0;
   internal_phi_ = parameters_.phi;
   internal_tc_ = parameters_.tc;
@@ -543,7 +544,9 @@ std::array<double, D> Engine<D>::position_now(const Particle& p) const {
 }
 
 template <int D>
-void Engine<D>::predict_cell_crossing(Particle& p) const {
+void Engine<D>::predict_cell_crossing(std::int32_t i) {
+  const Particle& p = particles_[i];
+  auto& axis_time = axis_time_[i];
   for (int d = 0; d < D; ++d) {
     const double v = p.velocity[d];
     const bool forward = v > 0.0;
@@ -551,19 +554,21 @@ void Engine<D>::predict_cell_crossing(Particle& p) const {
     double distance = forward ? face - p.position[d] : p.position[d] - face;
     distance = distance < 0.0 ? 0.0 : distance;
     const double speed = std::abs(v);
-    p.axis_time[d] = speed > 0.0 ? p.time + distance / speed : never;
+    axis_time[d] = speed > 0.0 ? p.time + distance / speed : never;
   }
-  select_cell_crossing(p);
+  select_cell_crossing(i);
 }
 
 template <int D>
-void Engine<D>::select_cell_crossing(Particle& p) const {
+void Engine<D>::select_cell_crossing(std::int32_t i) {
   // By selects rather than branches: which axis wins is unpredictable.
-  double best = p.axis_time[0];
+  Particle& p = particles_[i];
+  const auto& axis_time = axis_time_[i];
+  double best = axis_time[0];
   int axis = 0;
   for (int d = 1; d < D; ++d) {
-    const bool earlier = p.axis_time[d] < best;
-    best = earlier ? p.axis_time[d] : best;
+    const bool earlier = axis_time[d] < best;
+    best = earlier ? axis_time[d] : best;
     axis = earlier ? d : axis;
   }
   p.cross_time = best;
@@ -574,7 +579,7 @@ template <int D>
 void Engine<D>::predict_crossing(std::int32_t i) {
   Particle& p = particles_[i];
   if (!lists_) {
-    predict_cell_crossing(p);
+    predict_cell_crossing(i);
     return;
   }
   // |x + v t - a| = skin/2 (p is at now_), the root without cancellation.
@@ -918,8 +923,8 @@ void Engine<D>::handle_cell_crossing(std::int32_t i) {
   scan_neighbours(i, false, axis, side);
   // On the face now, so the next face along this axis is one cell side away; the other axes'
   // crossings are unchanged.
-  p.axis_time[axis] = now_ + cell_side_ / std::abs(p.velocity[axis]);
-  select_cell_crossing(p);
+  axis_time_[i][axis] = now_ + cell_side_ / std::abs(p.velocity[axis]);
+  select_cell_crossing(i);
   queue_update(i);
 }
 
@@ -966,10 +971,11 @@ void Engine<D>::reorder_by_cell() {
   for (std::int32_t k = 0; k < count_; ++k) rank[order[k]] = k;
   std::vector<Particle> renumbered(count_);
   std::vector<std::int32_t> ids(count_);
-  std::vector<std::array<double, D>> anchors(anchor_.size());
+  std::vector<std::array<double, D>> anchors(anchor_.size()), axis_times(count_);
   for (std::int32_t k = 0; k < count_; ++k) {
     const std::int32_t old = order[k];
     if (lists_) anchors[k] = anchor_[old];
+    axis_times[k] = axis_time_[old];
     renumbered[k] = particles_[old];
     if (renumbered[k].partner >= 0) renumbered[k].partner = rank[renumbered[k].partner];
     ids[k] = original_id_[old];
@@ -979,6 +985,7 @@ void Engine<D>::reorder_by_cell() {
   partners_.renumber(order, rank);
   if (lists_) neighbours_.renumber(order, rank);
   anchor_.swap(anchors);
+  axis_time_.swap(axis_times);
   std::fill(cell_head_.begin(), cell_head_.end(), -1);
   for (std::int32_t k = count_; k-- > 0;) insert_in_cell(k);  // lists in ascending order
 }
@@ -993,9 +1000,10 @@ void Engine<D>::maintenance() {
     p.time -= shift;
     p.pair_time -= shift;
     p.cross_time -= shift;
-    for (int d = 0; d < D; ++d) p.axis_time[d] -= shift;
     p.last_core_time -= shift;
   }
+  for (auto& t : axis_time_)
+    for (int d = 0; d < D; ++d) t[d] -= shift;
   window_last_time_ -= shift;
   now_ = 0.0;
   if (count_ >= reorder_threshold) reorder_by_cell();
@@ -1299,7 +1307,8 @@ std::size_t Engine<D>::bytes() const {
          original_id_.capacity() * sizeof(std::int32_t) +
          queue_.capacity() * sizeof(QueueNode) + bucket_head_.capacity() * sizeof(std::int32_t) +
          cell_head_.capacity() * sizeof(std::int32_t) + partners_.bytes() + neighbours_.bytes() +
-         anchor_.capacity() * sizeof(std::array<double, D>) + sizeof(*this);
+         (anchor_.capacity() + axis_time_.capacity()) * sizeof(std::array<double, D>) +
+         sizeof(*this);
 }
 
 // ---- checkpoints -----------------------------------------------------------------------------
@@ -1315,6 +1324,7 @@ void Engine<D>::save(BinaryWriter& w) const {
   w.put(cells_per_side_);
   w.put_vector(particles_);
   w.put_vector(original_id_);
+  w.put_vector(axis_time_);
   w.put_vector(heap_);
   w.put_vector(bucket_head_);
   w.put_vector(queue_);
@@ -1370,6 +1380,7 @@ Engine<D>::Engine(const EngineParameters& parameters, BinaryReader& r) : paramet
   range2_ = range * range;
   particles_ = r.get_vector<Particle>();
   original_id_ = r.get_vector<std::int32_t>();
+  axis_time_ = r.get_vector<std::array<double, D>>();
   heap_ = r.get_vector<HeapEntry>();
   bucket_head_ = r.get_vector<std::int32_t>();
   queue_ = r.get_vector<QueueNode>();
@@ -1401,7 +1412,8 @@ Engine<D>::Engine(const EngineParameters& parameters, BinaryReader& r) : paramet
   window_last_time_ = r.get<double>();
   dissipated_ = r.get<double>();
   counts_ = r.get<EventCounts>();
-  if (std::int64_t(particles_.size()) != count_ || std::int64_t(queue_.size()) != count_)
+  if (std::int64_t(particles_.size()) != count_ || std::int64_t(queue_.size()) != count_ ||
+      std::int64_t(axis_time_.size()) != count_)
     throw std::runtime_error("checkpoint: inconsistent engine state");
 }
 

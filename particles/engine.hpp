@@ -153,9 +153,6 @@ class Engine {
     double last_core_time;  // TC model: internal time of the last core collision
     std::int32_t partner;
     std::uint32_t partner_counter;  // partner's collision counter at prediction
-    // Cell mode: internal time of the next face crossing along each axis (`never` at rest on
-    // it). Only the crossed axis changes at a crossing, so its successor costs one division.
-    double axis_time[D];
     std::int32_t cell[D];           // cell coordinates
     std::int32_t previous_in_cell;
     std::int8_t cross_direction;    // +-(axis+1)
@@ -178,8 +175,8 @@ class Engine {
   // The particle's next bookkeeping event: its cell crossing (cell mode) or the moment it
   // leaves the sphere of radius skin/2 around its anchor (list mode).
   void predict_crossing(std::int32_t i);
-  void predict_cell_crossing(Particle& p) const;  // all axes (after a velocity change)
-  void select_cell_crossing(Particle& p) const;   // the earliest of p.axis_time
+  void predict_cell_crossing(std::int32_t i);  // all axes (after a velocity change)
+  void select_cell_crossing(std::int32_t i);   // the earliest of axis_time_[i]
   // Pair predictions of particle i (at now_) against all 3^D neighbour cells (`full`), or
   // only the 3^(D-1) slab entered by a crossing along `axis` towards `side`; the stored pair
   // event is replaced only by an earlier one.
@@ -245,6 +242,10 @@ class Engine {
   double list_range2_ = 0.0;   // (range + skin)^2, with a round-off margin
 
   std::vector<Particle> particles_;
+  // Cell mode: internal time of each particle's next face crossing along each axis (`never`
+  // at rest). A crossing changes only its own axis, so its successor costs one division. Kept
+  // apart from the records, which stay at two cache lines in 3D (neighbour scans read those).
+  std::vector<std::array<double, D>> axis_time_;
   std::vector<std::int32_t> original_id_;  // input index of each (renumbered) particle
   std::vector<HeapEntry> heap_;               // the current bucket, as a heap
   // Each particle's place in the queue in one 16-byte record (one cache line per node touched
