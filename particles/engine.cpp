@@ -56,7 +56,7 @@ double automatic_skin(int dimension, double packing_fraction) {
 // per pair event (particles flying through a dilute gas).
 constexpr double cluster_candidates_per_scan = 3.5;  // x the homogeneous full-scan count
 constexpr double gas_updates_per_pair_event = 3.0;
-constexpr double cluster_skin = 0.5;
+constexpr double cluster_skin = 0.4;
 }  // namespace
 
 // Calls visit(cell index, periodic shift[D]) for the 3^D cells around `cell` (itself included);
@@ -207,6 +207,44 @@ void Engine<D>::set_layout(double skin) {
   for (int d = 0; d < D; ++d) cells *= std::size_t(cells_per_side_);
   reserve_on_huge_pages(cell_head_, cells);
   cell_head_.assign(cells, -1);
+  occupied_stride_ = std::size_t(cells_per_side_ + 2 + 7) / 8 + 8;
+  occupied_.assign(cells / std::size_t(cells_per_side_) * occupied_stride_, 0);
+}
+
+template <int D>
+void Engine<D>::set_occupied(const std::int32_t* cell, bool occupied) {
+  std::size_t row = 0;
+  for (int d = D - 1; d >= 1; --d) row = row * std::size_t(cells_per_side_) + std::size_t(cell[d]);
+  std::uint8_t* bits = occupied_.data() + row * occupied_stride_;
+  auto put = [&](int bit) {
+    const std::uint8_t mask = std::uint8_t(1u << (bit & 7));
+    bits[bit >> 3] = occupied ? std::uint8_t(bits[bit >> 3] | mask) : std::uint8_t(bits[bit >> 3] & ~mask);
+  };
+  put(cell[0] + 1);
+  if (cell[0] == cells_per_side_ - 1) put(0);
+  if (cell[0] == 0) put(cells_per_side_ + 1);
+}
+
+template <int D>
+void Engine<D>::clear_cells() {
+  std::fill(cell_head_.begin(), cell_head_.end(), -1);
+  std::fill(occupied_.begin(), occupied_.end(), std::uint8_t(0));
+}
+
+template <int D>
+void Engine<D>::rebuild_occupancy() {
+  occupied_stride_ = std::size_t(cells_per_side_ + 2 + 7) / 8 + 8;
+  occupied_.assign(cell_head_.size() / std::size_t(cells_per_side_) * occupied_stride_, 0);
+  for (std::size_t c = 0; c < cell_head_.size(); ++c) {
+    if (cell_head_[c] < 0) continue;
+    std::int32_t cell[D];
+    std::size_t rest = c;
+    for (int d = 0; d < D; ++d) {
+      cell[d] = std::int32_t(rest % std::size_t(cells_per_side_));
+      rest /= std::size_t(cells_per_side_);
+    }
+    set_occupied(cell, true);
+  }
 }
 
 template <int D>
@@ -222,17 +260,22 @@ void Engine<D>::insert_in_cell(std::int32_t i) {
   const std::int32_t c = cell_index(p.cell);
   p.previous_in_cell = -1;
   p.next_in_cell = cell_head_[c];
-  if (p.next_in_cell >= 0) particles_[p.next_in_cell].previous_in_cell = i;
+  if (p.next_in_cell >= 0)
+    particles_[p.next_in_cell].previous_in_cell = i;
+  else
+    set_occupied(p.cell, true);
   cell_head_[c] = i;
 }
 
 template <int D>
 void Engine<D>::remove_from_cell(std::int32_t i) {
   Particle& p = particles_[i];
-  if (p.previous_in_cell >= 0)
+  if (p.previous_in_cell >= 0) {
     particles_[p.previous_in_cell].next_in_cell = p.next_in_cell;
-  else
+  } else {
     cell_head_[cell_index(p.cell)] = p.next_in_cell;
+    if (p.next_in_cell < 0) set_occupied(p.cell, false);
+  }
   if (p.next_in_cell >= 0) particles_[p.next_in_cell].previous_in_cell = p.previous_in_cell;
 }
 
@@ -290,14 +333,14 @@ void Engine<D>::build_all_lists() {
   neighbours_ = PairLists<std::uint16_t>(count_, 16, "neighbours");
   // Each pair once: add_neighbours(i) enters both directions, so it must see only the
   // particles before i: they enter the cells one by one.
-  std::fill(cell_head_.begin(), cell_head_.end(), -1);
+  clear_cells();
   for (std::int32_t i = 0; i < count_; ++i) {
     add_neighbours(i);
     insert_in_cell(i);
   }
   // The cell lists now run in descending order; rebuild them ascending (determinism does not
   // depend on it, but the scans of the checker and of renumbering are cheaper in order).
-  std::fill(cell_head_.begin(), cell_head_.end(), -1);
+  clear_cells();
   for (std::int32_t i = count_; i-- > 0;) insert_in_cell(i);
 }
 
@@ -695,32 +738,47 @@ void Engine<D>::scan_neighbours(std::int32_t i, bool full, int axis, int side) {
   int lo[D], hi[D];
   for (int d = 0; d < D; ++d) { lo[d] = 0; hi[d] = 2; }
   if (!full) lo[axis] = hi[axis] = side + 1;
-  // Gather the non-empty cells first, without a branch per cell (at the occupancies of dilute
-  // gases, "is this cell empty" is a coin toss the branch predictor keeps losing).
+  // Gather the occupied cells first: one load of the occupancy bits per row of three cells
+  // along x, then a visit of the set bits only (at the occupancies of dilute gases, "is this
+  // cell empty" is a coin toss the branch predictor keeps losing, and most cells are).
   constexpr int most = D == 2 ? 9 : 27;
+  constexpr int rows_most = most / 3;
   std::int32_t heads[most];
   std::int8_t offsets[most][D];
+  std::int32_t row_start[rows_most];  // cell index of x = 0 in each row
+  std::int8_t row_offsets[rows_most][2];
+  std::uint32_t occupied = 0;
+  int rows = 0;
+  {
+    const int x = p.cell[0];  // bit x is cell x - 1 (padded rows)
+    const std::uint32_t width_mask = (1u << (hi[0] - lo[0] + 1)) - 1u;
+    const int bit_shift = (x & 7) + lo[0];
+    auto add_row = [&](std::int32_t row, int a1, int a2) {
+      std::uint64_t word;
+      std::memcpy(&word, occupied_.data() + std::size_t(row) * occupied_stride_ + (x >> 3), 8);
+      occupied |= (std::uint32_t(word >> bit_shift) & width_mask) << (3 * rows);
+      row_start[rows] = row * n;
+      row_offsets[rows][0] = std::int8_t(a1);
+      row_offsets[rows][1] = std::int8_t(a2);
+      ++rows;
+    };
+    if constexpr (D == 2) {
+      for (int a1 = lo[1]; a1 <= hi[1]; ++a1) add_row(coord[1][a1], a1, 0);
+    } else {
+      for (int a2 = lo[2]; a2 <= hi[2]; ++a2)
+        for (int a1 = lo[1]; a1 <= hi[1]; ++a1) add_row(coord[2][a2] * n + coord[1][a1], a1, a2);
+    }
+  }
   int found = 0;
-  if constexpr (D == 2) {
-    for (int a1 = lo[1]; a1 <= hi[1]; ++a1)
-      for (int a0 = lo[0]; a0 <= hi[0]; ++a0) {
-        const std::int32_t head = cell_head_[coord[1][a1] * n + coord[0][a0]];
-        heads[found] = head;
-        offsets[found][0] = std::int8_t(a0);
-        offsets[found][1] = std::int8_t(a1);
-        found += head >= 0;
-      }
-  } else {
-    for (int a2 = lo[2]; a2 <= hi[2]; ++a2)
-      for (int a1 = lo[1]; a1 <= hi[1]; ++a1)
-        for (int a0 = lo[0]; a0 <= hi[0]; ++a0) {
-          const std::int32_t head = cell_head_[(coord[2][a2] * n + coord[1][a1]) * n + coord[0][a0]];
-          heads[found] = head;
-          offsets[found][0] = std::int8_t(a0);
-          offsets[found][1] = std::int8_t(a1);
-          offsets[found][2] = std::int8_t(a2);
-          found += head >= 0;
-        }
+  while (occupied != 0) {
+    const int k = __builtin_ctz(occupied);
+    occupied &= occupied - 1u;
+    const int row = k / 3, a0 = lo[0] + k % 3;
+    heads[found] = cell_head_[row_start[row] + coord[0][a0]];
+    offsets[found][0] = std::int8_t(a0);
+    offsets[found][1] = row_offsets[row][0];
+    if constexpr (D == 3) offsets[found][2] = row_offsets[row][1];
+    ++found;
   }
   std::int64_t candidates = 0;  // counted here, in a register (layout decisions)
   for (int k = 0; k < found; ++k) {
@@ -986,7 +1044,7 @@ void Engine<D>::reorder_by_cell() {
   if (lists_) neighbours_.renumber(order, rank);
   anchor_.swap(anchors);
   axis_time_.swap(axis_times);
-  std::fill(cell_head_.begin(), cell_head_.end(), -1);
+  clear_cells();
   for (std::int32_t k = count_; k-- > 0;) insert_in_cell(k);  // lists in ascending order
 }
 
@@ -1079,7 +1137,7 @@ bool Engine<D>::layout_wanted(bool& lists) const {
 
 template <int D>
 void Engine<D>::relayout_cells() {
-  std::fill(cell_head_.begin(), cell_head_.end(), -1);
+  clear_cells();
   for (std::int32_t i = count_; i-- > 0;) {
     place_in_box(i);
     insert_in_cell(i);
@@ -1298,6 +1356,16 @@ InvariantReport Engine<D>::check_invariants(double tolerance) const {
     }
   }
   if (inside_seen != inside_pairs_) ++report.inconsistent_lists;
+  // The occupancy bits (with their periodic mirrors) agree with the cell heads.
+  const int n = cells_per_side_;
+  for (std::size_t row = 0; row * std::size_t(n) < cell_head_.size(); ++row) {
+    const std::uint8_t* bits = occupied_.data() + row * occupied_stride_;
+    auto bit = [&](int b) { return (bits[b >> 3] >> (b & 7)) & 1; };
+    for (int x = 0; x < n; ++x)
+      if (bit(x + 1) != int(cell_head_[row * std::size_t(n) + std::size_t(x)] >= 0))
+        ++report.inconsistent_lists;
+    if (bit(0) != bit(n) || bit(n + 1) != bit(1)) ++report.inconsistent_lists;
+  }
   return report;
 }
 
@@ -1390,6 +1458,7 @@ Engine<D>::Engine(const EngineParameters& parameters, BinaryReader& r) : paramet
   bucket_width_ = r.get<double>();
   inverse_bucket_width_ = r.get<double>();
   cell_head_ = r.get_vector<std::int32_t>();
+  rebuild_occupancy();
   partners_.load(r, "partners inside the step");
   inside_pairs_ = r.get<std::int64_t>();
   lists_ = r.get<bool>();

@@ -206,6 +206,9 @@ class Engine {
   void for_each_neighbour_cell(const std::int32_t* cell, Visit&& visit) const;
   void insert_in_cell(std::int32_t i);
   void remove_from_cell(std::int32_t i);
+  void clear_cells();  // every cell empty (heads and occupancy bits)
+  void set_occupied(const std::int32_t* cell, bool occupied);
+  void rebuild_occupancy();  // the occupancy bits from the cell heads (after a load)
 
   // Event queue over particles, keyed by min(pair_time, cross_time): a calendar queue
   // (Paul, J. Comput. Phys. 221, 615 (2007); as in Smallenburg's EDMD): buckets of width
@@ -260,6 +263,11 @@ class Engine {
   std::int64_t bucket_mask_ = 0;               // bucket count - 1 (a power of two)
   double bucket_width_ = 1.0, inverse_bucket_width_ = 1.0;
   std::vector<std::int32_t> cell_head_;
+  // One bit per cell, "holds a particle", in rows along x padded by the periodic neighbour at
+  // each end (bit x + 1 is cell x; bit 0 mirrors cell n - 1, bit n + 1 cell 0): a scan reads the
+  // three cells of a row with one load and visits only the occupied ones. Derived.
+  std::vector<std::uint8_t> occupied_;
+  std::size_t occupied_stride_ = 0;  // bytes per row (with room for an 8-byte load)
   std::vector<std::int32_t> morton_cells_;  // cell indices in Z order (renumbering; derived)
   // Explicit step state: the partners inside the step of each particle.
   PairLists<std::uint8_t> partners_;
