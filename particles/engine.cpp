@@ -97,23 +97,27 @@ Engine<D>::Engine(const EngineParameters& parameters, std::span<const double> po
   build_cells();
   reserve_on_huge_pages(particles_, std::size_t(count_));
   particles_.resize(count_);
+  reserve_on_huge_pages(schedule_, std::size_t(count_));
+  schedule_.resize(count_);
   for (std::int64_t i = 0; i < count_; ++i) {
     Particle& p = particles_[i];
+    Schedule& s = schedule_[i];
     std::memset(&p, 0, sizeof(Particle));
+    std::memset(&s, 0, sizeof(Schedule));
     for (int d = 0; d < D; ++d) {
       double x = std::fmod(positions[i * D + d], box_side_);
       if (x < 0.0) x += box_side_;
       if (x >= box_side_) x = 0.0;
       p.position[d] = x;
       p.velocity[d] = velocities[i * D + d];
-      p.cell[d] = std::min(int(x / cell_side_), cells_per_side_ - 1);
+      s.cell[d] = std::min(int(x / cell_side_), cells_per_side_ - 1);
     }
     p.time = 0.0;
-    p.pair_time = never;
-    p.cross_time = never;
-    p.last_core_time = -never;
-    p.partner = -1;
-    p.next_in_cell = p.previous_in_cell = -1;
+    s.pair_time = never;
+    s.cross_time = never;
+    s.last_core_time = -never;
+    s.partner = -1;
+    p.next_in_cell = s.previous_in_cell = -1;
     insert_in_cell(std::int32_t(i));
   }
   original_id_.resize(count_);
@@ -129,7 +133,7 @@ Engine<D>::Engine(const EngineParameters& parameters, std::span<const double> po
     for (std::int32_t i = 0; i < count_; ++i) {
       const Particle& p = particles_[i];
       // Neighbour cells (all 3^D), pairs j > i.
-      for_each_neighbour_cell(p.cell, [&](std::int32_t cell, const double* shift) {
+      for_each_neighbour_cell(schedule_[i].cell, [&](std::int32_t cell, const double* shift) {
         for (std::int32_t j = cell_head_[cell]; j >= 0; j = particles_[j].next_in_cell) {
           if (j <= i) continue;
           double r2 = 0.0;
@@ -257,26 +261,28 @@ std::int32_t Engine<D>::cell_index(const std::int32_t* cell) const {
 template <int D>
 void Engine<D>::insert_in_cell(std::int32_t i) {
   Particle& p = particles_[i];
-  const std::int32_t c = cell_index(p.cell);
-  p.previous_in_cell = -1;
+  Schedule& s = schedule_[i];
+  const std::int32_t c = cell_index(s.cell);
+  s.previous_in_cell = -1;
   p.next_in_cell = cell_head_[c];
   if (p.next_in_cell >= 0)
-    particles_[p.next_in_cell].previous_in_cell = i;
+    schedule_[p.next_in_cell].previous_in_cell = i;
   else
-    set_occupied(p.cell, true);
+    set_occupied(s.cell, true);
   cell_head_[c] = i;
 }
 
 template <int D>
 void Engine<D>::remove_from_cell(std::int32_t i) {
-  Particle& p = particles_[i];
-  if (p.previous_in_cell >= 0) {
-    particles_[p.previous_in_cell].next_in_cell = p.next_in_cell;
+  const Particle& p = particles_[i];
+  const Schedule& s = schedule_[i];
+  if (s.previous_in_cell >= 0) {
+    particles_[s.previous_in_cell].next_in_cell = p.next_in_cell;
   } else {
-    cell_head_[cell_index(p.cell)] = p.next_in_cell;
-    if (p.next_in_cell < 0) set_occupied(p.cell, false);
+    cell_head_[cell_index(s.cell)] = p.next_in_cell;
+    if (p.next_in_cell < 0) set_occupied(s.cell, false);
   }
-  if (p.next_in_cell >= 0) particles_[p.next_in_cell].previous_in_cell = p.previous_in_cell;
+  if (p.next_in_cell >= 0) schedule_[p.next_in_cell].previous_in_cell = s.previous_in_cell;
 }
 
 // ---- explicit step state ------------------------------------------------------------------
@@ -304,16 +310,15 @@ void Engine<D>::place_in_box(std::int32_t i) {
     else if (x >= box_side_) x -= box_side_;
     if (!(x >= 0.0 && x < box_side_)) x = 0.0;  // -tiny + L rounded to L
     p.position[d] = x;
-    p.cell[d] = std::min(std::int32_t(x / cell_side_), std::int32_t(cells_per_side_ - 1));
+    schedule_[i].cell[d] = std::min(std::int32_t(x / cell_side_), std::int32_t(cells_per_side_ - 1));
     if (lists_) anchor_[i][d] = x;
   }
 }
 
 template <int D>
 void Engine<D>::add_neighbours(std::int32_t i) {
-  const Particle& p = particles_[i];
   const auto& a = anchor_[i];
-  for_each_neighbour_cell(p.cell, [&](std::int32_t cell, const double* shift) {
+  for_each_neighbour_cell(schedule_[i].cell, [&](std::int32_t cell, const double* shift) {
     for (std::int32_t j = cell_head_[cell]; j >= 0; j = particles_[j].next_in_cell) {
       if (j == i) continue;
       double r2 = 0.0;
@@ -347,7 +352,7 @@ void Engine<D>::build_all_lists() {
 template <int D>
 void Engine<D>::handle_list_update(std::int32_t i) {
   Particle& p = particles_[i];
-  now_ = p.cross_time;
+  now_ = schedule_[i].cross_time;
   advance_particle(p);
   neighbours_.detach(i);
   remove_from_cell(i);
@@ -356,7 +361,7 @@ void Engine<D>::handle_list_update(std::int32_t i) {
   add_neighbours(i);
   ++counts_.list_updates;
   // A full search, bounded by the next update (events beyond the old bound were not kept).
-  p.pair_time = never;
+  schedule_[i].pair_time = never;
   predict_crossing(i);
   scan_list(i);
   queue_update(i);
@@ -456,7 +461,7 @@ void Engine<D>::heap_sift_down(std::size_t k) {
 
 template <int D>
 void Engine<D>::queue_insert(std::int32_t i) {
-  const double time = event_time(particles_[i]);
+  const double time = event_time(i);
   const std::int64_t b = bucket_of(time);
   if (b <= base_bucket_)
     heap_push(i, time);
@@ -479,7 +484,7 @@ void Engine<D>::queue_remove(std::int32_t i) {
 
 template <int D>
 void Engine<D>::queue_update(std::int32_t i) {
-  const double time = event_time(particles_[i]);
+  const double time = event_time(i);
   if (queue_[i].slot == -1 && bucket_of(time) <= base_bucket_) {
     const std::size_t k = queue_[i].heap_position;
     const double old = heap_[k].time;
@@ -500,7 +505,7 @@ void Engine<D>::redistribute_overflow() {
   std::int32_t j = overflow_head_;
   while (j >= 0) {
     const std::int32_t next = queue_[j].next;
-    if (bucket_of(event_time(particles_[j])) - base_bucket_ <= bucket_mask_) {
+    if (bucket_of(event_time(j)) - base_bucket_ <= bucket_mask_) {
       list_remove(overflow_head_, j);
       queue_insert(j);
     }
@@ -516,7 +521,7 @@ void Engine<D>::queue_refill() {
       // A whole year of empty buckets: jump to the earliest waiting event.
       std::int64_t earliest = std::numeric_limits<std::int64_t>::max();
       for (std::int32_t j = overflow_head_; j >= 0; j = queue_[j].next)
-        earliest = std::min(earliest, bucket_of(event_time(particles_[j])));
+        earliest = std::min(earliest, bucket_of(event_time(j)));
       if (earliest == std::numeric_limits<std::int64_t>::max()) return;  // nothing will happen
       base_bucket_ = earliest;
       redistribute_overflow();
@@ -529,7 +534,7 @@ void Engine<D>::queue_refill() {
     std::int32_t& head = bucket_head_[base_bucket_ & bucket_mask_];
     for (std::int32_t j = head; j >= 0;) {
       const std::int32_t next = queue_[j].next;
-      heap_push(j, event_time(particles_[j]));
+      heap_push(j, event_time(j));
       j = next;
     }
     head = -1;
@@ -544,8 +549,8 @@ void Engine<D>::queue_build() {
   // span about six mean delays.
   double delay_sum = 0.0;
   std::int64_t finite = 0;
-  for (const Particle& p : particles_) {
-    const double t = event_time(p);
+  for (std::int32_t i = 0; i < count_; ++i) {
+    const double t = event_time(i);
     if (t < never) {
       delay_sum += t - now_;
       ++finite;
@@ -593,7 +598,7 @@ void Engine<D>::predict_cell_crossing(std::int32_t i) {
   for (int d = 0; d < D; ++d) {
     const double v = p.velocity[d];
     const bool forward = v > 0.0;
-    const double face = (p.cell[d] + (forward ? 1 : 0)) * cell_side_;
+    const double face = (schedule_[i].cell[d] + (forward ? 1 : 0)) * cell_side_;
     double distance = forward ? face - p.position[d] : p.position[d] - face;
     distance = distance < 0.0 ? 0.0 : distance;
     const double speed = std::abs(v);
@@ -605,7 +610,7 @@ void Engine<D>::predict_cell_crossing(std::int32_t i) {
 template <int D>
 void Engine<D>::select_cell_crossing(std::int32_t i) {
   // By selects rather than branches: which axis wins is unpredictable.
-  Particle& p = particles_[i];
+  Schedule& s = schedule_[i];
   const auto& axis_time = axis_time_[i];
   double best = axis_time[0];
   int axis = 0;
@@ -614,13 +619,14 @@ void Engine<D>::select_cell_crossing(std::int32_t i) {
     best = earlier ? axis_time[d] : best;
     axis = earlier ? d : axis;
   }
-  p.cross_time = best;
-  p.cross_direction = std::int8_t(best < never ? (p.velocity[axis] > 0.0 ? axis + 1 : -(axis + 1)) : 0);
+  s.cross_time = best;
+  s.cross_direction =
+      std::int8_t(best < never ? (particles_[i].velocity[axis] > 0.0 ? axis + 1 : -(axis + 1)) : 0);
 }
 
 template <int D>
 void Engine<D>::predict_crossing(std::int32_t i) {
-  Particle& p = particles_[i];
+  const Particle& p = particles_[i];
   if (!lists_) {
     predict_cell_crossing(i);
     return;
@@ -642,18 +648,19 @@ void Engine<D>::predict_crossing(std::int32_t i) {
     const double root = std::sqrt(along * along + v2 * room);
     dt = along > 0.0 ? room / (along + root) : (root - along) / v2;
   }
-  p.cross_time = p.time + dt;
+  schedule_[i].cross_time = p.time + dt;
 }
 
 template <int D>
 template <bool minimum_image>
 inline void Engine<D>::consider_pair(std::int32_t i, const std::array<double, D>& position_i,
                                      std::int32_t j, const double* shift) {
-  Particle& p = particles_[i];
+  const Particle& p = particles_[i];
+  Schedule& ps = schedule_[i];
   const Particle& q = particles_[j];
   // In list mode every pair is predicted again at i's next list update, so events after it
   // need not be found (Smallenburg 2022): the search starts bounded by the update time.
-  const double bound = minimum_image ? std::min(p.pair_time, p.cross_time) : p.pair_time;
+  const double bound = minimum_image ? std::min(ps.pair_time, ps.cross_time) : ps.pair_time;
   const double dt = now_ - q.time;
   double r2 = 0.0, approach = 0.0, speed2 = 0.0;
   for (int d = 0; d < D; ++d) {
@@ -693,10 +700,10 @@ inline void Engine<D>::consider_pair(std::int32_t i, const std::array<double, D>
   if (next.kind == PairEventKind::none) return;
   const double time = now_ + next.delay;
   if (time < bound) {
-    p.pair_time = time;
-    p.partner = j;
-    p.partner_counter = q.counter;
-    p.pair_kind = next.kind;
+    ps.pair_time = time;
+    ps.partner = j;
+    ps.partner_counter = q.counter;
+    ps.pair_kind = next.kind;
   }
 }
 
@@ -728,7 +735,7 @@ void Engine<D>::scan_neighbours(std::int32_t i, bool full, int axis, int side) {
   double shift[D][3];
   for (int d = 0; d < D; ++d)
     for (int o = -1; o <= 1; ++o) {
-      std::int32_t c = p.cell[d] + o;
+      std::int32_t c = schedule_[i].cell[d] + o;
       double s = 0.0;
       if (c < 0) { c += n; s = -box_side_; }
       else if (c >= n) { c -= n; s = box_side_; }
@@ -750,7 +757,7 @@ void Engine<D>::scan_neighbours(std::int32_t i, bool full, int axis, int side) {
   std::uint32_t occupied = 0;
   int rows = 0;
   {
-    const int x = p.cell[0];  // bit x is cell x - 1 (padded rows)
+    const int x = schedule_[i].cell[0];  // bit x is cell x - 1 (padded rows)
     const std::uint32_t width_mask = (1u << (hi[0] - lo[0] + 1)) - 1u;
     const int bit_shift = (x & 7) + lo[0];
     auto add_row = [&](std::int32_t row, int a1, int a2) {
@@ -799,10 +806,10 @@ void Engine<D>::rebuild_all_events() {
   for (std::int32_t i = 0; i < count_; ++i) advance_particle(particles_[i]);
   if (lists_) build_all_lists();
   for (std::int32_t i = 0; i < count_; ++i) {
-    Particle& p = particles_[i];
-    p.pair_time = never;
-    p.partner = -1;
-    p.pair_kind = PairEventKind::none;
+    Schedule& s = schedule_[i];
+    s.pair_time = never;
+    s.partner = -1;
+    s.pair_kind = PairEventKind::none;
     predict_crossing(i);  // first: in list mode it bounds the search
     scan_neighbours(i, true, 0, 0);
   }
@@ -814,14 +821,16 @@ void Engine<D>::rebuild_all_events() {
 template <int D>
 void Engine<D>::handle_pair_event(std::int32_t i) {
   Particle& p = particles_[i];
-  const std::int32_t j = p.partner;
+  Schedule& ps = schedule_[i];
+  const std::int32_t j = ps.partner;
   Particle& q = particles_[j];
-  now_ = p.pair_time;
-  if (q.counter != p.partner_counter) {
+  Schedule& qs = schedule_[j];
+  now_ = ps.pair_time;
+  if (q.counter != ps.partner_counter) {
     // The partner changed course after this prediction: predict again (lazy invalidation).
     ++counts_.invalidated;
     advance_particle(p);
-    p.pair_time = never;
+    ps.pair_time = never;
     scan_neighbours(i, true, 0, 0);
     queue_update(i);
     return;
@@ -844,11 +853,11 @@ void Engine<D>::handle_pair_event(std::int32_t i) {
   const double normal_velocity = approach / distance;
   PairResolution result;
   bool elastic_by_tc = false;
-  switch (p.pair_kind) {
+  switch (ps.pair_kind) {
     case PairEventKind::core: {
       double restitution = parameters_.restitution;
       if (internal_tc_ > 0.0 && restitution < 1.0 &&
-          (now_ - p.last_core_time < internal_tc_ || now_ - q.last_core_time < internal_tc_)) {
+          (now_ - ps.last_core_time < internal_tc_ || now_ - qs.last_core_time < internal_tc_)) {
         restitution = 1.0;
         elastic_by_tc = true;
       }
@@ -874,7 +883,7 @@ void Engine<D>::handle_pair_event(std::int32_t i) {
   // bounce reflected as if the angle to the tangent were grazing_bounce_floor, towards the
   // side the pair's explicit state says it is on.
   const bool grazing_reflection =
-      (p.pair_kind == PairEventKind::step_inward || p.pair_kind == PairEventKind::step_outward) &&
+      (ps.pair_kind == PairEventKind::step_inward || ps.pair_kind == PairEventKind::step_outward) &&
       (result.outcome == PairOutcome::bounce || result.outcome == PairOutcome::none) &&
       normal_velocity * normal_velocity < grazing_bounce_floor2 * speed2;
   if (grazing_reflection) {
@@ -884,7 +893,7 @@ void Engine<D>::handle_pair_event(std::int32_t i) {
   if (result.outcome == PairOutcome::none) {
     // Round-off turned a grazing prediction into a no-op; nothing changed, predict again.
     ++counts_.grazing;
-    p.pair_time = never;
+    ps.pair_time = never;
     scan_neighbours(i, true, 0, 0);
     queue_update(i);
     return;
@@ -896,7 +905,7 @@ void Engine<D>::handle_pair_event(std::int32_t i) {
   if (grazing_reflection) {
     // The relative velocity is rotated in the (n, t) plane, keeping |v| (kinetic energy and
     // momentum are conserved), so that v_n' points back to the side of the explicit state.
-    const double new_normal = (p.pair_kind == PairEventKind::step_outward ? -1.0 : 1.0) *
+    const double new_normal = (ps.pair_kind == PairEventKind::step_outward ? -1.0 : 1.0) *
                               std::sqrt(grazing_bounce_floor2 * speed2);
     double tangent[D], tangent2 = 0.0;
     for (int d = 0; d < D; ++d) {
@@ -931,7 +940,7 @@ void Engine<D>::handle_pair_event(std::int32_t i) {
     case PairOutcome::core:
       ++counts_.core;
       if (elastic_by_tc) ++counts_.made_elastic;
-      p.last_core_time = q.last_core_time = now_;
+      ps.last_core_time = qs.last_core_time = now_;
       dissipated_ -= result.kinetic_energy_change * velocity_scale_ * velocity_scale_;
       break;
     case PairOutcome::capture: ++counts_.capture; break;
@@ -939,11 +948,11 @@ void Engine<D>::handle_pair_event(std::int32_t i) {
     case PairOutcome::bounce: ++counts_.bounce; break;
     default: break;
   }
-  if (result.toggles_state) set_inside(i, j, p.pair_kind == PairEventKind::step_inward);
+  if (result.toggles_state) set_inside(i, j, ps.pair_kind == PairEventKind::step_inward);
   ++p.counter;
   ++q.counter;
-  p.pair_time = never;
-  q.pair_time = never;
+  ps.pair_time = never;
+  qs.pair_time = never;
   predict_crossing(i);  // first: in list mode it bounds the search
   scan_neighbours(i, true, 0, 0);
   predict_crossing(j);
@@ -955,23 +964,24 @@ void Engine<D>::handle_pair_event(std::int32_t i) {
 template <int D>
 void Engine<D>::handle_cell_crossing(std::int32_t i) {
   Particle& p = particles_[i];
-  now_ = p.cross_time;
+  Schedule& s = schedule_[i];
+  now_ = s.cross_time;
   advance_particle(p);
   remove_from_cell(i);
-  const int axis = std::abs(p.cross_direction) - 1;
-  const int side = p.cross_direction > 0 ? 1 : -1;
+  const int axis = std::abs(s.cross_direction) - 1;
+  const int side = s.cross_direction > 0 ? 1 : -1;
   // Put the particle exactly on the face it crosses, so cell and position always agree.
   if (side > 0) {
-    if (++p.cell[axis] == cells_per_side_) {
-      p.cell[axis] = 0;
+    if (++s.cell[axis] == cells_per_side_) {
+      s.cell[axis] = 0;
       p.position[axis] = 0.0;
     } else {
-      p.position[axis] = p.cell[axis] * cell_side_;
+      p.position[axis] = s.cell[axis] * cell_side_;
     }
   } else {
-    p.position[axis] = p.cell[axis] * cell_side_;
-    if (--p.cell[axis] < 0) {
-      p.cell[axis] = cells_per_side_ - 1;
+    p.position[axis] = s.cell[axis] * cell_side_;
+    if (--s.cell[axis] < 0) {
+      s.cell[axis] = cells_per_side_ - 1;
       p.position[axis] = cells_per_side_ * cell_side_;
     }
   }
@@ -989,8 +999,8 @@ void Engine<D>::handle_cell_crossing(std::int32_t i) {
 template <int D>
 void Engine<D>::process_next() {
   const std::int32_t i = heap_[0].particle;
-  const Particle& p = particles_[i];
-  if (p.pair_time <= p.cross_time)
+  const Schedule& s = schedule_[i];
+  if (s.pair_time <= s.cross_time)
     handle_pair_event(i);
   else if (lists_)
     handle_list_update(i);
@@ -1028,6 +1038,7 @@ void Engine<D>::reorder_by_cell() {
   std::vector<std::int32_t> rank(count_);
   for (std::int32_t k = 0; k < count_; ++k) rank[order[k]] = k;
   std::vector<Particle> renumbered(count_);
+  std::vector<Schedule> schedules(count_);
   std::vector<std::int32_t> ids(count_);
   std::vector<std::array<double, D>> anchors(anchor_.size()), axis_times(count_);
   for (std::int32_t k = 0; k < count_; ++k) {
@@ -1035,10 +1046,12 @@ void Engine<D>::reorder_by_cell() {
     if (lists_) anchors[k] = anchor_[old];
     axis_times[k] = axis_time_[old];
     renumbered[k] = particles_[old];
-    if (renumbered[k].partner >= 0) renumbered[k].partner = rank[renumbered[k].partner];
+    schedules[k] = schedule_[old];
+    if (schedules[k].partner >= 0) schedules[k].partner = rank[schedules[k].partner];
     ids[k] = original_id_[old];
   }
   particles_.swap(renumbered);
+  schedule_.swap(schedules);
   original_id_.swap(ids);
   partners_.renumber(order, rank);
   if (lists_) neighbours_.renumber(order, rank);
@@ -1054,11 +1067,11 @@ void Engine<D>::maintenance() {
   // Rebase the internal clock to 0 so that time differences keep full precision.
   const double shift = now_;
   time_offset_ += shift / velocity_scale_;
-  for (Particle& p : particles_) {
-    p.time -= shift;
-    p.pair_time -= shift;
-    p.cross_time -= shift;
-    p.last_core_time -= shift;
+  for (Particle& p : particles_) p.time -= shift;
+  for (Schedule& s : schedule_) {
+    s.pair_time -= shift;
+    s.cross_time -= shift;
+    s.last_core_time -= shift;
   }
   for (auto& t : axis_time_)
     for (int d = 0; d < D; ++d) t[d] -= shift;
@@ -1079,9 +1092,9 @@ void Engine<D>::maintenance() {
     for (Particle& p : particles_) {
       advance_particle(p);
       for (int d = 0; d < D; ++d) p.velocity[d] *= lambda;
-      p.last_core_time /= lambda;
       ++p.counter;
     }
+    for (Schedule& s : schedule_) s.last_core_time /= lambda;
     velocity_scale_ /= lambda;
     internal_phi_ = parameters_.phi / (velocity_scale_ * velocity_scale_);
     internal_tc_ = parameters_.tc * velocity_scale_;
@@ -1173,9 +1186,9 @@ void Engine<D>::restart_clock(double temperature) {
   for (Particle& p : particles_) {
     for (int d = 0; d < D; ++d) p.velocity[d] *= factor;
     p.time = 0.0;
-    p.last_core_time = -never;
     ++p.counter;
   }
+  for (Schedule& s : schedule_) s.last_core_time = -never;
   now_ = 0.0;
   velocity_scale_ = 1.0;
   time_offset_ = 0.0;
@@ -1311,8 +1324,8 @@ InvariantReport Engine<D>::check_invariants(double tolerance) const {
     // Cell membership: the particle (list mode: its anchor) lies in its cell (to round-off).
     for (int d = 0; d < D; ++d) {
       const double x = lists_ ? anchor_[i][d] : xi[d];
-      if (x < p.cell[d] * cell_side_ - tolerance * cell_side_ ||
-          x > (p.cell[d] + 1) * cell_side_ + tolerance * cell_side_)
+      if (x < schedule_[i].cell[d] * cell_side_ - tolerance * cell_side_ ||
+          x > (schedule_[i].cell[d] + 1) * cell_side_ + tolerance * cell_side_)
         ++report.inconsistent_lists;
     }
     const auto listed = [&](std::int32_t a, std::int32_t b) { return neighbours_.contains(a, b); };
@@ -1327,7 +1340,7 @@ InvariantReport Engine<D>::check_invariants(double tolerance) const {
         if (list[k] < 0 || list[k] >= count_ || list[k] == i || !listed(list[k], i))
           ++report.inconsistent_lists;
     }
-    for_each_neighbour_cell(p.cell, [&](std::int32_t cell, const double* shift) {
+    for_each_neighbour_cell(schedule_[i].cell, [&](std::int32_t cell, const double* shift) {
       for (std::int32_t j = cell_head_[cell]; j >= 0; j = particles_[j].next_in_cell) {
         if (j <= i) continue;
         const auto xj = position_now(particles_[j]);
@@ -1371,7 +1384,8 @@ InvariantReport Engine<D>::check_invariants(double tolerance) const {
 
 template <int D>
 std::size_t Engine<D>::bytes() const {
-  return particles_.capacity() * sizeof(Particle) + heap_.capacity() * sizeof(HeapEntry) +
+  return particles_.capacity() * sizeof(Particle) + schedule_.capacity() * sizeof(Schedule) +
+         heap_.capacity() * sizeof(HeapEntry) +
          original_id_.capacity() * sizeof(std::int32_t) +
          queue_.capacity() * sizeof(QueueNode) + bucket_head_.capacity() * sizeof(std::int32_t) +
          cell_head_.capacity() * sizeof(std::int32_t) + partners_.bytes() + neighbours_.bytes() +
@@ -1391,6 +1405,7 @@ void Engine<D>::save(BinaryWriter& w) const {
   w.put(cell_side_);
   w.put(cells_per_side_);
   w.put_vector(particles_);
+  w.put_vector(schedule_);
   w.put_vector(original_id_);
   w.put_vector(axis_time_);
   w.put_vector(heap_);
@@ -1447,6 +1462,7 @@ Engine<D>::Engine(const EngineParameters& parameters, BinaryReader& r) : paramet
   const double range = has_step_ ? parameters_.width : 1.0;
   range2_ = range * range;
   particles_ = r.get_vector<Particle>();
+  schedule_ = r.get_vector<Schedule>();
   original_id_ = r.get_vector<std::int32_t>();
   axis_time_ = r.get_vector<std::array<double, D>>();
   heap_ = r.get_vector<HeapEntry>();
@@ -1481,7 +1497,8 @@ Engine<D>::Engine(const EngineParameters& parameters, BinaryReader& r) : paramet
   window_last_time_ = r.get<double>();
   dissipated_ = r.get<double>();
   counts_ = r.get<EventCounts>();
-  if (std::int64_t(particles_.size()) != count_ || std::int64_t(queue_.size()) != count_ ||
+  if (std::int64_t(particles_.size()) != count_ || std::int64_t(schedule_.size()) != count_ ||
+      std::int64_t(queue_.size()) != count_ ||
       std::int64_t(axis_time_.size()) != count_)
     throw std::runtime_error("checkpoint: inconsistent engine state");
 }

@@ -140,14 +140,18 @@ class Engine {
   std::size_t bytes() const;  // memory held by the engine
 
  private:
-  // One record per particle. The fields a neighbour scan reads of every candidate (position,
-  // velocity, time, counter, next in cell) come first, in one 64-byte line in 3D.
-  struct alignas(D == 3 ? 64 : 32) Particle {
+  // Per particle, in two arrays: what a neighbour scan reads of every candidate (position,
+  // velocity, time, counter, next in cell: 48 bytes in 2D, one 64-byte line in 3D), and the
+  // particle's own schedule and bookkeeping, read only when the particle itself is touched. The
+  // scans' working set is then half the particle data (cache, large N).
+  struct alignas(D == 3 ? 64 : 16) Particle {
     double position[D];
     double velocity[D];
     double time;                    // internal time at which `position` holds
     std::uint32_t counter;          // changes whenever this particle's velocity changes
     std::int32_t next_in_cell;
+  };
+  struct Schedule {
     double pair_time;       // predicted pair event (internal time), `never` if none
     double cross_time;      // next cell crossing / list update (internal time)
     double last_core_time;  // TC model: internal time of the last core collision
@@ -227,8 +231,9 @@ class Engine {
   void heap_remove(std::int32_t i);
   void heap_sift_up(std::size_t k);
   void heap_sift_down(std::size_t k);
-  double event_time(const Particle& p) const {
-    return p.pair_time < p.cross_time ? p.pair_time : p.cross_time;
+  double event_time(std::int32_t i) const {
+    const Schedule& s = schedule_[i];
+    return s.pair_time < s.cross_time ? s.pair_time : s.cross_time;
   }
 
   EngineParameters parameters_;
@@ -245,6 +250,7 @@ class Engine {
   double list_range2_ = 0.0;   // (range + skin)^2, with a round-off margin
 
   std::vector<Particle> particles_;
+  std::vector<Schedule> schedule_;
   // Cell mode: internal time of each particle's next face crossing along each axis (`never`
   // at rest). A crossing changes only its own axis, so its successor costs one division. Kept
   // apart from the records, which stay at two cache lines in 3D (neighbour scans read those).
