@@ -334,6 +334,8 @@ void Engine<D>::add_neighbours(std::int32_t i) {
 template <int D>
 void Engine<D>::build_all_lists() {
   anchor_.resize(count_);
+  list_mark_.assign(count_, 0u);
+  list_stamp_ = 0;
   for (std::int32_t i = 0; i < count_; ++i) place_in_box(i);
   neighbours_ = PairLists<std::uint16_t>(count_, 16, "neighbours");
   // Each pair once: add_neighbours(i) enters both directions, so it must see only the
@@ -354,11 +356,41 @@ void Engine<D>::handle_list_update(std::int32_t i) {
   Particle& p = particles_[i];
   now_ = schedule_[i].cross_time;
   advance_particle(p);
-  neighbours_.detach(i);
   remove_from_cell(i);
   place_in_box(i);
   insert_in_cell(i);
-  add_neighbours(i);
+  // The new list from the anchor cells. Most neighbours stay (a particle moves skin/2 between
+  // updates): only those that left or joined change the other lists.
+  if (++list_stamp_ == 0) {  // wrapped: no mark may look current
+    std::fill(list_mark_.begin(), list_mark_.end(), 0u);
+    list_stamp_ = 1;
+  }
+  const std::uint32_t old_mark = list_stamp_;
+  const std::int32_t* old_list = neighbours_.begin(i);
+  const int old_count = neighbours_.size(i);
+  for (int k = 0; k < old_count; ++k) list_mark_[old_list[k]] = old_mark;
+  fresh_list_.clear();
+  const auto& a = anchor_[i];
+  for_each_neighbour_cell(schedule_[i].cell, [&](std::int32_t cell, const double* shift) {
+    for (std::int32_t j = cell_head_[cell]; j >= 0; j = particles_[j].next_in_cell) {
+      if (j == i) continue;
+      double r2 = 0.0;
+      for (int d = 0; d < D; ++d) {
+        const double r = a[d] - anchor_[j][d] - shift[d];
+        r2 += r * r;
+      }
+      if (!(r2 < list_range2_)) continue;
+      fresh_list_.push_back(j);
+      if (list_mark_[j] == old_mark)
+        list_mark_[j] = 0;  // stays: j's list already holds i
+      else
+        neighbours_.add_one(j, i);
+    }
+  });
+  old_list = neighbours_.begin(i);  // add_one may have grown the storage
+  for (int k = 0; k < old_count; ++k)
+    if (list_mark_[old_list[k]] == old_mark) neighbours_.remove_one(old_list[k], i);
+  neighbours_.set_own(i, fresh_list_.data(), int(fresh_list_.size()));
   ++counts_.list_updates;
   // A full search, bounded by the next update (events beyond the old bound were not kept).
   schedule_[i].pair_time = never;
@@ -1481,6 +1513,7 @@ Engine<D>::Engine(const EngineParameters& parameters, BinaryReader& r) : paramet
   skin_ = r.get<double>();
   set_list_geometry();
   neighbours_.load(r, "neighbours");
+  list_mark_.assign(lists_ ? count_ : 0, 0u);
   anchor_ = r.get_vector<std::array<double, D>>();
   now_ = r.get<double>();
   velocity_scale_ = r.get<double>();

@@ -280,6 +280,11 @@ class Engine {
   // Neighbour lists (list mode) and the anchors.
   PairLists<std::uint16_t> neighbours_;
   std::vector<std::array<double, D>> anchor_;
+  // Scratch of list updates (derived, not checkpointed): the new list, and marks of the old
+  // neighbours (list_mark_[j] == list_stamp_).
+  std::vector<std::int32_t> fresh_list_;
+  std::vector<std::uint32_t> list_mark_;
+  std::uint32_t list_stamp_ = 0;
   std::int64_t inside_pairs_ = 0;
 
   // Clock and scales: v_true = velocity_scale_ * v_internal; t_true = time_offset_ +

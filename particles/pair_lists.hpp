@@ -68,6 +68,31 @@ class PairLists {
     remove_one(j, i);
   }
 
+  // One direction only (the caller keeps the lists symmetric): i's own list becomes
+  // list[0..n), j enters or leaves i's list.
+  void set_own(std::int32_t i, const std::int32_t* list, int n) {
+    while (n > capacity_) grow();
+    std::int32_t* own = slots_.data() + std::size_t(i) * capacity_;
+    std::copy_n(list, n, own);
+    std::fill(own + n, own + std::max(n, int(count_[i])), -1);
+    count_[i] = Count(n);
+  }
+  void add_one(std::int32_t i, std::int32_t j) {
+    while (count_[i] >= capacity_) grow();
+    slots_[std::size_t(i) * capacity_ + count_[i]++] = j;
+  }
+  void remove_one(std::int32_t i, std::int32_t j) {
+    std::int32_t* list = slots_.data() + std::size_t(i) * capacity_;
+    const int n = count_[i];
+    for (int k = 0; k < n; ++k)
+      if (list[k] == j) {
+        list[k] = list[n - 1];
+        list[n - 1] = -1;
+        --count_[i];
+        return;
+      }
+  }
+
   // Takes i out of the lists of all its partners and empties its own.
   void detach(std::int32_t i) {
     const std::int32_t* list = begin(i);
@@ -114,18 +139,6 @@ class PairLists {
   }
 
  private:
-  void remove_one(std::int32_t i, std::int32_t j) {
-    std::int32_t* list = slots_.data() + std::size_t(i) * capacity_;
-    const int n = count_[i];
-    for (int k = 0; k < n; ++k)
-      if (list[k] == j) {
-        list[k] = list[n - 1];
-        list[n - 1] = -1;
-        --count_[i];
-        return;
-      }
-  }
-
   void grow() {
     const int capacity = capacity_ * 2;
     if (capacity > int(std::numeric_limits<Count>::max()))
