@@ -93,14 +93,6 @@ class PairLists {
       }
   }
 
-  // Takes i out of the lists of all its partners and empties its own.
-  void detach(std::int32_t i) {
-    const std::int32_t* list = begin(i);
-    for (int k = 0; k < count_[i]; ++k) remove_one(list[k], i);
-    std::fill_n(slots_.data() + std::size_t(i) * capacity_, count_[i], -1);
-    count_[i] = 0;
-  }
-
   // New particle numbers: particle order[k] becomes k, rank[old] = new.
   void renumber(const std::vector<std::int32_t>& order, const std::vector<std::int32_t>& rank) {
     std::vector<std::int32_t> slots(slots_.size(), -1);
