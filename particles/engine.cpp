@@ -316,7 +316,8 @@ void Engine<D>::place_in_box(std::int32_t i) {
 }
 
 template <int D>
-void Engine<D>::add_neighbours(std::int32_t i) {
+template <class Visit>
+void Engine<D>::for_each_within_list_range(std::int32_t i, Visit&& visit) const {
   const auto& a = anchor_[i];
   for_each_neighbour_cell(schedule_[i].cell, [&](std::int32_t cell, const double* shift) {
     for (std::int32_t j = cell_head_[cell]; j >= 0; j = particles_[j].next_in_cell) {
@@ -326,9 +327,14 @@ void Engine<D>::add_neighbours(std::int32_t i) {
         const double r = a[d] - anchor_[j][d] - shift[d];
         r2 += r * r;
       }
-      if (r2 < list_range2_) neighbours_.add(i, j);
+      if (r2 < list_range2_) visit(j);
     }
   });
+}
+
+template <int D>
+void Engine<D>::add_neighbours(std::int32_t i) {
+  for_each_within_list_range(i, [&](std::int32_t j) { neighbours_.add(i, j); });
 }
 
 template <int D>
@@ -370,22 +376,12 @@ void Engine<D>::handle_list_update(std::int32_t i) {
   const int old_count = neighbours_.size(i);
   for (int k = 0; k < old_count; ++k) list_mark_[old_list[k]] = old_mark;
   fresh_list_.clear();
-  const auto& a = anchor_[i];
-  for_each_neighbour_cell(schedule_[i].cell, [&](std::int32_t cell, const double* shift) {
-    for (std::int32_t j = cell_head_[cell]; j >= 0; j = particles_[j].next_in_cell) {
-      if (j == i) continue;
-      double r2 = 0.0;
-      for (int d = 0; d < D; ++d) {
-        const double r = a[d] - anchor_[j][d] - shift[d];
-        r2 += r * r;
-      }
-      if (!(r2 < list_range2_)) continue;
-      fresh_list_.push_back(j);
-      if (list_mark_[j] == old_mark)
-        list_mark_[j] = 0;  // stays: j's list already holds i
-      else
-        neighbours_.add_one(j, i);
-    }
+  for_each_within_list_range(i, [&](std::int32_t j) {
+    fresh_list_.push_back(j);
+    if (list_mark_[j] == old_mark)
+      list_mark_[j] = 0;  // stays: j's list already holds i
+    else
+      neighbours_.add_one(j, i);
   });
   old_list = neighbours_.begin(i);  // add_one may have grown the storage
   for (int k = 0; k < old_count; ++k)

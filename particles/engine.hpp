@@ -197,6 +197,8 @@ class Engine {
   void build_all_lists();
   void scan_list(std::int32_t i);
   void add_neighbours(std::int32_t i);  // from the anchor cells around i, both directions
+  template <class Visit>  // visit(j) for every j != i with |a_i - a_j| < range + skin
+  void for_each_within_list_range(std::int32_t i, Visit&& visit) const;
   // Wraps i's position into the box and sets its cell (and, in list mode, its anchor).
   void place_in_box(std::int32_t i);
   void set_list_geometry();  // half_skin2_, list_range2_ from skin_ and the range
