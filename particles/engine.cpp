@@ -116,14 +116,13 @@ Engine<D>::Engine(const EngineParameters& parameters, std::span<const double> po
     s.pair_time = never;
     s.cross_time = never;
     s.last_core_time = -never;
+    for (int d = 0; d < D; ++d) s.axis_time[d] = never;
     s.partner = -1;
     p.next_in_cell = s.previous_in_cell = -1;
     insert_in_cell(std::int32_t(i));
   }
   original_id_.resize(count_);
   for (std::int32_t i = 0; i < count_; ++i) original_id_[i] = i;
-  axis_time_.assign(count_, {});
-  for (auto& t : axis_time_) t.fill(never);
   velocity_scale_ = 1.0;
   internal_phi_ = parameters_.phi;
   internal_tc_ = parameters_.tc;
@@ -622,7 +621,7 @@ std::array<double, D> Engine<D>::position_now(const Particle& p) const {
 template <int D>
 void Engine<D>::predict_cell_crossing(std::int32_t i) {
   const Particle& p = particles_[i];
-  auto& axis_time = axis_time_[i];
+  auto& axis_time = schedule_[i].axis_time;
   for (int d = 0; d < D; ++d) {
     const double v = p.velocity[d];
     const bool forward = v > 0.0;
@@ -639,7 +638,7 @@ template <int D>
 void Engine<D>::select_cell_crossing(std::int32_t i) {
   // By selects rather than branches: which axis wins is unpredictable.
   Schedule& s = schedule_[i];
-  const auto& axis_time = axis_time_[i];
+  const auto& axis_time = s.axis_time;
   double best = axis_time[0];
   int axis = 0;
   for (int d = 1; d < D; ++d) {
@@ -1019,7 +1018,7 @@ void Engine<D>::handle_cell_crossing(std::int32_t i) {
   scan_neighbours(i, false, axis, side);
   // On the face now, so the next face along this axis is one cell side away; the other axes'
   // crossings are unchanged.
-  axis_time_[i][axis] = now_ + cell_side_ / std::abs(p.velocity[axis]);
+  s.axis_time[axis] = now_ + cell_side_ / std::abs(p.velocity[axis]);
   select_cell_crossing(i);
   queue_update(i);
 }
@@ -1068,11 +1067,10 @@ void Engine<D>::reorder_by_cell() {
   std::vector<Particle> renumbered(count_);
   std::vector<Schedule> schedules(count_);
   std::vector<std::int32_t> ids(count_);
-  std::vector<std::array<double, D>> anchors(anchor_.size()), axis_times(count_);
+  std::vector<std::array<double, D>> anchors(anchor_.size());
   for (std::int32_t k = 0; k < count_; ++k) {
     const std::int32_t old = order[k];
     if (lists_) anchors[k] = anchor_[old];
-    axis_times[k] = axis_time_[old];
     renumbered[k] = particles_[old];
     schedules[k] = schedule_[old];
     if (schedules[k].partner >= 0) schedules[k].partner = rank[schedules[k].partner];
@@ -1084,7 +1082,6 @@ void Engine<D>::reorder_by_cell() {
   partners_.renumber(order, rank);
   if (lists_) neighbours_.renumber(order, rank);
   anchor_.swap(anchors);
-  axis_time_.swap(axis_times);
   clear_cells();
   for (std::int32_t k = count_; k-- > 0;) insert_in_cell(k);  // lists in ascending order
 }
@@ -1100,9 +1097,8 @@ void Engine<D>::maintenance() {
     s.pair_time -= shift;
     s.cross_time -= shift;
     s.last_core_time -= shift;
+    for (int d = 0; d < D; ++d) s.axis_time[d] -= shift;
   }
-  for (auto& t : axis_time_)
-    for (int d = 0; d < D; ++d) t[d] -= shift;
   window_last_time_ -= shift;
   now_ = 0.0;
   if (count_ >= reorder_threshold) reorder_by_cell();
@@ -1417,7 +1413,7 @@ std::size_t Engine<D>::bytes() const {
          original_id_.capacity() * sizeof(std::int32_t) +
          queue_.capacity() * sizeof(QueueNode) + bucket_head_.capacity() * sizeof(std::int32_t) +
          cell_head_.capacity() * sizeof(std::int32_t) + partners_.bytes() + neighbours_.bytes() +
-         (anchor_.capacity() + axis_time_.capacity()) * sizeof(std::array<double, D>) +
+         anchor_.capacity() * sizeof(std::array<double, D>) +
          sizeof(*this);
 }
 
@@ -1435,7 +1431,6 @@ void Engine<D>::save(BinaryWriter& w) const {
   w.put_vector(particles_);
   w.put_vector(schedule_);
   w.put_vector(original_id_);
-  w.put_vector(axis_time_);
   w.put_vector(heap_);
   w.put_vector(bucket_head_);
   w.put_vector(queue_);
@@ -1492,7 +1487,6 @@ Engine<D>::Engine(const EngineParameters& parameters, BinaryReader& r) : paramet
   particles_ = r.get_vector<Particle>();
   schedule_ = r.get_vector<Schedule>();
   original_id_ = r.get_vector<std::int32_t>();
-  axis_time_ = r.get_vector<std::array<double, D>>();
   heap_ = r.get_vector<HeapEntry>();
   bucket_head_ = r.get_vector<std::int32_t>();
   queue_ = r.get_vector<QueueNode>();
@@ -1527,8 +1521,7 @@ Engine<D>::Engine(const EngineParameters& parameters, BinaryReader& r) : paramet
   dissipated_ = r.get<double>();
   counts_ = r.get<EventCounts>();
   if (std::int64_t(particles_.size()) != count_ || std::int64_t(schedule_.size()) != count_ ||
-      std::int64_t(queue_.size()) != count_ ||
-      std::int64_t(axis_time_.size()) != count_)
+      std::int64_t(queue_.size()) != count_)
     throw std::runtime_error("checkpoint: inconsistent engine state");
 }
 

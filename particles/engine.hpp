@@ -155,6 +155,9 @@ class Engine {
     double pair_time;       // predicted pair event (internal time), `never` if none
     double cross_time;      // next cell crossing / list update (internal time)
     double last_core_time;  // TC model: internal time of the last core collision
+    // Cell mode: internal time of the next face crossing along each axis (`never` at rest). A
+    // crossing changes only its own axis, so its successor costs one division.
+    double axis_time[D];
     std::int32_t partner;
     std::uint32_t partner_counter;  // partner's collision counter at prediction
     std::int32_t cell[D];           // cell coordinates
@@ -180,7 +183,7 @@ class Engine {
   // leaves the sphere of radius skin/2 around its anchor (list mode).
   void predict_crossing(std::int32_t i);
   void predict_cell_crossing(std::int32_t i);  // all axes (after a velocity change)
-  void select_cell_crossing(std::int32_t i);   // the earliest of axis_time_[i]
+  void select_cell_crossing(std::int32_t i);   // the earliest of its axis_time
   // Pair predictions of particle i (at now_) against all 3^D neighbour cells (`full`), or
   // only the 3^(D-1) slab entered by a crossing along `axis` towards `side`; the stored pair
   // event is replaced only by an earlier one.
@@ -253,10 +256,6 @@ class Engine {
 
   std::vector<Particle> particles_;
   std::vector<Schedule> schedule_;
-  // Cell mode: internal time of each particle's next face crossing along each axis (`never`
-  // at rest). A crossing changes only its own axis, so its successor costs one division. Kept
-  // apart from the records, which stay at two cache lines in 3D (neighbour scans read those).
-  std::vector<std::array<double, D>> axis_time_;
   std::vector<std::int32_t> original_id_;  // input index of each (renumbered) particle
   std::vector<HeapEntry> heap_;               // the current bucket, as a heap
   // Each particle's place in the queue in one 16-byte record (one cache line per node touched
