@@ -809,6 +809,7 @@ void Engine<D>::scan_neighbours(std::int32_t i, bool full, int axis, int side) {
     occupied &= occupied - 1u;
     const int row = k / 3, a0 = lo[0] + k % 3;
     heads[found] = cell_head_[row_start[row] + coord[0][a0]];
+    __builtin_prefetch(&particles_[heads[found]]);  // occupied: a particle, not -1
     offsets[found][0] = std::int8_t(a0);
     offsets[found][1] = row_offsets[row][0];
     if constexpr (D == 3) offsets[found][2] = row_offsets[row][1];
