@@ -318,17 +318,30 @@ template <int D>
 template <class Visit>
 void Engine<D>::for_each_within_list_range(std::int32_t i, Visit&& visit) const {
   const auto& a = anchor_[i];
+  // The first particle of each cell is requested from memory before the walks start.
+  constexpr int cells = D == 2 ? 9 : 27;
+  std::int32_t heads[cells];
+  double shifts[cells][D];
+  int n = 0;
   for_each_neighbour_cell(schedule_[i].cell, [&](std::int32_t cell, const double* shift) {
-    for (std::int32_t j = cell_head_[cell]; j >= 0; j = particles_[j].next_in_cell) {
+    heads[n] = cell_head_[cell];
+    if (heads[n] >= 0) {
+      __builtin_prefetch(&particles_[heads[n]]);
+      __builtin_prefetch(&anchor_[heads[n]]);
+    }
+    for (int d = 0; d < D; ++d) shifts[n][d] = shift[d];
+    ++n;
+  });
+  for (int k = 0; k < n; ++k)
+    for (std::int32_t j = heads[k]; j >= 0; j = particles_[j].next_in_cell) {
       if (j == i) continue;
       double r2 = 0.0;
       for (int d = 0; d < D; ++d) {
-        const double r = a[d] - anchor_[j][d] - shift[d];
+        const double r = a[d] - anchor_[j][d] - shifts[k][d];
         r2 += r * r;
       }
       if (r2 < list_range2_) visit(j);
     }
-  });
 }
 
 template <int D>
