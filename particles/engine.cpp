@@ -210,8 +210,13 @@ void Engine<D>::set_layout(double skin) {
   for (int d = 0; d < D; ++d) cells *= std::size_t(cells_per_side_);
   reserve_on_huge_pages(cell_head_, cells);
   cell_head_.assign(cells, -1);
+  size_occupancy();
+}
+
+template <int D>
+void Engine<D>::size_occupancy() {
   occupied_stride_ = std::size_t(cells_per_side_ + 2 + 7) / 8 + 8;
-  occupied_.assign(cells / std::size_t(cells_per_side_) * occupied_stride_, 0);
+  occupied_.assign(cell_head_.size() / std::size_t(cells_per_side_) * occupied_stride_, 0);
 }
 
 template <int D>
@@ -234,21 +239,6 @@ void Engine<D>::clear_cells() {
   std::fill(occupied_.begin(), occupied_.end(), std::uint8_t(0));
 }
 
-template <int D>
-void Engine<D>::rebuild_occupancy() {
-  occupied_stride_ = std::size_t(cells_per_side_ + 2 + 7) / 8 + 8;
-  occupied_.assign(cell_head_.size() / std::size_t(cells_per_side_) * occupied_stride_, 0);
-  for (std::size_t c = 0; c < cell_head_.size(); ++c) {
-    if (cell_head_[c] < 0) continue;
-    std::int32_t cell[D];
-    std::size_t rest = c;
-    for (int d = 0; d < D; ++d) {
-      cell[d] = std::int32_t(rest % std::size_t(cells_per_side_));
-      rest /= std::size_t(cells_per_side_);
-    }
-    set_occupied(cell, true);
-  }
-}
 
 template <int D>
 std::int32_t Engine<D>::cell_index(const std::int32_t* cell) const {
@@ -352,8 +342,7 @@ void Engine<D>::add_neighbours(std::int32_t i) {
 template <int D>
 void Engine<D>::build_all_lists() {
   anchor_.resize(count_);
-  list_mark_.assign(count_, 0u);
-  list_stamp_ = 0;
+  list_mark_.assign(count_, 0);
   for (std::int32_t i = 0; i < count_; ++i) place_in_box(i);
   neighbours_ = PairLists<std::uint16_t>(count_, 16, "neighbours");
   // Each pair once: add_neighbours(i) enters both directions, so it must see only the
@@ -379,25 +368,25 @@ void Engine<D>::handle_list_update(std::int32_t i) {
   insert_in_cell(i);
   // The new list from the anchor cells. Most neighbours stay (a particle moves skin/2 between
   // updates): only those that left or joined change the other lists.
-  if (++list_stamp_ == 0) {  // wrapped: no mark may look current
-    std::fill(list_mark_.begin(), list_mark_.end(), 0u);
-    list_stamp_ = 1;
-  }
-  const std::uint32_t old_mark = list_stamp_;
+  // The old neighbours are marked; a mark still set after the walk is a neighbour that left.
+  // Every mark is cleared again before returning.
   const std::int32_t* old_list = neighbours_.begin(i);
   const int old_count = neighbours_.size(i);
-  for (int k = 0; k < old_count; ++k) list_mark_[old_list[k]] = old_mark;
+  for (int k = 0; k < old_count; ++k) list_mark_[old_list[k]] = 1;
   fresh_list_.clear();
   for_each_within_list_range(i, [&](std::int32_t j) {
     fresh_list_.push_back(j);
-    if (list_mark_[j] == old_mark)
+    if (list_mark_[j])
       list_mark_[j] = 0;  // stays: j's list already holds i
     else
       neighbours_.add_one(j, i);
   });
   old_list = neighbours_.begin(i);  // add_one may have grown the storage
   for (int k = 0; k < old_count; ++k)
-    if (list_mark_[old_list[k]] == old_mark) neighbours_.remove_one(old_list[k], i);
+    if (list_mark_[old_list[k]]) {
+      neighbours_.remove_one(old_list[k], i);
+      list_mark_[old_list[k]] = 0;
+    }
   neighbours_.set_own(i, fresh_list_.data(), int(fresh_list_.size()));
   ++counts_.list_updates;
   // A full search, bounded by the next update (events beyond the old bound were not kept).
@@ -1149,6 +1138,8 @@ void Engine<D>::maintenance() {
     if (!lists_) {
       neighbours_ = {};
       anchor_ = {};
+      list_mark_ = {};
+      fresh_list_ = {};
       relayout_cells();
     }
     // Every velocity is kept, but the pair events are all predicted again.
@@ -1427,8 +1418,8 @@ std::size_t Engine<D>::bytes() const {
          original_id_.capacity() * sizeof(std::int32_t) +
          queue_.capacity() * sizeof(QueueNode) + bucket_head_.capacity() * sizeof(std::int32_t) +
          cell_head_.capacity() * sizeof(std::int32_t) + partners_.bytes() + neighbours_.bytes() +
-         anchor_.capacity() * sizeof(std::array<double, D>) +
-         sizeof(*this);
+         anchor_.capacity() * sizeof(std::array<double, D>) + occupied_.capacity() +
+         list_mark_.capacity() + fresh_list_.capacity() * sizeof(std::int32_t) + sizeof(*this);
 }
 
 // ---- checkpoints -----------------------------------------------------------------------------
@@ -1510,14 +1501,15 @@ Engine<D>::Engine(const EngineParameters& parameters, BinaryReader& r) : paramet
   bucket_width_ = r.get<double>();
   inverse_bucket_width_ = r.get<double>();
   cell_head_ = r.get_vector<std::int32_t>();
-  rebuild_occupancy();
+  size_occupancy();  // derived: a cell is occupied when one of its particles says it is in it
+  for (const Schedule& s : schedule_) set_occupied(s.cell, true);
   partners_.load(r, "partners inside the step");
   inside_pairs_ = r.get<std::int64_t>();
   lists_ = r.get<bool>();
   skin_ = r.get<double>();
   set_list_geometry();
   neighbours_.load(r, "neighbours");
-  list_mark_.assign(lists_ ? count_ : 0, 0u);
+  list_mark_.assign(lists_ ? count_ : 0, 0);
   anchor_ = r.get_vector<std::array<double, D>>();
   now_ = r.get<double>();
   velocity_scale_ = r.get<double>();

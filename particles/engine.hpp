@@ -217,7 +217,7 @@ class Engine {
   void remove_from_cell(std::int32_t i);
   void clear_cells();  // every cell empty (heads and occupancy bits)
   void set_occupied(const std::int32_t* cell, bool occupied);
-  void rebuild_occupancy();  // the occupancy bits from the cell heads (after a load)
+  void size_occupancy();  // occupancy bits for the cell grid, all clear
 
   // Event queue over particles, keyed by min(pair_time, cross_time): a calendar queue
   // (Paul, J. Comput. Phys. 221, 615 (2007); as in Smallenburg's EDMD): buckets of width
@@ -282,10 +282,9 @@ class Engine {
   PairLists<std::uint16_t> neighbours_;
   std::vector<std::array<double, D>> anchor_;
   // Scratch of list updates (derived, not checkpointed): the new list, and marks of the old
-  // neighbours (list_mark_[j] == list_stamp_).
+  // neighbours (all clear between updates).
   std::vector<std::int32_t> fresh_list_;
-  std::vector<std::uint32_t> list_mark_;
-  std::uint32_t list_stamp_ = 0;
+  std::vector<std::uint8_t> list_mark_;
   std::int64_t inside_pairs_ = 0;
 
   // Clock and scales: v_true = velocity_scale_ * v_internal; t_true = time_offset_ +
