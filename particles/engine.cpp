@@ -191,11 +191,16 @@ void Engine<D>::set_layout(double skin) {
   } else if (P.cell_side > 0.0) {
     side = std::max(P.cell_side, range);
   } else {
-    // Cells of the interaction range in dense systems; in dilute ones larger cells holding
-    // ~0.25 particles, so that cell crossings do not swamp the collisions (issue 3). The
-    // occupancy is a measured optimum of bench_particles (3D nu = 0.0052 ... 0.5).
-    const double quarter_per_cell = std::pow(0.25 / density, 1.0 / D);
-    side = std::max(range, std::min(quarter_per_cell, box_side_ / 3.0));
+    // Cells of the interaction range in dense systems; in dilute ones larger cells, so that
+    // cell crossings do not swamp the collisions (issue 3). Per distance travelled, crossings
+    // cost ~ 1/side and the searches after pair events ~ (pair events per distance, which grow
+    // as range^(D-1)) x side^D, so the best side goes as range^(-(D-1)/(D+1)): the occupancy
+    // as range^(-D(D-1)/(D+1)). The prefactor, 0.25 particles per cell for hard particles, is
+    // a measured optimum of bench_particles (3D nu = 0.0052 ... 0.5); the range dependence
+    // matched the measured optimum of the 3D shoulder case (c) (0.14 per cell at range 1.5).
+    const double occupancy = 0.25 * std::pow(range, -double(D * (D - 1)) / double(D + 1));
+    const double side_for_occupancy = std::pow(occupancy / density, 1.0 / D);
+    side = std::max(range, std::min(side_for_occupancy, box_side_ / 3.0));
   }
   cells_per_side_ = int(std::floor(box_side_ / side));
   if (cells_per_side_ < 3)

@@ -151,7 +151,7 @@ class Engine {
     std::uint32_t counter;          // changes whenever this particle's velocity changes
     std::int32_t next_in_cell;
   };
-  struct Schedule {
+  struct alignas(D == 2 ? 64 : 16) Schedule {  // 2D: exactly one cache line
     double pair_time;       // predicted pair event (internal time), `never` if none
     double cross_time;      // next cell crossing / list update (internal time)
     double last_core_time;  // TC model: internal time of the last core collision
