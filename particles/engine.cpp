@@ -756,14 +756,35 @@ void Engine<D>::scan_list(std::int32_t i) {
 
 template <int D>
 void Engine<D>::scan_neighbours(std::int32_t i, bool full, int axis, int side) {
-  if (lists_) {
+  if (lists_)
     scan_list(i);
-    return;
+  else
+    scan_cells<false>(i, -1, full, axis, side);
+}
+
+template <int D>
+void Engine<D>::scan_pair(std::int32_t i, std::int32_t j) {
+  bool same_cell = !lists_;
+  for (int d = 0; d < D; ++d) same_cell &= schedule_[i].cell[d] == schedule_[j].cell[d];
+  if (same_cell) {
+    // The same 3^D cells for both: gathered once, each candidate read once for the two (the
+    // predictions are those of two separate scans, made in the same order).
+    scan_cells<true>(i, j, true, 0, 0);
+  } else {
+    scan_neighbours(i, true, 0, 0);
+    scan_neighbours(j, true, 0, 0);
   }
-  ++counts_.scans;
+}
+
+template <int D>
+template <bool pair>
+void Engine<D>::scan_cells(std::int32_t i, std::int32_t other, bool full, int axis, int side) {
+  counts_.scans += pair ? 2 : 1;
   const Particle& p = particles_[i];
-  std::array<double, D> xi;
+  std::array<double, D> xi, xo{};
   for (int d = 0; d < D; ++d) xi[d] = p.position[d];  // p is at now_
+  if constexpr (pair)
+    for (int d = 0; d < D; ++d) xo[d] = particles_[other].position[d];  // at now_ too
   const int n = cells_per_side_;
   std::int32_t coord[D][3];
   double shift[D][3];
@@ -830,6 +851,10 @@ void Engine<D>::scan_neighbours(std::int32_t i, bool full, int axis, int side) {
     do {
       if (j != i) consider_pair<false>(i, xi, j, s);
       candidates += j != i;
+      if constexpr (pair) {
+        if (j != other) consider_pair<false>(other, xo, j, s);
+        candidates += j != other;
+      }
       j = particles_[j].next_in_cell;
     } while (j >= 0);
   }
@@ -989,9 +1014,8 @@ void Engine<D>::handle_pair_event(std::int32_t i) {
   ps.pair_time = never;
   qs.pair_time = never;
   predict_crossing(i);  // first: in list mode it bounds the search
-  scan_neighbours(i, true, 0, 0);
   predict_crossing(j);
-  scan_neighbours(j, true, 0, 0);
+  scan_pair(i, j);
   queue_update(i);
   queue_update(j);
 }

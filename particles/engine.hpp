@@ -188,6 +188,10 @@ class Engine {
   // only the 3^(D-1) slab entered by a crossing along `axis` towards `side`; the stored pair
   // event is replaced only by an earlier one.
   void scan_neighbours(std::int32_t i, bool full, int axis, int side);
+  void scan_pair(std::int32_t i, std::int32_t j);  // full scans of both, after their pair event
+  // Cell mode: the scan of i, and with `pair` the same scan for `other` (in i's cell) at once.
+  template <bool pair>
+  void scan_cells(std::int32_t i, std::int32_t other, bool full, int axis, int side);
   template <bool minimum_image>
   void consider_pair(std::int32_t i, const std::array<double, D>& position_i, std::int32_t j,
                      const double* shift);
