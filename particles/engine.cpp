@@ -57,6 +57,9 @@ double automatic_skin(int dimension, double packing_fraction) {
 constexpr double cluster_candidates_per_scan = 3.5;  // x the homogeneous full-scan count
 constexpr double gas_updates_per_pair_event = 3.0;
 constexpr double cluster_skin = 0.4;
+// Above this many particles the data no longer fit in the caches, and the engine fetches the
+// records of the coming events ahead of time (measured with bench_particles d).
+constexpr std::int64_t prefetch_threshold = 65536;
 }  // namespace
 
 // Calls visit(cell index, periodic shift[D]) for the 3^D cells around `cell` (itself included);
@@ -149,6 +152,7 @@ Engine<D>::Engine(const EngineParameters& parameters, std::span<const double> po
   for (const Particle& p : particles_)
     for (int d = 0; d < D; ++d) internal_sum_v2_ += p.velocity[d] * p.velocity[d];
   maintenance_interval_ = std::max<std::int64_t>(8 * count_, 1 << 16);
+  prefetch_ahead_ = count_ > prefetch_threshold;
   rebuild_all_events();
 }
 
@@ -1057,6 +1061,7 @@ void Engine<D>::handle_cell_crossing(std::int32_t i) {
 
 template <int D>
 void Engine<D>::process_next() {
+  if (prefetch_ahead_) prefetch_step();
   const std::int32_t i = heap_[0].particle;
   const Schedule& s = schedule_[i];
   if (s.pair_time <= s.cross_time)
@@ -1066,6 +1071,83 @@ void Engine<D>::process_next() {
   else
     handle_cell_crossing(i);
   if (++pops_since_maintenance_ >= maintenance_interval_) maintenance();
+}
+
+template <int D>
+void Engine<D>::prefetch_step() {
+  // Two entries per event: faster than the queue consumes them, so the cursor gains its lead.
+  prefetch_advance();
+  prefetch_advance();
+}
+
+template <int D>
+void Engine<D>::prefetch_advance() {
+  // A cursor walks the bucket lists up to `lookahead` buckets ahead of the queue; each step
+  // follows the queue node requested at the step before, requests the entry's records, and
+  // (a few steps later, when the record has arrived) the cells its event will touch. Hints
+  // only, never results: a cursor whose entry has moved to another bucket restarts at the head
+  // of its bucket, and a rebuilt queue restarts it.
+  constexpr std::int64_t lookahead = 8;  // buckets, about 20 events
+  std::int32_t j = prefetch_cursor_;
+  const std::int64_t slot = prefetch_bucket_ & bucket_mask_;
+  if (prefetch_bucket_ <= base_bucket_ || prefetch_bucket_ > base_bucket_ + lookahead) {
+    // Behind the queue, or the queue was rebuilt (new bucket numbers): start again.
+    prefetch_bucket_ = base_bucket_;
+    j = -1;
+  } else if (j >= 0) {
+    j = queue_[j].slot == slot ? queue_[j].next : bucket_head_[slot];
+  }
+  while (j < 0) {
+    if (prefetch_bucket_ - base_bucket_ >= lookahead) {
+      prefetch_cursor_ = -1;
+      return;  // far enough ahead: wait for the queue
+    }
+    ++prefetch_bucket_;
+    j = bucket_head_[prefetch_bucket_ & bucket_mask_];
+  }
+  prefetch_cursor_ = j;
+  __builtin_prefetch(&queue_[j]);
+  __builtin_prefetch(&particles_[j]);
+  __builtin_prefetch(&schedule_[j]);
+  // The entry of a few steps ago: its record is in, fetch its cells.
+  constexpr std::size_t delay = 3;
+  prefetch_ring_[prefetch_ring_position_ % prefetch_ring_size] = j;
+  ++prefetch_ring_position_;
+  if (prefetch_ring_position_ > delay && !lists_)
+    prefetch_cells(prefetch_ring_[(prefetch_ring_position_ - 1 - delay) % prefetch_ring_size]);
+}
+
+template <int D>
+void Engine<D>::prefetch_cells(std::int32_t i) const {
+  const Schedule& s = schedule_[i];
+  const int n = cells_per_side_;
+  std::int32_t c[D];
+  for (int d = 0; d < D; ++d) c[d] = s.cell[d];
+  if (s.cross_time < s.pair_time) {
+    // A crossing: the neighbourhood of the cell it enters.
+    const int axis = std::abs(int(s.cross_direction)) - 1;
+    if (axis >= 0 && axis < D) {
+      c[axis] += s.cross_direction > 0 ? 1 : -1;
+      c[axis] = c[axis] < 0 ? n - 1 : (c[axis] >= n ? 0 : c[axis]);
+    }
+  } else if (s.partner >= 0) {
+    __builtin_prefetch(&particles_[s.partner]);
+    __builtin_prefetch(&schedule_[s.partner]);
+  }
+  const int x = c[0];
+  const int xm = x == 0 ? n - 1 : x - 1, xp = x == n - 1 ? 0 : x + 1;
+  auto row = [&](std::int32_t r) {
+    __builtin_prefetch(occupied_.data() + std::size_t(r) * occupied_stride_ + (x >> 3));
+    __builtin_prefetch(&cell_head_[std::size_t(r) * n + xm]);
+    __builtin_prefetch(&cell_head_[std::size_t(r) * n + xp]);
+  };
+  auto wrap = [&](int v) { return v < 0 ? v + n : (v >= n ? v - n : v); };
+  if constexpr (D == 2) {
+    for (int o = -1; o <= 1; ++o) row(wrap(c[1] + o));
+  } else {
+    for (int o2 = -1; o2 <= 1; ++o2)
+      for (int o1 = -1; o1 <= 1; ++o1) row(wrap(c[2] + o2) * n + wrap(c[1] + o1));
+  }
 }
 
 template <int D>
@@ -1096,8 +1178,13 @@ void Engine<D>::reorder_by_cell() {
     for (std::int32_t j = cell_head_[c]; j >= 0; j = particles_[j].next_in_cell) order.push_back(j);
   std::vector<std::int32_t> rank(count_);
   for (std::int32_t k = 0; k < count_; ++k) rank[order[k]] = k;
-  std::vector<Particle> renumbered(count_);
-  std::vector<Schedule> schedules(count_);
+  // Fresh arrays, on huge pages like the first ones (random access at large N).
+  std::vector<Particle> renumbered;
+  std::vector<Schedule> schedules;
+  reserve_on_huge_pages(renumbered, std::size_t(count_));
+  reserve_on_huge_pages(schedules, std::size_t(count_));
+  renumbered.resize(count_);
+  schedules.resize(count_);
   std::vector<std::int32_t> ids(count_);
   std::vector<std::array<double, D>> anchors(anchor_.size());
   for (std::int32_t k = 0; k < count_; ++k) {
@@ -1507,6 +1594,7 @@ Engine<D>::Engine(const EngineParameters& parameters, BinaryReader& r) : paramet
   if (magic != 0x46434533 || r.get<std::int32_t>() != D)
     throw std::runtime_error("checkpoint: not an engine state of this dimension");
   count_ = r.get<std::int64_t>();
+  prefetch_ahead_ = count_ > prefetch_threshold;
   const auto saved = r.get<EngineParameters>();
   // Stop-related keys may change on resume; the physics may not (checked by the caller too).
   parameters_.cell_side = saved.cell_side;

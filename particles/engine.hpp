@@ -210,6 +210,10 @@ class Engine {
   void place_in_box(std::int32_t i);
   void set_list_geometry();  // half_skin2_, list_range2_ from skin_ and the range
   void maintenance();  // rebase the clock; rescale velocities when T has fallen
+  // Large N: cache hints for the events a few buckets ahead (prefetch_step, once per event).
+  void prefetch_step();
+  void prefetch_advance();
+  void prefetch_cells(std::int32_t i) const;
   void reorder_by_cell();  // renumber particles along the cells (memory locality, large N)
 
   bool is_inside(std::int32_t i, std::int32_t j) const { return partners_.contains(i, j); }
@@ -270,6 +274,13 @@ class Engine {
   std::vector<QueueNode> queue_;
   std::vector<std::int32_t> bucket_head_;      // first particle of each bucket's list
   std::int32_t overflow_head_ = -1;
+  // Prefetching ahead of the queue (large N; hints only, not checkpointed).
+  bool prefetch_ahead_ = false;
+  std::int32_t prefetch_cursor_ = -1;
+  std::int64_t prefetch_bucket_ = 0;
+  static constexpr std::size_t prefetch_ring_size = 8;
+  std::int32_t prefetch_ring_[prefetch_ring_size] = {};
+  std::size_t prefetch_ring_position_ = 0;
   std::int64_t base_bucket_ = 0;               // absolute index of the current bucket
   std::int64_t bucket_mask_ = 0;               // bucket count - 1 (a power of two)
   double bucket_width_ = 1.0, inverse_bucket_width_ = 1.0;

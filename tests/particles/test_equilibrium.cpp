@@ -182,14 +182,18 @@ namespace freecool::particles {
 namespace {
 
 // Large systems are renumbered along the cells at each maintenance step (memory locality):
-// the output must keep each particle's identity, and the physics must not notice.
+// the output must keep each particle's identity, and the physics must not notice. With more
+// than 65536 particles the engine also prefetches the data of the coming events (a cursor
+// walking the queue ahead of it, across queue rebuilds and renumberings): hints that must
+// neither read out of bounds (sanitizer build) nor change anything.
 TEST(LargeSystems, RenumberingKeepsParticleIdentityAndInvariants) {
-  const Case c = make_case(2, 20000, 0.1, 1.0, -0.3, 1.5, 0.0, 17);
+  constexpr std::int64_t n = 70000;
+  const Case c = make_case(2, n, 0.1, 1.0, -0.3, 1.5, 0.0, 17);
   auto engine = prepare_engine<2>(c);
   const double e0 = engine.kinetic_energy() + engine.potential_energy();
-  // Past several maintenance steps (every 8 N queue operations).
+  // Past two maintenance steps (every 8 N queue operations).
   AdvanceLimits limits;
-  limits.max_queue_pops = 8 * 20000 * 3 + 1234;
+  limits.max_queue_pops = 8 * n * 2 + 1234;
   engine.advance(limits);
   std::vector<double> before, after, velocities;
   const double t0 = engine.current_time();
@@ -197,7 +201,7 @@ TEST(LargeSystems, RenumberingKeepsParticleIdentityAndInvariants) {
   engine.velocities(velocities);
   double vmax = 0.0;
   for (double v : velocities) vmax = std::max(vmax, std::abs(v));
-  limits.max_queue_pops = 8 * 20000 + 10;  // crosses one more renumbering
+  limits.max_queue_pops = 8 * n + 10;  // crosses one more renumbering
   engine.advance(limits);
   const double t1 = engine.current_time();
   engine.positions_at(t1, after);
