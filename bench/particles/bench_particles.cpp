@@ -107,6 +107,8 @@ void run_bench(const BenchCase& b, int repeats, double collisions_per_particle) 
       event_rates.push_back(double(after.events() - before.events()) / wall);
       physical_rates.push_back(double(after.pair_events() - before.pair_events()) / wall);
       collision_rates.push_back(double(after.core - before.core) / wall);
+      fmt::print(stderr, "  repeat {}: {:.3f}M events/s, {:.3f}M collisions/s\n", k + 1,
+                 event_rates.back() / 1e6, collision_rates.back() / 1e6);
     }
   }
   auto median = [](std::vector<double> v) {
