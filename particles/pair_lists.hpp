@@ -46,6 +46,7 @@ class PairLists {
 
   const std::int32_t* begin(std::int32_t i) const { return slots_.data() + std::size_t(i) * capacity_; }
   int size(std::int32_t i) const { return count_[i]; }
+  int capacity() const { return capacity_; }
 
   // No early exit: the trip count is the same for every lookup of one particle (predictable),
   // where an exit at the match is not.
