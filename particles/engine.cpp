@@ -775,6 +775,12 @@ void Engine<D>::scan_pair(std::int32_t i, std::int32_t j) {
     // predictions are those of two separate scans, made in the same order).
     scan_cells<true>(i, j, true, 0, 0);
   } else {
+    if (lists_) {
+      // j's list is requested while i's search runs (its first loads miss in dense systems).
+      const std::int32_t* list = neighbours_.begin(j);
+      const int reach = std::min(neighbours_.capacity(), 32);
+      for (int offset = 0; offset < reach; offset += 16) __builtin_prefetch(list + offset);
+    }
     scan_neighbours(i, true, 0, 0);
     scan_neighbours(j, true, 0, 0);
   }
