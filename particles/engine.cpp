@@ -775,12 +775,7 @@ void Engine<D>::scan_pair(std::int32_t i, std::int32_t j) {
     // predictions are those of two separate scans, made in the same order).
     scan_cells<true>(i, j, true, 0, 0);
   } else {
-    if (lists_) {
-      // j's list is requested while i's search runs (its first loads miss in dense systems).
-      const std::int32_t* list = neighbours_.begin(j);
-      const int reach = std::min(neighbours_.capacity(), 32);
-      for (int offset = 0; offset < reach; offset += 16) __builtin_prefetch(list + offset);
-    }
+    if (lists_) prefetch_list(j);  // while i's search runs (first loads miss when dense)
     scan_neighbours(i, true, 0, 0);
     scan_neighbours(j, true, 0, 0);
   }
@@ -1075,11 +1070,7 @@ void Engine<D>::process_next() {
     // dense systems): requested one event ahead (3D nu = 0.5, N = 32000: about +4%, median of
     // 14 paired runs).
     const std::size_t last = std::min<std::size_t>(heap_.size(), 1 + heap_arity);
-    const int reach = std::min(neighbours_.capacity(), 32);  // two cache lines at most
-    for (std::size_t k = 1; k < last; ++k) {
-      const std::int32_t* list = neighbours_.begin(heap_[k].particle);
-      for (int offset = 0; offset < reach; offset += 16) __builtin_prefetch(list + offset);
-    }
+    for (std::size_t k = 1; k < last; ++k) prefetch_list(heap_[k].particle);
   }
   const std::int32_t i = heap_[0].particle;
   const Schedule& s = schedule_[i];
@@ -1090,6 +1081,13 @@ void Engine<D>::process_next() {
   else
     handle_cell_crossing(i);
   if (++pops_since_maintenance_ >= maintenance_interval_) maintenance();
+}
+
+template <int D>
+void Engine<D>::prefetch_list(std::int32_t i) const {
+  const std::int32_t* list = neighbours_.begin(i);
+  const int reach = std::min(neighbours_.capacity(), 32);  // two cache lines at most
+  for (int offset = 0; offset < reach; offset += 16) __builtin_prefetch(list + offset);
 }
 
 template <int D>

@@ -214,6 +214,7 @@ class Engine {
   void prefetch_step();
   void prefetch_advance();
   void prefetch_cells(std::int32_t i) const;
+  void prefetch_list(std::int32_t i) const;  // i's neighbour list (list mode)
   void reorder_by_cell();  // renumber particles along the cells (memory locality, large N)
 
   bool is_inside(std::int32_t i, std::int32_t j) const { return partners_.contains(i, j); }
