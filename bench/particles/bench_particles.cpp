@@ -1,6 +1,7 @@
 // Throughput of the event-driven engine (particles/engine.hpp) on the cases of issue 3:
 // events/s (all kinds, cell crossings included), core collisions/s and bytes/particle, each
-// the median of several repeats after a warm-up from an equilibrated state.
+// the median of several repeats after a warm-up from an equilibrated state (collisions/s also
+// with the range over the repeats: on a shared host the spread is part of the figure).
 // Usage: bench_particles [all | table | a | b | c | d | custom D N nu r phi width [cell_side]]
 //        [--repeats K] [--collisions C (per particle, per repeat)] [--skin S (neighbour lists;
 //        0 cells only)] [--tau T (time a cooling run to tau T)]
@@ -117,11 +118,13 @@ void run_bench(const BenchCase& b, int repeats, double collisions_per_particle) 
   };
   const EventCounts n = b.stop_tau > 0.0 ? final_counts : engine.counts();
   fmt::print("{:<34} D={} N={:<8} nu={:<7} r={:<5} phi={:<6} cells {}^{} (side {:.3g}, skin {:.2g}) | "
-             "events/s {:6.3f}M  pair events/s {:6.3f}M  collisions/s {:6.3f}M (per CPU s {:6.3f}M) | "
+             "events/s {:6.3f}M  pair events/s {:6.3f}M  collisions/s {:6.3f}M [{:.3f}-{:.3f}] (per CPU s {:6.3f}M) | "
              "crossings+list updates/collision {:.2f}  stale/collision {:.2f} | {:.0f} B/particle | prep {:.1f} s",
              b.label, D, b.particles, b.packing_fraction, b.restitution, b.phi,
              engine.cells_per_side(), D, engine.cell_side(), engine.neighbour_skin(), median(event_rates) / 1e6,
              median(physical_rates) / 1e6, median(collision_rates) / 1e6,
+             *std::min_element(collision_rates.begin(), collision_rates.end()) / 1e6,
+             *std::max_element(collision_rates.begin(), collision_rates.end()) / 1e6,
              median(cpu_collision_rates) / 1e6,
              double(n.cell_crossing + n.list_updates) / std::max<double>(1, n.core),
              double(n.invalidated) / std::max<double>(1, n.core),
