@@ -60,6 +60,10 @@ constexpr double cluster_skin = 0.4;
 // Above this many particles the data no longer fit in the caches, and the engine fetches the
 // records of the coming events ahead of time (measured with bench_particles d).
 constexpr std::int64_t prefetch_threshold = 65536;
+// Large N: insertions more than this many buckets ahead (twice the prefetch window) are
+// deferred to a log of this size.
+constexpr std::int64_t defer_distance = 16;
+constexpr std::size_t pending_capacity = 128;
 }  // namespace
 
 // Calls visit(cell index, periodic shift[D]) for the 3^D cells around `cell` (itself included);
@@ -503,10 +507,43 @@ void Engine<D>::queue_insert(std::int32_t i) {
   const std::int64_t b = bucket_of(time);
   if (b <= base_bucket_)
     heap_push(i, time);
-  else if (b - base_bucket_ <= bucket_mask_)
-    list_push(bucket_head_[b & bucket_mask_], i, std::int32_t(b & bucket_mask_));
-  else
+  else if (b - base_bucket_ > bucket_mask_)
     list_push(overflow_head_, i, -2);
+  else if (!prefetch_ahead_ || b - base_bucket_ <= defer_distance)
+    list_push(bucket_head_[b & bucket_mask_], i, std::int32_t(b & bucket_mask_));
+  else {
+    queue_[i].slot = -3;
+    queue_[i].heap_position = std::int32_t(pending_.size());
+    pending_.push_back({b, i, 0});
+    pending_first_bucket_ = std::min(pending_first_bucket_, b);
+    if (pending_.size() == pending_capacity) flush_pending();
+  }
+}
+
+template <int D>
+void Engine<D>::flush_pending() {
+  // Software-pipelined: the bucket head of entry k + far and the node of the head of entry
+  // k + near are requested while entry k is linked.
+  constexpr std::size_t far = 16, near = 8;
+  const PendingInsert* e = pending_.data();
+  const std::size_t n = pending_.size();
+  auto head = [&](std::size_t k) -> std::int32_t& { return bucket_head_[e[k].bucket & bucket_mask_]; };
+  auto request_head_node = [&](std::size_t k) {
+    const std::int32_t h = head(k);
+    if (h >= 0) __builtin_prefetch(&queue_[h], 1);
+  };
+  for (std::size_t k = 0; k < std::min(n, far); ++k) __builtin_prefetch(&head(k), 1);
+  for (std::size_t k = 0; k < std::min(n, near); ++k) request_head_node(k);
+  for (std::size_t k = 0; k < n; ++k) {
+    if (k + far < n) __builtin_prefetch(&head(k + far), 1);
+    if (k + near < n) request_head_node(k + near);
+    const std::int32_t i = e[k].particle;
+    // Entries whose particle has been removed or re-queued since are void.
+    if (queue_[i].slot != -3 || queue_[i].heap_position != std::int32_t(k)) continue;
+    list_push(head(k), i, std::int32_t(e[k].bucket & bucket_mask_));
+  }
+  pending_.clear();
+  pending_first_bucket_ = std::numeric_limits<std::int64_t>::max();
 }
 
 template <int D>
@@ -514,6 +551,8 @@ void Engine<D>::queue_remove(std::int32_t i) {
   const std::int32_t slot = queue_[i].slot;
   if (slot == -1)
     heap_remove(i);
+  else if (slot == -3)
+    queue_[i].heap_position = -1;  // its log entry is void
   else if (slot == -2)
     list_remove(overflow_head_, i);
   else
@@ -557,6 +596,7 @@ void Engine<D>::queue_refill() {
   while (heap_.empty()) {
     if (empty_buckets > bucket_mask_) {
       // A whole year of empty buckets: jump to the earliest waiting event.
+      flush_pending();
       std::int64_t earliest = std::numeric_limits<std::int64_t>::max();
       for (std::int32_t j = overflow_head_; j >= 0; j = queue_[j].next)
         earliest = std::min(earliest, bucket_of(event_time(j)));
@@ -568,6 +608,7 @@ void Engine<D>::queue_refill() {
     }
     ++base_bucket_;
     ++empty_buckets;
+    if (base_bucket_ + std::int64_t(prefetch_lanes) >= pending_first_bucket_) flush_pending();
     if ((base_bucket_ & bucket_mask_) == 0) redistribute_overflow();
     std::int32_t& head = bucket_head_[base_bucket_ & bucket_mask_];
     for (std::int32_t j = head; j >= 0;) {
@@ -607,6 +648,9 @@ void Engine<D>::queue_build() {
   heap_.clear();
   heap_.reserve(64);
   overflow_head_ = -1;
+  pending_.clear();
+  pending_.reserve(pending_capacity);
+  pending_first_bucket_ = std::numeric_limits<std::int64_t>::max();
   base_bucket_ = bucket_of(now_);
   for (std::int32_t i = 0; i < count_; ++i) queue_insert(i);
   queue_refill();
@@ -1099,39 +1143,43 @@ void Engine<D>::prefetch_step() {
 
 template <int D>
 void Engine<D>::prefetch_advance() {
-  // A cursor walks the bucket lists up to `lookahead` buckets ahead of the queue; each step
-  // follows the queue node requested at the step before, requests the entry's records, and
-  // (a few steps later, when the record has arrived) the cells its event will touch. Hints
-  // only, never results: a cursor whose entry has moved to another bucket restarts at the head
-  // of its bucket, and a rebuilt queue restarts it.
-  constexpr std::int64_t lookahead = 8;  // buckets, about 20 events
-  std::int32_t j = prefetch_cursor_;
-  const std::int64_t slot = prefetch_bucket_ & bucket_mask_;
-  if (prefetch_bucket_ <= base_bucket_ || prefetch_bucket_ > base_bucket_ + lookahead) {
-    // Behind the queue, or the queue was rebuilt (new bucket numbers): start again.
-    prefetch_bucket_ = base_bucket_;
-    j = -1;
-  } else if (j >= 0) {
-    j = queue_[j].slot == slot ? queue_[j].next : bucket_head_[slot];
+  // The lanes walk the bucket lists of the next `prefetch_lanes` buckets side by side, one node
+  // per visit and lane, round robin: a node's record is read a whole round (several events)
+  // after it was requested, so no walk waits for memory. Each visit requests the records of the
+  // node it reaches and the cells of the node reached at the visit before (its schedule has
+  // arrived by now). Hints only, never results: a lane whose node has left its bucket starts
+  // the bucket again, and a rebuilt queue (new bucket numbers) resets the lanes.
+  static_assert(defer_distance > std::int64_t(prefetch_lanes));
+  constexpr std::int64_t lanes = prefetch_lanes;
+  const std::size_t k = next_lane_;
+  next_lane_ = next_lane_ + 1 == prefetch_lanes ? 0 : next_lane_ + 1;
+  PrefetchLane& lane = lanes_[k];
+  if (lane.bucket <= base_bucket_ || lane.bucket > base_bucket_ + lanes) {
+    // Its bucket has been reached (or the queue was rebuilt): the lane's next bucket in the
+    // window (base, base + lanes], the one congruent to k.
+    const std::int64_t first = base_bucket_ + 1;
+    lane.bucket = first + ((std::int64_t(k) - first) % lanes + lanes) % lanes;
+    lane.node = -1;
+    lane.head_requested = true;
+    __builtin_prefetch(&bucket_head_[lane.bucket & bucket_mask_]);
+    return;
   }
-  while (j < 0) {
-    if (prefetch_bucket_ - base_bucket_ >= lookahead) {
-      prefetch_cursor_ = -1;
-      return;  // far enough ahead: wait for the queue
-    }
-    ++prefetch_bucket_;
-    j = bucket_head_[prefetch_bucket_ & bucket_mask_];
+  const std::int32_t slot = std::int32_t(lane.bucket & bucket_mask_);
+  std::int32_t j;
+  if (lane.head_requested) {
+    j = bucket_head_[slot];
+    lane.head_requested = false;
+  } else if (lane.node >= 0) {
+    j = queue_[lane.node].slot == slot ? queue_[lane.node].next : bucket_head_[slot];
+  } else {
+    j = -1;  // walked to the end
   }
-  prefetch_cursor_ = j;
+  if (lane.node >= 0 && !lists_) prefetch_cells(lane.node);
+  lane.node = j;
+  if (j < 0) return;
   __builtin_prefetch(&queue_[j]);
   __builtin_prefetch(&particles_[j]);
   __builtin_prefetch(&schedule_[j]);
-  // The entry of a few steps ago: its record is in, fetch its cells.
-  constexpr std::size_t delay = 3;
-  prefetch_ring_[prefetch_ring_position_ % prefetch_ring_size] = j;
-  ++prefetch_ring_position_;
-  if (prefetch_ring_position_ > delay && !lists_)
-    prefetch_cells(prefetch_ring_[(prefetch_ring_position_ - 1 - delay) % prefetch_ring_size]);
 }
 
 template <int D>
@@ -1559,7 +1607,7 @@ std::size_t Engine<D>::bytes() const {
 
 template <int D>
 void Engine<D>::save(BinaryWriter& w) const {
-  w.put(std::uint32_t(0x46434533));  // "FCE3"
+  w.put(std::uint32_t(0x46434534));  // "FCE4"
   w.put(std::int32_t(D));
   w.put(count_);
   w.put(parameters_);
@@ -1573,6 +1621,8 @@ void Engine<D>::save(BinaryWriter& w) const {
   w.put_vector(bucket_head_);
   w.put_vector(queue_);
   w.put(overflow_head_);
+  w.put_vector(pending_);
+  w.put(pending_first_bucket_);
   w.put(base_bucket_);
   w.put(bucket_mask_);
   w.put(bucket_width_);
@@ -1604,11 +1654,11 @@ void Engine<D>::save(BinaryWriter& w) const {
 template <int D>
 Engine<D>::Engine(const EngineParameters& parameters, BinaryReader& r) : parameters_(parameters) {
   const auto magic = r.get<std::uint32_t>();
-  if (magic == 0x46434531 || magic == 0x46434532)
+  if (magic >= 0x46434531 && magic <= 0x46434533)
     throw std::runtime_error(fmt::format(
         "checkpoint: written by an older freecool (engine format FCE{}); it cannot be resumed "
-        "by this version, start the run again", magic == 0x46434531 ? 1 : 2));
-  if (magic != 0x46434533 || r.get<std::int32_t>() != D)
+        "by this version, start the run again", magic - 0x46434530));
+  if (magic != 0x46434534 || r.get<std::int32_t>() != D)
     throw std::runtime_error("checkpoint: not an engine state of this dimension");
   count_ = r.get<std::int64_t>();
   prefetch_ahead_ = count_ > prefetch_threshold;
@@ -1630,6 +1680,9 @@ Engine<D>::Engine(const EngineParameters& parameters, BinaryReader& r) : paramet
   bucket_head_ = r.get_vector<std::int32_t>();
   queue_ = r.get_vector<QueueNode>();
   overflow_head_ = r.get<std::int32_t>();
+  pending_ = r.get_vector<PendingInsert>();
+  pending_.reserve(pending_capacity);
+  pending_first_bucket_ = r.get<std::int64_t>();
   base_bucket_ = r.get<std::int64_t>();
   bucket_mask_ = r.get<std::int64_t>();
   bucket_width_ = r.get<double>();

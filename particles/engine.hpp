@@ -212,7 +212,7 @@ class Engine {
   void maintenance();  // rebase the clock; rescale velocities when T has fallen
   // Large N: cache hints for the events a few buckets ahead (prefetch_step, once per event).
   void prefetch_step();
-  void prefetch_advance();
+  void prefetch_advance();  // one visit of the next lane
   void prefetch_cells(std::int32_t i) const;
   void prefetch_list(std::int32_t i) const;  // i's neighbour list (list mode)
   void reorder_by_cell();  // renumber particles along the cells (memory locality, large N)
@@ -241,6 +241,7 @@ class Engine {
   std::int64_t bucket_of(double time) const;
   void list_push(std::int32_t& head, std::int32_t i, std::int32_t slot);
   void list_remove(std::int32_t& head, std::int32_t i);
+  void flush_pending();  // links the deferred insertions into their buckets
   void heap_push(std::int32_t i, double time);
   void heap_remove(std::int32_t i);
   void heap_sift_up(std::size_t k);
@@ -275,13 +276,30 @@ class Engine {
   std::vector<QueueNode> queue_;
   std::vector<std::int32_t> bucket_head_;      // first particle of each bucket's list
   std::int32_t overflow_head_ = -1;
+  // Large N: insertions into buckets far ahead wait in this log (slot -3, heap_position = place
+  // in the log) and are linked in batches, so that the cache misses on their bucket heads
+  // overlap instead of each stalling its event. Flushed before the queue comes near the
+  // earliest of them.
+  struct PendingInsert {
+    std::int64_t bucket;
+    std::int32_t particle;
+    std::int32_t unused;
+  };
+  std::vector<PendingInsert> pending_;
+  std::int64_t pending_first_bucket_ = std::numeric_limits<std::int64_t>::max();
   // Prefetching ahead of the queue (large N; hints only, not checkpointed).
   bool prefetch_ahead_ = false;
-  std::int32_t prefetch_cursor_ = -1;
-  std::int64_t prefetch_bucket_ = 0;
-  static constexpr std::size_t prefetch_ring_size = 8;
-  std::int32_t prefetch_ring_[prefetch_ring_size] = {};
-  std::size_t prefetch_ring_position_ = 0;
+  // One lane per bucket of the lookahead window (lane k: the buckets = k modulo the lane
+  // count), each walking its bucket's list one node per visit, so that the walks' cache misses
+  // overlap: `node` is the node requested at the lane's last visit (-1: none, or the end).
+  struct PrefetchLane {
+    std::int64_t bucket = -1;
+    std::int32_t node = -1;
+    bool head_requested = false;
+  };
+  static constexpr std::size_t prefetch_lanes = 8;  // the window: 8 buckets, about 24 events
+  PrefetchLane lanes_[prefetch_lanes];
+  std::size_t next_lane_ = 0;
   std::int64_t base_bucket_ = 0;               // absolute index of the current bucket
   std::int64_t bucket_mask_ = 0;               // bucket count - 1 (a power of two)
   double bucket_width_ = 1.0, inverse_bucket_width_ = 1.0;

@@ -192,17 +192,19 @@ TEST(ParticleRun, CheckpointsDoNotCarryTheSnapshots) {
 
 TEST(ParticleRun, ResumeIsBitIdenticalForALargeRenumberedSystem) {
   // N >= 16384: the engine renumbers particles along the cells at each maintenance step;
-  // the checkpoint must carry that (and the output keep the input order).
-  auto text = [](double stop_tau) {
+  // the checkpoint must carry that (and the output keep the input order). N > 65536: it also
+  // defers insertions far ahead in the queue to a log, which the checkpoint must carry too.
+  constexpr int n = 70000;
+  auto text = [n](double stop_tau) {
     return fmt::format(
-        "[system]\ndimension = 2\nparticles = 20000\npacking_fraction = 0.1\nrestitution = 0.95\n"
+        "[system]\ndimension = 2\nparticles = {}\npacking_fraction = 0.1\nrestitution = 0.95\n"
         "[potential]\nphi = -0.01\n[preparation]\nseed = 3\nequilibration_collisions = 5\n"
         "[run]\nstop_tau = {}\n[output]\nsamples_per_decade = 5\nsnapshots_tau = [0.1, 0.25]\n",
-        stop_tau);
+        n, stop_tau);
   };
   const auto whole = scratch("large_whole"), split = scratch("large_split");
   const auto a = run_particles(parse_case(text(0.25), "w"), whole, quiet());
-  ASSERT_GT(a.counts.events() + a.counts.invalidated, 3 * 8 * 20000);  // several renumberings
+  ASSERT_GT(a.counts.events() + a.counts.invalidated, 3 * 8 * n);  // several renumberings
   run_particles(parse_case(text(0.12), "s"), split, quiet());
   RunOptions resume = quiet();
   resume.resume = true;
