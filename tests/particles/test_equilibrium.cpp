@@ -221,4 +221,23 @@ TEST(LargeSystems, RenumberingKeepsParticleIdentityAndInvariants) {
 }
 
 }  // namespace
+TEST(LargeSystems, DenseLargeSystemOnNeighbourListsKeepsInvariants) {
+  // N > 65536 on neighbour lists (3D, nu = 0.3): the deferred queue insertions and the
+  // prefetch lanes of large systems, with list updates instead of cell crossings.
+  constexpr std::int64_t n = 70000;
+  const Case c = make_case(3, n, 0.3, 1.0, 0.0, 1.5, 0.0, 23);
+  auto engine = prepare_engine<3>(c);
+  ASSERT_TRUE(engine.uses_neighbour_lists());
+  const double e0 = engine.kinetic_energy();
+  AdvanceLimits limits;
+  limits.max_queue_pops = 3 * n;
+  engine.advance(limits);
+  EXPECT_GT(engine.counts().core, n);  // about two collisions per particle
+  const auto report = engine.check_invariants();
+  EXPECT_TRUE(report.ok()) << report.describe();
+  EXPECT_NEAR(engine.kinetic_energy() / e0, 1.0, 1e-10);
+  const auto p = engine.total_momentum();
+  for (double component : p) EXPECT_NEAR(component, 0.0, 1e-9 * std::sqrt(2.0 * e0));
+}
+
 }  // namespace freecool::particles
