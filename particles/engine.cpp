@@ -1146,8 +1146,9 @@ void Engine<D>::prefetch_advance() {
   // The lanes walk the bucket lists of the next `prefetch_lanes` buckets side by side, one node
   // per visit and lane, round robin: a node's record is read a whole round (several events)
   // after it was requested, so no walk waits for memory. Each visit requests the records of the
-  // node it reaches and the cells of the node reached at the visit before (its schedule has
-  // arrived by now). Hints only, never results: a lane whose node has left its bucket starts
+  // node it reaches (and, on lists, its neighbour list), and the cells (on lists, the
+  // neighbours' records) of the node reached at the visit before, whose schedule (list) has
+  // arrived by now. Hints only, never results: a lane whose node has left its bucket starts
   // the bucket again, and a rebuilt queue (new bucket numbers) resets the lanes.
   static_assert(defer_distance > std::int64_t(prefetch_lanes));
   constexpr std::int64_t lanes = prefetch_lanes;
@@ -1174,12 +1175,27 @@ void Engine<D>::prefetch_advance() {
   } else {
     j = -1;  // walked to the end
   }
-  if (lane.node >= 0 && !lists_) prefetch_cells(lane.node);
+  if (lane.node >= 0) {
+    if (lists_)
+      prefetch_neighbours(lane.node);
+    else
+      prefetch_cells(lane.node);
+  }
   lane.node = j;
   if (j < 0) return;
   __builtin_prefetch(&queue_[j]);
   __builtin_prefetch(&particles_[j]);
   __builtin_prefetch(&schedule_[j]);
+  if (lists_) prefetch_list(j);
+}
+
+template <int D>
+void Engine<D>::prefetch_neighbours(std::int32_t i) const {
+  // List mode, a visit after prefetch_list(i): the records of i's first neighbours (a dense
+  // gas's list holds ~15).
+  const std::int32_t* list = neighbours_.begin(i);
+  const int n = std::min(neighbours_.size(i), 24);
+  for (int k = 0; k < n; ++k) __builtin_prefetch(&particles_[list[k]]);
 }
 
 template <int D>

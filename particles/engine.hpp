@@ -215,6 +215,7 @@ class Engine {
   void prefetch_advance();  // one visit of the next lane
   void prefetch_cells(std::int32_t i) const;
   void prefetch_list(std::int32_t i) const;  // i's neighbour list (list mode)
+  void prefetch_neighbours(std::int32_t i) const;  // the records on i's list (list mode)
   void reorder_by_cell();  // renumber particles along the cells (memory locality, large N)
 
   bool is_inside(std::int32_t i, std::int32_t j) const { return partners_.contains(i, j); }
