@@ -64,6 +64,9 @@ constexpr std::int64_t prefetch_threshold = 65536;
 // deferred to a log of this size.
 constexpr std::int64_t defer_distance = 16;
 constexpr std::size_t pending_capacity = 128;
+// QueueNode::slot of a particle not in a bucket list: in the current bucket's heap, in the
+// overflow list, or in the log of deferred insertions.
+constexpr std::int32_t slot_heap = -1, slot_overflow = -2, slot_deferred = -3;
 }  // namespace
 
 // Calls visit(cell index, periodic shift[D]) for the 3^D cells around `cell` (itself included);
@@ -440,7 +443,7 @@ void Engine<D>::list_remove(std::int32_t& head, std::int32_t i) {
 template <int D>
 void Engine<D>::heap_push(std::int32_t i, double time) {
   heap_.push_back({time, i});
-  queue_[i].slot = -1;
+  queue_[i].slot = slot_heap;
   heap_sift_up(heap_.size() - 1);
 }
 
@@ -508,11 +511,11 @@ void Engine<D>::queue_insert(std::int32_t i) {
   if (b <= base_bucket_)
     heap_push(i, time);
   else if (b - base_bucket_ > bucket_mask_)
-    list_push(overflow_head_, i, -2);
+    list_push(overflow_head_, i, slot_overflow);
   else if (!prefetch_ahead_ || b - base_bucket_ <= defer_distance)
     list_push(bucket_head_[b & bucket_mask_], i, std::int32_t(b & bucket_mask_));
   else {
-    queue_[i].slot = -3;
+    queue_[i].slot = slot_deferred;
     queue_[i].heap_position = std::int32_t(pending_.size());
     pending_.push_back({b, i, 0});
     pending_first_bucket_ = std::min(pending_first_bucket_, b);
@@ -527,7 +530,9 @@ void Engine<D>::flush_pending() {
   constexpr std::size_t far = 16, near = 8;
   const PendingInsert* e = pending_.data();
   const std::size_t n = pending_.size();
-  auto head = [&](std::size_t k) -> std::int32_t& { return bucket_head_[e[k].bucket & bucket_mask_]; };
+  auto head = [&](std::size_t k) -> std::int32_t& {
+    return bucket_head_[e[k].bucket & bucket_mask_];
+  };
   auto request_head_node = [&](std::size_t k) {
     const std::int32_t h = head(k);
     if (h >= 0) __builtin_prefetch(&queue_[h], 1);
@@ -539,7 +544,7 @@ void Engine<D>::flush_pending() {
     if (k + near < n) request_head_node(k + near);
     const std::int32_t i = e[k].particle;
     // Entries whose particle has been removed or re-queued since are void.
-    if (queue_[i].slot != -3 || queue_[i].heap_position != std::int32_t(k)) continue;
+    if (queue_[i].slot != slot_deferred || queue_[i].heap_position != std::int32_t(k)) continue;
     list_push(head(k), i, std::int32_t(e[k].bucket & bucket_mask_));
   }
   pending_.clear();
@@ -549,11 +554,11 @@ void Engine<D>::flush_pending() {
 template <int D>
 void Engine<D>::queue_remove(std::int32_t i) {
   const std::int32_t slot = queue_[i].slot;
-  if (slot == -1)
+  if (slot == slot_heap)
     heap_remove(i);
-  else if (slot == -3)
+  else if (slot == slot_deferred)
     queue_[i].heap_position = -1;  // its log entry is void
-  else if (slot == -2)
+  else if (slot == slot_overflow)
     list_remove(overflow_head_, i);
   else
     list_remove(bucket_head_[slot], i);
@@ -562,7 +567,7 @@ void Engine<D>::queue_remove(std::int32_t i) {
 template <int D>
 void Engine<D>::queue_update(std::int32_t i) {
   const double time = event_time(i);
-  if (queue_[i].slot == -1 && bucket_of(time) <= base_bucket_) {
+  if (queue_[i].slot == slot_heap && bucket_of(time) <= base_bucket_) {
     const std::size_t k = queue_[i].heap_position;
     const double old = heap_[k].time;
     heap_[k].time = time;
@@ -644,7 +649,7 @@ void Engine<D>::queue_build() {
   reserve_on_huge_pages(bucket_head_, std::size_t(buckets));
   reserve_on_huge_pages(queue_, std::size_t(count_));
   bucket_head_.assign(std::size_t(buckets), -1);
-  queue_.assign(count_, QueueNode{-1, -1, -2, -1});
+  queue_.assign(count_, QueueNode{-1, -1, slot_overflow, -1});
   heap_.clear();
   heap_.reserve(64);
   overflow_head_ = -1;
@@ -1136,7 +1141,8 @@ void Engine<D>::prefetch_list(std::int32_t i) const {
 
 template <int D>
 void Engine<D>::prefetch_step() {
-  // Two entries per event: faster than the queue consumes them, so the cursor gains its lead.
+  // Two lane visits per event: each lane comes round every four events, so a node requested
+  // at one visit has arrived by the next (4 visits per event measured no faster).
   prefetch_advance();
   prefetch_advance();
 }
@@ -1638,7 +1644,6 @@ void Engine<D>::save(BinaryWriter& w) const {
   w.put_vector(queue_);
   w.put(overflow_head_);
   w.put_vector(pending_);
-  w.put(pending_first_bucket_);
   w.put(base_bucket_);
   w.put(bucket_mask_);
   w.put(bucket_width_);
@@ -1698,7 +1703,9 @@ Engine<D>::Engine(const EngineParameters& parameters, BinaryReader& r) : paramet
   overflow_head_ = r.get<std::int32_t>();
   pending_ = r.get_vector<PendingInsert>();
   pending_.reserve(pending_capacity);
-  pending_first_bucket_ = r.get<std::int64_t>();
+  pending_first_bucket_ = std::numeric_limits<std::int64_t>::max();  // derived
+  for (const PendingInsert& e : pending_)
+    pending_first_bucket_ = std::min(pending_first_bucket_, e.bucket);
   base_bucket_ = r.get<std::int64_t>();
   bucket_mask_ = r.get<std::int64_t>();
   bucket_width_ = r.get<double>();

@@ -270,7 +270,8 @@ class Engine {
   std::vector<std::int32_t> original_id_;  // input index of each (renumbered) particle
   std::vector<HeapEntry> heap_;               // the current bucket, as a heap
   // Each particle's place in the queue in one 16-byte record (one cache line per node touched
-  // at large N): bucket-list links, slot (bucket, or -1 heap, -2 overflow), place in heap_.
+  // at large N): bucket-list links, slot (bucket, or -1 heap, -2 overflow, -3 deferred), place
+  // in heap_ (deferred: in pending_).
   struct alignas(16) QueueNode {
     std::int32_t next, previous, slot, heap_position;
   };
@@ -284,9 +285,10 @@ class Engine {
   struct PendingInsert {
     std::int64_t bucket;
     std::int32_t particle;
-    std::int32_t unused;
+    std::int32_t padding;  // zero: the checkpoint's bytes are all defined
   };
   std::vector<PendingInsert> pending_;
+  // The earliest bucket in pending_ (voided entries included; derived, kept up to date).
   std::int64_t pending_first_bucket_ = std::numeric_limits<std::int64_t>::max();
   // Prefetching ahead of the queue (large N; hints only, not checkpointed).
   bool prefetch_ahead_ = false;
