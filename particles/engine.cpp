@@ -507,6 +507,7 @@ void Engine<D>::heap_sift_down(std::size_t k) {
 template <int D>
 void Engine<D>::queue_insert(std::int32_t i) {
   const double time = event_time(i);
+  queue_[i].time = time;
   const std::int64_t b = bucket_of(time);
   if (b <= base_bucket_)
     heap_push(i, time);
@@ -587,7 +588,7 @@ void Engine<D>::redistribute_overflow() {
   std::int32_t j = overflow_head_;
   while (j >= 0) {
     const std::int32_t next = queue_[j].next;
-    if (bucket_of(event_time(j)) - base_bucket_ <= bucket_mask_) {
+    if (bucket_of(queue_[j].time) - base_bucket_ <= bucket_mask_) {
       list_remove(overflow_head_, j);
       queue_insert(j);
     }
@@ -604,7 +605,7 @@ void Engine<D>::queue_refill() {
       flush_pending();
       std::int64_t earliest = std::numeric_limits<std::int64_t>::max();
       for (std::int32_t j = overflow_head_; j >= 0; j = queue_[j].next)
-        earliest = std::min(earliest, bucket_of(event_time(j)));
+        earliest = std::min(earliest, bucket_of(queue_[j].time));
       if (earliest == std::numeric_limits<std::int64_t>::max()) return;  // nothing will happen
       base_bucket_ = earliest;
       redistribute_overflow();
@@ -617,8 +618,17 @@ void Engine<D>::queue_refill() {
     if ((base_bucket_ & bucket_mask_) == 0) redistribute_overflow();
     std::int32_t& head = bucket_head_[base_bucket_ & bucket_mask_];
     for (std::int32_t j = head; j >= 0;) {
-      const std::int32_t next = queue_[j].next;
-      heap_push(j, event_time(j));
+      const QueueNode& node = queue_[j];
+      if (!prefetch_ahead_) {
+        // These are the next few events: request their records (and lists) now, while the
+        // events before them run (small N, where no lanes run ahead: 3D nu = 0.5 / 0.3, N =
+        // 32000, +6% / +4%; 2D N = 1e4 +3.6%; medians of 12 alternating segment pairs).
+        __builtin_prefetch(&schedule_[j]);
+        __builtin_prefetch(&particles_[j]);
+        if (lists_) prefetch_list(j);
+      }
+      const std::int32_t next = node.next;
+      heap_push(j, node.time);
       j = next;
     }
     head = -1;
@@ -649,7 +659,7 @@ void Engine<D>::queue_build() {
   reserve_on_huge_pages(bucket_head_, std::size_t(buckets));
   reserve_on_huge_pages(queue_, std::size_t(count_));
   bucket_head_.assign(std::size_t(buckets), -1);
-  queue_.assign(count_, QueueNode{-1, -1, slot_overflow, -1});
+  queue_.assign(count_, QueueNode{-1, -1, slot_overflow, -1, never});
   heap_.clear();
   heap_.reserve(64);
   overflow_head_ = -1;
@@ -1641,7 +1651,10 @@ void Engine<D>::save(BinaryWriter& w) const {
   w.put_vector(original_id_);
   w.put_vector(heap_);
   w.put_vector(bucket_head_);
-  w.put_vector(queue_);
+  std::vector<SavedQueueNode> nodes(queue_.size());
+  for (std::size_t i = 0; i < queue_.size(); ++i)
+    nodes[i] = {queue_[i].next, queue_[i].previous, queue_[i].slot, queue_[i].heap_position};
+  w.put_vector(nodes);
   w.put(overflow_head_);
   w.put_vector(pending_);
   w.put(base_bucket_);
@@ -1699,7 +1712,12 @@ Engine<D>::Engine(const EngineParameters& parameters, BinaryReader& r) : paramet
   original_id_ = r.get_vector<std::int32_t>();
   heap_ = r.get_vector<HeapEntry>();
   bucket_head_ = r.get_vector<std::int32_t>();
-  queue_ = r.get_vector<QueueNode>();
+  {
+    const auto nodes = r.get_vector<SavedQueueNode>();
+    queue_.resize(nodes.size());
+    for (std::size_t i = 0; i < nodes.size(); ++i)
+      queue_[i] = {nodes[i].next, nodes[i].previous, nodes[i].slot, nodes[i].heap_position, never};
+  }
   overflow_head_ = r.get<std::int32_t>();
   pending_ = r.get_vector<PendingInsert>();
   pending_.reserve(pending_capacity);
@@ -1739,6 +1757,7 @@ Engine<D>::Engine(const EngineParameters& parameters, BinaryReader& r) : paramet
   if (std::int64_t(particles_.size()) != count_ || std::int64_t(schedule_.size()) != count_ ||
       std::int64_t(queue_.size()) != count_)
     throw std::runtime_error("checkpoint: inconsistent engine state");
+  for (std::int32_t i = 0; i < count_; ++i) queue_[i].time = event_time(i);  // derived
 }
 
 template class Engine<2>;

@@ -269,10 +269,18 @@ class Engine {
   std::vector<Schedule> schedule_;
   std::vector<std::int32_t> original_id_;  // input index of each (renumbered) particle
   std::vector<HeapEntry> heap_;               // the current bucket, as a heap
-  // Each particle's place in the queue in one 16-byte record (one cache line per node touched
-  // at large N): bucket-list links, slot (bucket, or -1 heap, -2 overflow, -3 deferred), place
-  // in heap_ (deferred: in pending_).
-  struct alignas(16) QueueNode {
+  // Each particle's place in the queue in one 32-byte record (one cache line per node touched):
+  // bucket-list links, slot (bucket, or -1 heap, -2 overflow, -3 deferred), place in heap_
+  // (deferred: in pending_), and the event time it was queued with. That time equals
+  // event_time() whenever the node is in a list or the log (every change of a schedule's times
+  // is followed by queue_update), so moving a bucket into the heap reads only its nodes, not the
+  // schedules: those are requested then instead, for the events about to come.
+  struct alignas(32) QueueNode {
+    std::int32_t next, previous, slot, heap_position;
+    double time;
+  };
+  // The checkpoint's layout of a node (engine format FCE4): the time is derived on load.
+  struct SavedQueueNode {
     std::int32_t next, previous, slot, heap_position;
   };
   std::vector<QueueNode> queue_;
