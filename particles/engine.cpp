@@ -1714,6 +1714,7 @@ Engine<D>::Engine(const EngineParameters& parameters, BinaryReader& r) : paramet
   bucket_head_ = r.get_vector<std::int32_t>();
   {
     const auto nodes = r.get_vector<SavedQueueNode>();
+    reserve_on_huge_pages(queue_, nodes.size());
     queue_.resize(nodes.size());
     for (std::size_t i = 0; i < nodes.size(); ++i)
       queue_[i] = {nodes[i].next, nodes[i].previous, nodes[i].slot, nodes[i].heap_position, never};
@@ -1758,6 +1759,11 @@ Engine<D>::Engine(const EngineParameters& parameters, BinaryReader& r) : paramet
       std::int64_t(queue_.size()) != count_)
     throw std::runtime_error("checkpoint: inconsistent engine state");
   for (std::int32_t i = 0; i < count_; ++i) queue_[i].time = event_time(i);  // derived
+  // The randomly accessed arrays on huge pages, as in a run started afresh.
+  move_to_huge_pages(particles_);
+  move_to_huge_pages(schedule_);
+  move_to_huge_pages(bucket_head_);
+  move_to_huge_pages(cell_head_);
 }
 
 template class Engine<2>;

@@ -32,6 +32,16 @@ void reserve_on_huge_pages(V& values, std::size_t count) {
   if (last > first) madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
 }
 
+// The same for an array that already holds its values (one read from a checkpoint): they are
+// copied into fresh memory with the hint.
+template <class V>
+void move_to_huge_pages(V& values) {
+  V fresh;
+  reserve_on_huge_pages(fresh, values.size());
+  fresh.assign(values.begin(), values.end());
+  values.swap(fresh);
+}
+
 // `Count` bounds the length of one list (its maximum is the largest capacity allowed).
 template <class Count>
 class PairLists {
@@ -129,6 +139,7 @@ class PairLists {
     if (slots_.size() != std::size_t(particles_) * std::size_t(capacity_) ||
         count_.size() != std::size_t(particles_))
       throw std::runtime_error("checkpoint: inconsistent engine state");
+    move_to_huge_pages(slots_);
   }
 
  private:
