@@ -21,8 +21,8 @@ void BinaryReader::take(void* out, std::size_t size) {
 }
 
 std::string InvariantReport::describe() const {
-  return fmt::format("{} overlapping pairs, {} pairs on the wrong side of their step, {} list "
-                     "inconsistencies, smallest distance {:.17g}",
+  return fmt::format("{} overlapping pairs, {} pairs on the wrong side of their step, {} list or "
+                     "queue inconsistencies, smallest distance {:.17g}",
                      overlapping_pairs, wrong_side_pairs, inconsistent_lists, smallest_distance);
 }
 
@@ -1621,6 +1621,17 @@ InvariantReport Engine<D>::check_invariants(double tolerance) const {
         ++report.inconsistent_lists;
     if (bit(0) != bit(n) || bit(n + 1) != bit(1)) ++report.inconsistent_lists;
   }
+  // The event queue: each heap entry carries its particle's event time and knows its place, and
+  // every other node (bucket and overflow lists, the log) the time it was queued with, which is
+  // its event time (queue_refill reads that time instead of the schedule).
+  for (std::size_t k = 0; k < heap_.size(); ++k) {
+    const std::int32_t j = heap_[k].particle;
+    if (j < 0 || j >= count_ || queue_[j].slot != slot_heap ||
+        queue_[j].heap_position != std::int32_t(k) || !(heap_[k].time == event_time(j)))
+      ++report.inconsistent_lists;
+  }
+  for (std::int32_t i = 0; i < count_; ++i)
+    if (queue_[i].slot != slot_heap && !(queue_[i].time == event_time(i))) ++report.inconsistent_lists;
   return report;
 }
 

@@ -76,7 +76,7 @@ enum class AdvanceResult { time_reached, collisions_reached, temperature_reached
 struct InvariantReport {
   std::int64_t overlapping_pairs = 0;    // |r| < 1 - tolerance
   std::int64_t wrong_side_pairs = 0;     // explicit step state disagrees with |r| vs omega
-  std::int64_t inconsistent_lists = 0;   // partner lists or cell lists broken
+  std::int64_t inconsistent_lists = 0;   // partner, cell or neighbour lists or the queue broken
   double smallest_distance = never;
   bool ok() const { return overlapping_pairs == 0 && wrong_side_pairs == 0 && inconsistent_lists == 0; }
   std::string describe() const;
