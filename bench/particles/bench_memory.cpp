@@ -15,12 +15,14 @@
 #include <cstring>
 #include <fstream>
 #include <numeric>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace {
 
 constexpr std::size_t line = 64;
+volatile std::uint64_t sink = 0;  // where the walks end: keeps them from being optimised away
 
 // A buffer of `bytes` whose cache lines form one random cycle (each line holds the offset of
 // the next), so that a walk along it is a chain of dependent loads the prefetchers cannot guess.
@@ -66,9 +68,7 @@ class Cycle {
     for (std::int64_t s = 0; s < steps; ++s)
       for (int c = 0; c < chains; ++c) std::memcpy(&at[c], data_ + at[c], sizeof at[c]);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::uint64_t sink = 0;
-    for (int c = 0; c < chains; ++c) sink ^= at[c];
-    if (sink == 1) fmt::print("");  // keeps the walks
+    for (int c = 0; c < chains; ++c) sink = sink ^ at[c];
     return double(steps * chains) / seconds;
   }
 
