@@ -1728,7 +1728,8 @@ Engine<D>::Engine(const EngineParameters& parameters, BinaryReader& r) : paramet
     reserve_on_huge_pages(queue_, nodes.size());
     queue_.resize(nodes.size());
     for (std::size_t i = 0; i < nodes.size(); ++i)
-      queue_[i] = {nodes[i].next, nodes[i].previous, nodes[i].slot, nodes[i].heap_position, never};
+      queue_[i] = {nodes[i].next, nodes[i].previous, nodes[i].slot, nodes[i].heap_position,
+                   i < schedule_.size() ? event_time(std::int32_t(i)) : never};  // time: derived
   }
   overflow_head_ = r.get<std::int32_t>();
   pending_ = r.get_vector<PendingInsert>();
@@ -1769,7 +1770,6 @@ Engine<D>::Engine(const EngineParameters& parameters, BinaryReader& r) : paramet
   if (std::int64_t(particles_.size()) != count_ || std::int64_t(schedule_.size()) != count_ ||
       std::int64_t(queue_.size()) != count_)
     throw std::runtime_error("checkpoint: inconsistent engine state");
-  for (std::int32_t i = 0; i < count_; ++i) queue_[i].time = event_time(i);  // derived
   // The randomly accessed arrays on huge pages, as in a run started afresh.
   move_to_huge_pages(particles_);
   move_to_huge_pages(schedule_);

@@ -220,7 +220,6 @@ TEST(LargeSystems, RenumberingKeepsParticleIdentityAndInvariants) {
   EXPECT_NEAR((engine.kinetic_energy() + engine.potential_energy()) / e0, 1.0, 1e-10);
 }
 
-}  // namespace
 TEST(LargeSystems, DenseLargeSystemOnNeighbourListsKeepsInvariants) {
   // N > 65536 on neighbour lists (3D, nu = 0.3): the deferred queue insertions and the
   // prefetch lanes of large systems, with list updates instead of cell crossings.
@@ -239,5 +238,7 @@ TEST(LargeSystems, DenseLargeSystemOnNeighbourListsKeepsInvariants) {
   const auto p = engine.total_momentum();
   for (double component : p) EXPECT_NEAR(component, 0.0, 1e-9 * std::sqrt(2.0 * e0));
 }
+
+}  // namespace
 
 }  // namespace freecool::particles
