@@ -29,6 +29,9 @@ std::string InvariantReport::describe() const {
 namespace {
 // Rescale internal velocities when the internal temperature leaves [1e-2, 1e2].
 constexpr double rescale_below = 1e-2, rescale_above = 1e2;
+// Cell coordinates are 16-bit (the 3D schedule fits one cache line): at most this many cells
+// per side (a larger box gets larger cells).
+constexpr int max_cells_per_side = 32767;
 // Systems this large are renumbered along the cells at every maintenance (memory locality).
 constexpr std::int64_t reorder_threshold = 16384;
 // A 4-ary heap: half the depth of a binary one, its four children in one cache line.
@@ -74,21 +77,22 @@ constexpr std::int32_t slot_heap = -1, slot_overflow = -2, slot_deferred = -3;
 // across the periodic boundary.
 template <int D>
 template <class Visit>
-void Engine<D>::for_each_neighbour_cell(const std::int32_t* cell, Visit&& visit) const {
+void Engine<D>::for_each_neighbour_cell(const std::int16_t* cell, Visit&& visit) const {
   const int n = cells_per_side_;
   int total = 1;
   for (int d = 0; d < D; ++d) total *= 3;
   for (int k = 0; k < total; ++k) {
-    std::int32_t c[D];
+    std::int16_t c[D];
     double shift[D];
     int code = k;
     for (int d = 0; d < D; ++d) {
       const int o = code % 3 - 1;
       code /= 3;
-      c[d] = cell[d] + o;
+      int x = cell[d] + o;
       shift[d] = 0.0;
-      if (c[d] < 0) { c[d] += n; shift[d] = -box_side_; }
-      else if (c[d] >= n) { c[d] -= n; shift[d] = box_side_; }
+      if (x < 0) { x += n; shift[d] = -box_side_; }
+      else if (x >= n) { x -= n; shift[d] = box_side_; }
+      c[d] = std::int16_t(x);
     }
     visit(cell_index(c), static_cast<const double*>(shift));
   }
@@ -120,11 +124,10 @@ Engine<D>::Engine(const EngineParameters& parameters, std::span<const double> po
       if (x >= box_side_) x = 0.0;
       p.position[d] = x;
       p.velocity[d] = velocities[i * D + d];
-      s.cell[d] = std::min(int(x / cell_side_), cells_per_side_ - 1);
+      s.cell[d] = std::int16_t(std::min(int(x / cell_side_), cells_per_side_ - 1));
     }
     p.time = 0.0;
     s.pair_time = never;
-    s.cross_time = never;
     s.last_core_time = -never;
     for (int d = 0; d < D; ++d) s.axis_time[d] = never;
     s.partner = -1;
@@ -213,7 +216,7 @@ void Engine<D>::set_layout(double skin) {
     const double side_for_occupancy = std::pow(occupancy / density, 1.0 / D);
     side = std::max(range, std::min(side_for_occupancy, box_side_ / 3.0));
   }
-  cells_per_side_ = int(std::floor(box_side_ / side));
+  cells_per_side_ = int(std::min(std::floor(box_side_ / side), double(max_cells_per_side)));
   if (cells_per_side_ < 3)
     throw std::invalid_argument(fmt::format(
         "Engine: the box side {:.6g} must be at least 3 interaction ranges ({:.6g})", box_side_,
@@ -236,7 +239,7 @@ void Engine<D>::size_occupancy() {
 }
 
 template <int D>
-void Engine<D>::set_occupied(const std::int32_t* cell, bool occupied) {
+void Engine<D>::set_occupied(const std::int16_t* cell, bool occupied) {
   std::size_t row = 0;
   for (int d = D - 1; d >= 1; --d) row = row * std::size_t(cells_per_side_) + std::size_t(cell[d]);
   std::uint8_t* bits = occupied_.data() + row * occupied_stride_;
@@ -257,7 +260,7 @@ void Engine<D>::clear_cells() {
 
 
 template <int D>
-std::int32_t Engine<D>::cell_index(const std::int32_t* cell) const {
+std::int32_t Engine<D>::cell_index(const std::int16_t* cell) const {
   std::int32_t index = cell[D - 1];
   for (int d = D - 2; d >= 0; --d) index = index * cells_per_side_ + cell[d];
   return index;
@@ -315,7 +318,7 @@ void Engine<D>::place_in_box(std::int32_t i) {
     else if (x >= box_side_) x -= box_side_;
     if (!(x >= 0.0 && x < box_side_)) x = 0.0;  // -tiny + L rounded to L
     p.position[d] = x;
-    schedule_[i].cell[d] = std::min(std::int32_t(x / cell_side_), std::int32_t(cells_per_side_ - 1));
+    schedule_[i].cell[d] = std::int16_t(std::min(int(x / cell_side_), cells_per_side_ - 1));
     if (lists_) anchor_[i][d] = x;
   }
 }
@@ -377,7 +380,7 @@ void Engine<D>::build_all_lists() {
 template <int D>
 void Engine<D>::handle_list_update(std::int32_t i) {
   Particle& p = particles_[i];
-  now_ = schedule_[i].cross_time;
+  now_ = schedule_[i].cross_time();
   advance_particle(p);
   remove_from_cell(i);
   place_in_box(i);
@@ -716,7 +719,7 @@ void Engine<D>::select_cell_crossing(std::int32_t i) {
     best = earlier ? axis_time[d] : best;
     axis = earlier ? d : axis;
   }
-  s.cross_time = best;
+  s.cross_axis = std::uint8_t(axis);
   s.cross_direction =
       std::int8_t(best < never ? (particles_[i].velocity[axis] > 0.0 ? axis + 1 : -(axis + 1)) : 0);
 }
@@ -745,7 +748,8 @@ void Engine<D>::predict_crossing(std::int32_t i) {
     const double root = std::sqrt(along * along + v2 * room);
     dt = along > 0.0 ? room / (along + root) : (root - along) / v2;
   }
-  schedule_[i].cross_time = p.time + dt;
+  schedule_[i].axis_time[0] = p.time + dt;
+  schedule_[i].cross_axis = 0;
 }
 
 template <int D>
@@ -757,7 +761,7 @@ inline void Engine<D>::consider_pair(std::int32_t i, const std::array<double, D>
   const Particle& q = particles_[j];
   // In list mode every pair is predicted again at i's next list update, so events after it
   // need not be found (Smallenburg 2022): the search starts bounded by the update time.
-  const double bound = minimum_image ? std::min(ps.pair_time, ps.cross_time) : ps.pair_time;
+  const double bound = minimum_image ? std::min(ps.pair_time, ps.cross_time()) : ps.pair_time;
   const double dt = now_ - q.time;
   double r2 = 0.0, approach = 0.0, speed2 = 0.0;
   for (int d = 0; d < D; ++d) {
@@ -1088,10 +1092,10 @@ template <int D>
 void Engine<D>::handle_cell_crossing(std::int32_t i) {
   Particle& p = particles_[i];
   Schedule& s = schedule_[i];
-  now_ = s.cross_time;
+  const int axis = s.cross_axis;
+  now_ = s.axis_time[axis];
   advance_particle(p);
   remove_from_cell(i);
-  const int axis = std::abs(s.cross_direction) - 1;
   const int side = s.cross_direction > 0 ? 1 : -1;
   // Put the particle exactly on the face it crosses, so cell and position always agree.
   if (side > 0) {
@@ -1133,7 +1137,7 @@ void Engine<D>::process_next() {
   }
   const std::int32_t i = heap_[0].particle;
   const Schedule& s = schedule_[i];
-  if (s.pair_time <= s.cross_time)
+  if (s.pair_time <= s.cross_time())
     handle_pair_event(i);
   else if (lists_)
     handle_list_update(i);
@@ -1218,12 +1222,12 @@ template <int D>
 void Engine<D>::prefetch_cells(std::int32_t i) const {
   const Schedule& s = schedule_[i];
   const int n = cells_per_side_;
-  std::int32_t c[D];
+  int c[D];
   for (int d = 0; d < D; ++d) c[d] = s.cell[d];
-  if (s.cross_time < s.pair_time) {
+  if (s.cross_time() < s.pair_time) {
     // A crossing: the neighbourhood of the cell it enters.
-    const int axis = std::abs(int(s.cross_direction)) - 1;
-    if (axis >= 0 && axis < D) {
+    const int axis = s.cross_axis;
+    if (s.cross_direction != 0) {
       c[axis] += s.cross_direction > 0 ? 1 : -1;
       c[axis] = c[axis] < 0 ? n - 1 : (c[axis] >= n ? 0 : c[axis]);
     }
@@ -1311,7 +1315,6 @@ void Engine<D>::maintenance() {
   for (Particle& p : particles_) p.time -= shift;
   for (Schedule& s : schedule_) {
     s.pair_time -= shift;
-    s.cross_time -= shift;
     s.last_core_time -= shift;
     for (int d = 0; d < D; ++d) s.axis_time[d] -= shift;
   }
@@ -1570,6 +1573,18 @@ InvariantReport Engine<D>::check_invariants(double tolerance) const {
           x > (schedule_[i].cell[d] + 1) * cell_side_ + tolerance * cell_side_)
         ++report.inconsistent_lists;
     }
+    // The next crossing (cell mode) is the earliest face along any axis, in the direction of
+    // motion; list mode keeps its next update in axis_time[0].
+    const Schedule& s = schedule_[i];
+    if (lists_ ? s.cross_axis != 0 : s.cross_axis >= D) ++report.inconsistent_lists;
+    if (!lists_ && s.cross_axis < D) {
+      for (int d = 0; d < D; ++d)
+        if (s.axis_time[d] < s.cross_time()) ++report.inconsistent_lists;
+      const int axis = s.cross_axis;
+      const int direction =
+          s.cross_time() < never ? (p.velocity[axis] > 0.0 ? axis + 1 : -(axis + 1)) : 0;
+      if (s.cross_direction != direction) ++report.inconsistent_lists;
+    }
     const auto listed = [&](std::int32_t a, std::int32_t b) { return neighbours_.contains(a, b); };
     if (lists_) {
       const std::int32_t* list = neighbours_.begin(i);
@@ -1650,7 +1665,7 @@ std::size_t Engine<D>::bytes() const {
 
 template <int D>
 void Engine<D>::save(BinaryWriter& w) const {
-  w.put(std::uint32_t(0x46434534));  // "FCE4"
+  w.put(std::uint32_t(0x46434535));  // "FCE5" (FCE4 had 80-byte 3D schedules)
   w.put(std::int32_t(D));
   w.put(count_);
   w.put(parameters_);
@@ -1699,11 +1714,11 @@ void Engine<D>::save(BinaryWriter& w) const {
 template <int D>
 Engine<D>::Engine(const EngineParameters& parameters, BinaryReader& r) : parameters_(parameters) {
   const auto magic = r.get<std::uint32_t>();
-  if (magic >= 0x46434531 && magic <= 0x46434533)
+  if (magic >= 0x46434531 && magic <= 0x46434534)
     throw std::runtime_error(fmt::format(
         "checkpoint: written by an older freecool (engine format FCE{}); it cannot be resumed "
         "by this version, start the run again", magic - 0x46434530));
-  if (magic != 0x46434534 || r.get<std::int32_t>() != D)
+  if (magic != 0x46434535 || r.get<std::int32_t>() != D)
     throw std::runtime_error("checkpoint: not an engine state of this dimension");
   count_ = r.get<std::int64_t>();
   prefetch_ahead_ = count_ > prefetch_threshold;

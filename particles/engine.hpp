@@ -151,20 +151,24 @@ class Engine {
     std::uint32_t counter;          // changes whenever this particle's velocity changes
     std::int32_t next_in_cell;
   };
-  struct alignas(D == 2 ? 64 : 16) Schedule {  // 2D: exactly one cache line
+  struct alignas(64) Schedule {  // exactly one cache line, 2D and 3D
     double pair_time;       // predicted pair event (internal time), `never` if none
-    double cross_time;      // next cell crossing / list update (internal time)
     double last_core_time;  // TC model: internal time of the last core collision
     // Cell mode: internal time of the next face crossing along each axis (`never` at rest). A
-    // crossing changes only its own axis, so its successor costs one division.
+    // crossing changes only its own axis, so its successor costs one division. List mode:
+    // axis_time[0] is the next list update. The next crossing / list update is
+    // axis_time[cross_axis] (not stored twice, so that the record fits one line in 3D).
     double axis_time[D];
     std::int32_t partner;
     std::uint32_t partner_counter;  // partner's collision counter at prediction
-    std::int32_t cell[D];           // cell coordinates
     std::int32_t previous_in_cell;
-    std::int8_t cross_direction;    // +-(axis+1)
+    std::int16_t cell[D];           // cell coordinates (cells per side <= max_cells_per_side)
+    std::int8_t cross_direction;    // +-(axis+1) of the next crossing, 0 if none
+    std::uint8_t cross_axis;        // axis of the next crossing (list mode: 0)
     PairEventKind pair_kind;
+    double cross_time() const { return axis_time[cross_axis]; }
   };
+  static_assert(sizeof(Schedule) == 64);
   struct HeapEntry {
     double time;
     std::int32_t particle;
@@ -220,13 +224,13 @@ class Engine {
 
   bool is_inside(std::int32_t i, std::int32_t j) const { return partners_.contains(i, j); }
   void set_inside(std::int32_t i, std::int32_t j, bool inside);
-  std::int32_t cell_index(const std::int32_t* cell) const;
+  std::int32_t cell_index(const std::int16_t* cell) const;
   template <class Visit>
-  void for_each_neighbour_cell(const std::int32_t* cell, Visit&& visit) const;
+  void for_each_neighbour_cell(const std::int16_t* cell, Visit&& visit) const;
   void insert_in_cell(std::int32_t i);
   void remove_from_cell(std::int32_t i);
   void clear_cells();  // every cell empty (heads and occupancy bits)
-  void set_occupied(const std::int32_t* cell, bool occupied);
+  void set_occupied(const std::int16_t* cell, bool occupied);
   void size_occupancy();  // occupancy bits for the cell grid, all clear
 
   // Event queue over particles, keyed by min(pair_time, cross_time): a calendar queue
@@ -249,7 +253,8 @@ class Engine {
   void heap_sift_down(std::size_t k);
   double event_time(std::int32_t i) const {
     const Schedule& s = schedule_[i];
-    return s.pair_time < s.cross_time ? s.pair_time : s.cross_time;
+    const double cross = s.cross_time();
+    return s.pair_time < cross ? s.pair_time : cross;
   }
 
   EngineParameters parameters_;
@@ -279,7 +284,7 @@ class Engine {
     std::int32_t next, previous, slot, heap_position;
     double time;
   };
-  // The checkpoint's layout of a node (engine format FCE4): the time is derived on load.
+  // The checkpoint's layout of a node: the time is derived on load.
   struct SavedQueueNode {
     std::int32_t next, previous, slot, heap_position;
   };
