@@ -67,7 +67,7 @@ constexpr std::int64_t prefetch_threshold = 65536;
 // deferred to a log of this size.
 constexpr std::int64_t defer_distance = 16;
 constexpr std::size_t pending_capacity = 128;
-// QueueNode::slot of a particle not in a bucket list: in the current bucket's heap, in the
+// QueueLinks::slot of a particle not in a bucket list: in the current bucket's heap, in the
 // overflow list, or in the log of deferred insertions.
 constexpr std::int32_t slot_heap = -1, slot_overflow = -2, slot_deferred = -3;
 }  // namespace
@@ -426,39 +426,40 @@ std::int64_t Engine<D>::bucket_of(double time) const {
 
 template <int D>
 void Engine<D>::list_push(std::int32_t& head, std::int32_t i, std::int32_t slot) {
-  queue_[i].previous = -1;
-  queue_[i].next = head;
-  if (head >= 0) queue_[head].previous = i;
+  QueueLinks& own = links(i);
+  own.previous = -1;
+  own.next = head;
+  if (head >= 0) links(head).previous = i;
   head = i;
-  queue_[i].slot = slot;
+  own.slot = slot;
 }
 
 template <int D>
 void Engine<D>::list_remove(std::int32_t& head, std::int32_t i) {
-  const std::int32_t previous = queue_[i].previous, next = queue_[i].next;
+  const std::int32_t previous = links(i).previous, next = links(i).next;
   if (previous >= 0)
-    queue_[previous].next = next;
+    links(previous).next = next;
   else
     head = next;
-  if (next >= 0) queue_[next].previous = previous;
+  if (next >= 0) links(next).previous = previous;
 }
 
 template <int D>
 void Engine<D>::heap_push(std::int32_t i, double time) {
   heap_.push_back({time, i});
-  queue_[i].slot = slot_heap;
+  links(i).slot = slot_heap;
   heap_sift_up(heap_.size() - 1);
 }
 
 template <int D>
 void Engine<D>::heap_remove(std::int32_t i) {
-  const std::size_t k = queue_[i].heap_position;
+  const std::size_t k = std::size_t(links(i).next);  // its place in the heap
   const HeapEntry last = heap_.back();
   heap_.pop_back();
   if (k >= heap_.size()) return;
   const double old = heap_[k].time;
   heap_[k] = last;
-  queue_[last.particle].heap_position = std::int32_t(k);
+  links(last.particle).next = std::int32_t(k);
   if (last.time < old)
     heap_sift_up(k);
   else
@@ -472,11 +473,11 @@ void Engine<D>::heap_sift_up(std::size_t k) {
     const std::size_t parent = (k - 1) / heap_arity;
     if (!(entry.time < heap_[parent].time)) break;
     heap_[k] = heap_[parent];
-    queue_[heap_[k].particle].heap_position = std::int32_t(k);
+    links(heap_[k].particle).next = std::int32_t(k);
     k = parent;
   }
   heap_[k] = entry;
-  queue_[entry.particle].heap_position = std::int32_t(k);
+  links(entry.particle).next = std::int32_t(k);
 }
 
 template <int D>
@@ -500,17 +501,17 @@ void Engine<D>::heap_sift_down(std::size_t k) {
     }
     if (!(heap_[child].time < entry.time)) break;
     heap_[k] = heap_[child];
-    queue_[heap_[k].particle].heap_position = std::int32_t(k);
+    links(heap_[k].particle).next = std::int32_t(k);
     k = child;
   }
   heap_[k] = entry;
-  queue_[entry.particle].heap_position = std::int32_t(k);
+  links(entry.particle).next = std::int32_t(k);
 }
 
 template <int D>
 void Engine<D>::queue_insert(std::int32_t i) {
   const double time = event_time(i);
-  queue_[i].time = time;
+  if constexpr (D == 3) queue_[i].time = time;
   const std::int64_t b = bucket_of(time);
   if (b <= base_bucket_)
     heap_push(i, time);
@@ -519,8 +520,8 @@ void Engine<D>::queue_insert(std::int32_t i) {
   else if (!prefetch_ahead_ || b - base_bucket_ <= defer_distance)
     list_push(bucket_head_[b & bucket_mask_], i, std::int32_t(b & bucket_mask_));
   else {
-    queue_[i].slot = slot_deferred;
-    queue_[i].heap_position = std::int32_t(pending_.size());
+    links(i).slot = slot_deferred;
+    links(i).next = std::int32_t(pending_.size());
     pending_.push_back({b, i, 0});
     pending_first_bucket_ = std::min(pending_first_bucket_, b);
     if (pending_.size() == pending_capacity) flush_pending();
@@ -539,7 +540,7 @@ void Engine<D>::flush_pending() {
   };
   auto request_head_node = [&](std::size_t k) {
     const std::int32_t h = head(k);
-    if (h >= 0) __builtin_prefetch(&queue_[h], 1);
+    if (h >= 0) __builtin_prefetch(&links(h), 1);
   };
   for (std::size_t k = 0; k < std::min(n, far); ++k) __builtin_prefetch(&head(k), 1);
   for (std::size_t k = 0; k < std::min(n, near); ++k) request_head_node(k);
@@ -548,7 +549,7 @@ void Engine<D>::flush_pending() {
     if (k + near < n) request_head_node(k + near);
     const std::int32_t i = e[k].particle;
     // Entries whose particle has been removed or re-queued since are void.
-    if (queue_[i].slot != slot_deferred || queue_[i].heap_position != std::int32_t(k)) continue;
+    if (links(i).slot != slot_deferred || links(i).next != std::int32_t(k)) continue;
     list_push(head(k), i, std::int32_t(e[k].bucket & bucket_mask_));
   }
   pending_.clear();
@@ -557,11 +558,11 @@ void Engine<D>::flush_pending() {
 
 template <int D>
 void Engine<D>::queue_remove(std::int32_t i) {
-  const std::int32_t slot = queue_[i].slot;
+  const std::int32_t slot = links(i).slot;
   if (slot == slot_heap)
     heap_remove(i);
   else if (slot == slot_deferred)
-    queue_[i].heap_position = -1;  // its log entry is void
+    links(i).next = -1;  // its log entry is void
   else if (slot == slot_overflow)
     list_remove(overflow_head_, i);
   else
@@ -571,8 +572,8 @@ void Engine<D>::queue_remove(std::int32_t i) {
 template <int D>
 void Engine<D>::queue_update(std::int32_t i) {
   const double time = event_time(i);
-  if (queue_[i].slot == slot_heap && bucket_of(time) <= base_bucket_) {
-    const std::size_t k = queue_[i].heap_position;
+  if (links(i).slot == slot_heap && bucket_of(time) <= base_bucket_) {
+    const std::size_t k = std::size_t(links(i).next);
     const double old = heap_[k].time;
     heap_[k].time = time;
     if (time < old)
@@ -590,8 +591,8 @@ template <int D>
 void Engine<D>::redistribute_overflow() {
   std::int32_t j = overflow_head_;
   while (j >= 0) {
-    const std::int32_t next = queue_[j].next;
-    if (bucket_of(queue_[j].time) - base_bucket_ <= bucket_mask_) {
+    const std::int32_t next = links(j).next;
+    if (bucket_of(queued_time(j)) - base_bucket_ <= bucket_mask_) {
       list_remove(overflow_head_, j);
       queue_insert(j);
     }
@@ -607,8 +608,8 @@ void Engine<D>::queue_refill() {
       // A whole year of empty buckets: jump to the earliest waiting event.
       flush_pending();
       std::int64_t earliest = std::numeric_limits<std::int64_t>::max();
-      for (std::int32_t j = overflow_head_; j >= 0; j = queue_[j].next)
-        earliest = std::min(earliest, bucket_of(queue_[j].time));
+      for (std::int32_t j = overflow_head_; j >= 0; j = links(j).next)
+        earliest = std::min(earliest, bucket_of(queued_time(j)));
       if (earliest == std::numeric_limits<std::int64_t>::max()) return;  // nothing will happen
       base_bucket_ = earliest;
       redistribute_overflow();
@@ -621,7 +622,6 @@ void Engine<D>::queue_refill() {
     if ((base_bucket_ & bucket_mask_) == 0) redistribute_overflow();
     std::int32_t& head = bucket_head_[base_bucket_ & bucket_mask_];
     for (std::int32_t j = head; j >= 0;) {
-      const QueueNode& node = queue_[j];
       if (!prefetch_ahead_) {
         // These are the next few events: request their records (and lists) now, while the
         // events before them run (small N, where no lanes run ahead: 3D nu = 0.5 / 0.3, N =
@@ -630,8 +630,8 @@ void Engine<D>::queue_refill() {
         __builtin_prefetch(&particles_[j]);
         if (lists_) prefetch_list(j);
       }
-      const std::int32_t next = node.next;
-      heap_push(j, node.time);
+      const std::int32_t next = links(j).next;
+      heap_push(j, queued_time(j));
       j = next;
     }
     head = -1;
@@ -660,9 +660,10 @@ void Engine<D>::queue_build() {
   while (buckets < 2 * count_) buckets *= 2;
   bucket_mask_ = buckets - 1;
   reserve_on_huge_pages(bucket_head_, std::size_t(buckets));
-  reserve_on_huge_pages(queue_, std::size_t(count_));
+  if constexpr (D == 3) reserve_on_huge_pages(queue_, std::size_t(count_));
   bucket_head_.assign(std::size_t(buckets), -1);
-  queue_.assign(count_, QueueNode{-1, -1, slot_overflow, -1, never});
+  if constexpr (D == 3) queue_.assign(count_, QueueNode{{-1, -1, slot_overflow}, never});
+  for (std::int32_t i = 0; i < count_; ++i) links(i) = {-1, -1, slot_overflow};
   heap_.clear();
   heap_.reserve(64);
   overflow_head_ = -1;
@@ -1191,7 +1192,7 @@ void Engine<D>::prefetch_advance() {
     j = bucket_head_[slot];
     lane.head_requested = false;
   } else if (lane.node >= 0) {
-    j = queue_[lane.node].slot == slot ? queue_[lane.node].next : bucket_head_[slot];
+    j = links(lane.node).slot == slot ? links(lane.node).next : bucket_head_[slot];
   } else {
     j = -1;  // walked to the end
   }
@@ -1203,7 +1204,7 @@ void Engine<D>::prefetch_advance() {
   }
   lane.node = j;
   if (j < 0) return;
-  __builtin_prefetch(&queue_[j]);
+  if constexpr (D == 3) __builtin_prefetch(&queue_[j]);  // 2D: in the schedule
   __builtin_prefetch(&particles_[j]);
   __builtin_prefetch(&schedule_[j]);
   if (lists_) prefetch_list(j);
@@ -1641,12 +1642,12 @@ InvariantReport Engine<D>::check_invariants(double tolerance) const {
   // its event time (queue_refill reads that time instead of the schedule).
   for (std::size_t k = 0; k < heap_.size(); ++k) {
     const std::int32_t j = heap_[k].particle;
-    if (j < 0 || j >= count_ || queue_[j].slot != slot_heap ||
-        queue_[j].heap_position != std::int32_t(k) || !(heap_[k].time == event_time(j)))
+    if (j < 0 || j >= count_ || links(j).slot != slot_heap || links(j).next != std::int32_t(k) ||
+        !(heap_[k].time == event_time(j)))
       ++report.inconsistent_lists;
   }
   for (std::int32_t i = 0; i < count_; ++i)
-    if (queue_[i].slot != slot_heap && !(queue_[i].time == event_time(i))) ++report.inconsistent_lists;
+    if (links(i).slot != slot_heap && !(queued_time(i) == event_time(i))) ++report.inconsistent_lists;
   return report;
 }
 
@@ -1665,7 +1666,7 @@ std::size_t Engine<D>::bytes() const {
 
 template <int D>
 void Engine<D>::save(BinaryWriter& w) const {
-  w.put(std::uint32_t(0x46434535));  // "FCE5" (FCE4 had 80-byte 3D schedules)
+  w.put(std::uint32_t(0x46434536));  // "FCE6" (FCE5 had separate 2D queue nodes, FCE4 80-byte 3D schedules)
   w.put(std::int32_t(D));
   w.put(count_);
   w.put(parameters_);
@@ -1677,9 +1678,8 @@ void Engine<D>::save(BinaryWriter& w) const {
   w.put_vector(original_id_);
   w.put_vector(heap_);
   w.put_vector(bucket_head_);
-  std::vector<SavedQueueNode> nodes(queue_.size());
-  for (std::size_t i = 0; i < queue_.size(); ++i)
-    nodes[i] = {queue_[i].next, queue_[i].previous, queue_[i].slot, queue_[i].heap_position};
+  std::vector<QueueLinks> nodes(count_);  // 3D: the times are derived on load
+  for (std::int32_t i = 0; i < count_; ++i) nodes[i] = links(i);
   w.put_vector(nodes);
   w.put(overflow_head_);
   w.put_vector(pending_);
@@ -1714,11 +1714,11 @@ void Engine<D>::save(BinaryWriter& w) const {
 template <int D>
 Engine<D>::Engine(const EngineParameters& parameters, BinaryReader& r) : parameters_(parameters) {
   const auto magic = r.get<std::uint32_t>();
-  if (magic >= 0x46434531 && magic <= 0x46434534)
+  if (magic >= 0x46434531 && magic <= 0x46434535)
     throw std::runtime_error(fmt::format(
         "checkpoint: written by an older freecool (engine format FCE{}); it cannot be resumed "
         "by this version, start the run again", magic - 0x46434530));
-  if (magic != 0x46434535 || r.get<std::int32_t>() != D)
+  if (magic != 0x46434536 || r.get<std::int32_t>() != D)
     throw std::runtime_error("checkpoint: not an engine state of this dimension");
   count_ = r.get<std::int64_t>();
   prefetch_ahead_ = count_ > prefetch_threshold;
@@ -1739,12 +1739,17 @@ Engine<D>::Engine(const EngineParameters& parameters, BinaryReader& r) : paramet
   heap_ = r.get_vector<HeapEntry>();
   bucket_head_ = r.get_vector<std::int32_t>();
   {
-    const auto nodes = r.get_vector<SavedQueueNode>();
-    reserve_on_huge_pages(queue_, nodes.size());
-    queue_.resize(nodes.size());
-    for (std::size_t i = 0; i < nodes.size(); ++i)
-      queue_[i] = {nodes[i].next, nodes[i].previous, nodes[i].slot, nodes[i].heap_position,
-                   i < schedule_.size() ? event_time(std::int32_t(i)) : never};  // time: derived
+    const auto nodes = r.get_vector<QueueLinks>();
+    if (nodes.size() != schedule_.size())
+      throw std::runtime_error("checkpoint: inconsistent engine state");
+    if constexpr (D == 3) {
+      reserve_on_huge_pages(queue_, nodes.size());
+      queue_.resize(nodes.size());
+    }
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+      links(std::int32_t(i)) = nodes[i];
+      if constexpr (D == 3) queue_[i].time = event_time(std::int32_t(i));  // derived
+    }
   }
   overflow_head_ = r.get<std::int32_t>();
   pending_ = r.get_vector<PendingInsert>();
@@ -1783,7 +1788,7 @@ Engine<D>::Engine(const EngineParameters& parameters, BinaryReader& r) : paramet
   dissipated_ = r.get<double>();
   counts_ = r.get<EventCounts>();
   if (std::int64_t(particles_.size()) != count_ || std::int64_t(schedule_.size()) != count_ ||
-      std::int64_t(queue_.size()) != count_)
+      (D == 3 && std::int64_t(queue_.size()) != count_))
     throw std::runtime_error("checkpoint: inconsistent engine state");
   // The randomly accessed arrays on huge pages, as in a run started afresh.
   move_to_huge_pages(particles_);

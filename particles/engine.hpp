@@ -16,6 +16,7 @@
 #include <span>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "particles/pair_events.hpp"
@@ -151,6 +152,13 @@ class Engine {
     std::uint32_t counter;          // changes whenever this particle's velocity changes
     std::int32_t next_in_cell;
   };
+  // A particle's place in the event queue: its bucket-list links and slot (bucket, or -1 heap,
+  // -2 overflow, -3 deferred); in the heap `next` is its place in heap_, deferred its place in
+  // pending_ (it is in no list then).
+  struct QueueLinks {
+    std::int32_t next, previous, slot;
+  };
+  struct NoLinks {};
   struct alignas(64) Schedule {  // exactly one cache line, 2D and 3D
     double pair_time;       // predicted pair event (internal time), `never` if none
     double last_core_time;  // TC model: internal time of the last core collision
@@ -166,6 +174,9 @@ class Engine {
     std::int8_t cross_direction;    // +-(axis+1) of the next crossing, 0 if none
     std::uint8_t cross_axis;        // axis of the next crossing (list mode: 0)
     PairEventKind pair_kind;
+    // 2D: the queue links live here, in the line every event of the particle reads anyway (3D
+    // has no room: they are in queue_).
+    [[no_unique_address]] std::conditional_t<D == 2, QueueLinks, NoLinks> links;
     double cross_time() const { return axis_time[cross_axis]; }
   };
   static_assert(sizeof(Schedule) == 64);
@@ -274,25 +285,31 @@ class Engine {
   std::vector<Schedule> schedule_;
   std::vector<std::int32_t> original_id_;  // input index of each (renumbered) particle
   std::vector<HeapEntry> heap_;               // the current bucket, as a heap
-  // Each particle's place in the queue in one 32-byte record (one cache line per node touched):
-  // bucket-list links, slot (bucket, or -1 heap, -2 overflow, -3 deferred), place in heap_
-  // (deferred: in pending_), and the event time it was queued with. That time equals
-  // event_time() whenever the node is in a list or the log (every change of a schedule's times
-  // is followed by queue_update), so moving a bucket into the heap reads only its nodes, not the
-  // schedules: those are requested then instead, for the events about to come.
+  // 3D: each particle's queue links in a 32-byte record (one cache line per node touched), with
+  // the event time it was queued with. That time equals event_time() whenever the node is in a
+  // list or the log (every change of a schedule's times is followed by queue_update), so moving
+  // a bucket into the heap reads only its nodes, not the schedules: those are requested then
+  // instead, for the events about to come. 2D: the links are in the schedule (no queue_), and
+  // that line holds the event time too.
   struct alignas(32) QueueNode {
-    std::int32_t next, previous, slot, heap_position;
+    QueueLinks links;
     double time;
   };
-  // The checkpoint's layout of a node: the time is derived on load.
-  struct SavedQueueNode {
-    std::int32_t next, previous, slot, heap_position;
-  };
   std::vector<QueueNode> queue_;
+  QueueLinks& links(std::int32_t i) {
+    if constexpr (D == 2) return schedule_[i].links; else return queue_[i].links;
+  }
+  const QueueLinks& links(std::int32_t i) const {
+    if constexpr (D == 2) return schedule_[i].links; else return queue_[i].links;
+  }
+  // The time i was queued with; equal to event_time(i) while i waits in a list or the log.
+  double queued_time(std::int32_t i) const {
+    if constexpr (D == 2) return event_time(i); else return queue_[i].time;
+  }
   std::vector<std::int32_t> bucket_head_;      // first particle of each bucket's list
   std::int32_t overflow_head_ = -1;
-  // Large N: insertions into buckets far ahead wait in this log (slot -3, heap_position = place
-  // in the log) and are linked in batches, so that the cache misses on their bucket heads
+  // Large N: insertions into buckets far ahead wait in this log (slot -3, next = place in the
+  // log) and are linked in batches, so that the cache misses on their bucket heads
   // overlap instead of each stalling its event. Flushed before the queue comes near the
   // earliest of them.
   struct PendingInsert {
