@@ -818,7 +818,39 @@ void Engine<D>::scan_list(std::int32_t i) {
   const std::int32_t* list = neighbours_.begin(i);
   const int n = neighbours_.size(i);
   for (int k = 0; k < n; ++k) __builtin_prefetch(&particles_[list[k]]);
-  for (int k = 0; k < n; ++k) consider_pair<true>(i, xi, list[k], nullptr);
+  // Hard particles: a filter, four candidates at a time, of the test of consider_pair's early
+  // rejection, with the same expressions (so the same rounding) and the bound at the start of
+  // the block, which is only later than the bound each candidate meets in consider_pair. The
+  // candidates it passes go through consider_pair, in list order, so the result is exactly that
+  // of calling it for every candidate (3D nu = 0.3 / 0.5: +3.3 to +3.8%). Not with a step: in
+  // the clusters of the paper's case most candidates are inside their well and pass anyway
+  // (the filter made that case 15% slower).
+  using v4 = double __attribute__((vector_size(32)));
+  using m4 = long long __attribute__((vector_size(32)));
+  const double half = 0.5 * box_side_;
+  const Schedule& ps = schedule_[i];
+  int k = 0;
+  for (; !has_step_ && k + 4 <= n; k += 4) {
+    const Particle* q[4] = {&particles_[list[k]], &particles_[list[k + 1]],
+                            &particles_[list[k + 2]], &particles_[list[k + 3]]};
+    const double window = std::min(ps.pair_time, ps.cross_time()) - now_;
+    const v4 dt = now_ - v4{q[0]->time, q[1]->time, q[2]->time, q[3]->time};
+    const v4 zero = {0.0, 0.0, 0.0, 0.0};
+    v4 r2 = zero, approach = zero;
+    for (int d = 0; d < D; ++d) {
+      const v4 qx = {q[0]->position[d], q[1]->position[d], q[2]->position[d], q[3]->position[d]};
+      const v4 qv = {q[0]->velocity[d], q[1]->velocity[d], q[2]->velocity[d], q[3]->velocity[d]};
+      const v4 dx = xi[d] - (qx + qv * dt);
+      const v4 s = dx > half ? zero + box_side_ : (dx < -half ? zero - box_side_ : zero);
+      const v4 r = dx - s;
+      r2 += r * r;
+      approach += r * (p.velocity[d] - qv);
+    }
+    const m4 pass = (approach < 0.0) & (r2 - 1.0 <= -2.0 * approach * window);
+    for (int l = 0; l < 4; ++l)
+      if (pass[l]) consider_pair<true>(i, xi, list[k + l], nullptr);
+  }
+  for (; k < n; ++k) consider_pair<true>(i, xi, list[k], nullptr);
   counts_.candidates += n;
 }
 
