@@ -758,11 +758,8 @@ template <bool minimum_image>
 inline void Engine<D>::consider_pair(std::int32_t i, const std::array<double, D>& position_i,
                                      std::int32_t j, const double* shift) {
   const Particle& p = particles_[i];
-  Schedule& ps = schedule_[i];
   const Particle& q = particles_[j];
-  // In list mode every pair is predicted again at i's next list update, so events after it
-  // need not be found (Smallenburg 2022): the search starts bounded by the update time.
-  const double bound = minimum_image ? std::min(ps.pair_time, ps.cross_time()) : ps.pair_time;
+  const double bound = search_bound(i);
   const double dt = now_ - q.time;
   double r2 = 0.0, approach = 0.0, speed2 = 0.0;
   for (int d = 0; d < D; ++d) {
@@ -780,6 +777,14 @@ inline void Engine<D>::consider_pair(std::int32_t i, const std::array<double, D>
     approach += r * v;
     speed2 += v * v;
   }
+  const bool inside = has_step_ && r2 < width2_ * (1.0 + state_lookup_margin) && is_inside(i, j);
+  offer_pair(i, j, bound, r2, approach, speed2, inside);
+}
+
+template <int D>
+inline void Engine<D>::offer_pair(std::int32_t i, std::int32_t j, double bound, double r2,
+                                  double approach, double speed2, bool inside) {
+  Schedule& ps = schedule_[i];
   // Outside every boundary, a separating pair has no event, and an approaching one cannot reach
   // the boundary ahead (core, or the step when there is one) before gap / (2 |r.v|) (the root's
   // denominator is at most 2 |r.v|): skip pairs that cannot beat the best event found so far
@@ -787,9 +792,7 @@ inline void Engine<D>::consider_pair(std::int32_t i, const std::array<double, D>
   const double window = bound - now_;
   const double gap = r2 - (has_step_ ? width2_ : 1.0);
   bool candidate = (approach < 0.0) & (gap <= -2.0 * approach * window);
-  bool inside = false;
   if (has_step_ && r2 < width2_ * (1.0 + state_lookup_margin)) {
-    inside = is_inside(i, j);
     // Inside the step the pair meets the core (not before (r2 - 1) / (2 |r.v|), as above) or
     // the step from inside; |r(t)|^2 is convex in t, so if it is still below omega^2 at the end
     // of the window the step is not reached within it.
@@ -804,7 +807,7 @@ inline void Engine<D>::consider_pair(std::int32_t i, const std::array<double, D>
   if (time < bound) {
     ps.pair_time = time;
     ps.partner = j;
-    ps.partner_counter = q.counter;
+    ps.partner_counter = particles_[j].counter;
     ps.pair_kind = next.kind;
   }
 }
@@ -818,37 +821,56 @@ void Engine<D>::scan_list(std::int32_t i) {
   const std::int32_t* list = neighbours_.begin(i);
   const int n = neighbours_.size(i);
   for (int k = 0; k < n; ++k) __builtin_prefetch(&particles_[list[k]]);
-  // Hard particles: a filter, four candidates at a time, of the test of consider_pair's early
-  // rejection, with the same expressions (so the same rounding) and the bound at the start of
-  // the block, which is only later than the bound each candidate meets in consider_pair. The
-  // candidates it passes go through consider_pair, in list order, so the result is exactly that
-  // of calling it for every candidate (3D nu = 0.3 / 0.5: +3.3 to +3.8%). Not with a step: in
-  // the clusters of the paper's case most candidates are inside their well and pass anyway
-  // (the filter made that case 15% slower).
+  // A filter, four candidates at a time, of the test of consider_pair's early rejection: the
+  // same expressions (so the same rounding), the pair state of each (a compare against the
+  // particle's partners), and the bound at the start of the block, which is only later than
+  // the bound each candidate meets in consider_pair. The candidates it passes go through
+  // consider_pair, in list order, so the result is exactly that of calling it for every
+  // candidate; the others cost no unpredictable branch.
   using v4 = double __attribute__((vector_size(32)));
   using m4 = long long __attribute__((vector_size(32)));
   const double half = 0.5 * box_side_;
-  const Schedule& ps = schedule_[i];
+  const double boundary2 = has_step_ ? width2_ : 1.0;
+  const double near2 = width2_ * (1.0 + state_lookup_margin);
+  const std::int32_t* partners = partners_.begin(i);
+  const int partner_count = partners_.size(i);
   int k = 0;
-  for (; !has_step_ && k + 4 <= n; k += 4) {
+  for (; k + 4 <= n; k += 4) {
     const Particle* q[4] = {&particles_[list[k]], &particles_[list[k + 1]],
                             &particles_[list[k + 2]], &particles_[list[k + 3]]};
-    const double window = std::min(ps.pair_time, ps.cross_time()) - now_;
+    const double window = search_bound(i) - now_;
     const v4 dt = now_ - v4{q[0]->time, q[1]->time, q[2]->time, q[3]->time};
     const v4 zero = {0.0, 0.0, 0.0, 0.0};
-    v4 r2 = zero, approach = zero;
+    v4 r2 = zero, approach = zero, speed2 = zero;
     for (int d = 0; d < D; ++d) {
       const v4 qx = {q[0]->position[d], q[1]->position[d], q[2]->position[d], q[3]->position[d]};
       const v4 qv = {q[0]->velocity[d], q[1]->velocity[d], q[2]->velocity[d], q[3]->velocity[d]};
       const v4 dx = xi[d] - (qx + qv * dt);
       const v4 s = dx > half ? zero + box_side_ : (dx < -half ? zero - box_side_ : zero);
       const v4 r = dx - s;
+      const v4 v = p.velocity[d] - qv;
       r2 += r * r;
-      approach += r * (p.velocity[d] - qv);
+      approach += r * v;
+      speed2 += v * v;
     }
-    const m4 pass = (approach < 0.0) & (r2 - 1.0 <= -2.0 * approach * window);
-    for (int l = 0; l < 4; ++l)
-      if (pass[l]) consider_pair<true>(i, xi, list[k + l], nullptr);
+    m4 pass = (approach < 0.0) & (r2 - boundary2 <= -2.0 * approach * window);
+    m4 near_inside = {0, 0, 0, 0};
+    if (has_step_) {
+      const m4 j = {list[k], list[k + 1], list[k + 2], list[k + 3]};
+      for (int m = 0; m < partner_count; ++m) near_inside |= j == partners[m];
+      near_inside &= r2 < near2;
+      const m4 core_possible = (approach < 0.0) & (r2 - 1.0 <= -2.0 * approach * window);
+      const m4 step_possible = ~(r2 + window * (2.0 * approach + window * speed2) < width2_);
+      pass = near_inside ? (core_possible | step_possible) : pass;
+    }
+    unsigned bits = unsigned(pass[0] & 1) | unsigned(pass[1] & 2) | unsigned(pass[2] & 4) |
+                    unsigned(pass[3] & 8);
+    while (bits != 0) {
+      const int l = __builtin_ctz(bits);
+      offer_pair(i, list[k + l], search_bound(i), r2[l], approach[l], speed2[l],
+                 (near_inside[l] & 1) != 0);
+      bits &= bits - 1u;
+    }
   }
   for (; k < n; ++k) consider_pair<true>(i, xi, list[k], nullptr);
   counts_.candidates += n;

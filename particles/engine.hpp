@@ -210,6 +210,18 @@ class Engine {
   template <bool minimum_image>
   void consider_pair(std::int32_t i, const std::array<double, D>& position_i, std::int32_t j,
                      const double* shift);
+  // The rest of consider_pair, from the pair's relative state (r.r, r.v, v.v) and its step
+  // state: the early rejection against i's current bound, the prediction, and i's new event if
+  // it is earlier.
+  void offer_pair(std::int32_t i, std::int32_t j, double bound, double r2, double approach,
+                  double speed2, bool inside);
+  // The time before which i's search keeps events: its pair event so far and, in list mode,
+  // its next list update (every pair is predicted again then, so later events need not be
+  // found; Smallenburg 2022).
+  double search_bound(std::int32_t i) const {
+    const Schedule& s = schedule_[i];
+    return lists_ ? std::min(s.pair_time, s.cross_time()) : s.pair_time;
+  }
   void handle_pair_event(std::int32_t i);
   void handle_cell_crossing(std::int32_t i);
   // List mode (Verlet lists on anchors): i's list holds every j with |a_i - a_j| < range +
