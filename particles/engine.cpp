@@ -824,9 +824,10 @@ void Engine<D>::scan_list(std::int32_t i) {
   // A filter, four candidates at a time, of the test of consider_pair's early rejection: the
   // same expressions (so the same rounding), the pair state of each (a compare against the
   // particle's partners), and the bound at the start of the block, which is only later than
-  // the bound each candidate meets in consider_pair. The candidates it passes go through
-  // consider_pair, in list order, so the result is exactly that of calling it for every
-  // candidate; the others cost no unpredictable branch.
+  // the bound each candidate meets in offer_pair. The candidates it passes are offered, in list
+  // order, with the relative state computed here (the values consider_pair would compute), so
+  // the result is exactly that of consider_pair for every candidate; the others cost no
+  // unpredictable branch.
   using v4 = double __attribute__((vector_size(32)));
   using m4 = long long __attribute__((vector_size(32)));
   const double half = 0.5 * box_side_;

@@ -51,6 +51,7 @@ void compare(const Case& c, int segments, long pops, long warm_up) {
   now.advance(first);
   long old_events = ab_old_advance(D, old, pops + warm_up);
   std::vector<double> rate_old, rate_now;
+  double seconds_old = 0.0, seconds_now = 0.0, events_old = 0.0, events_now = 0.0;
   for (int s = 0; s < segments; ++s)
     for (int k = 0; k < 2; ++k) {
       const bool run_now = (k + s) % 2 == 0;  // the order alternates too
@@ -70,6 +71,8 @@ void compare(const Case& c, int segments, long pops, long warm_up) {
       const double seconds =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       (run_now ? rate_now : rate_old).push_back(events / seconds / 1e6);
+      (run_now ? seconds_now : seconds_old) += seconds;
+      (run_now ? events_now : events_old) += events;
     }
   std::vector<double> ratio;
   for (std::size_t k = 0; k < rate_now.size(); ++k) ratio.push_back(rate_now[k] / rate_old[k]);
@@ -79,6 +82,11 @@ void compare(const Case& c, int segments, long pops, long warm_up) {
              median(rate_old), median(rate_now), segments, median(ratio),
              *std::min_element(ratio.begin(), ratio.end()),
              *std::max_element(ratio.begin(), ratio.end()));
+  // Over all segments (a run that changes character, like the paper's clustering case, is
+  // better summarised by its total time than by the median segment).
+  fmt::print("all segments: other {:.3f}M, this {:.3f}M events/s; this/other {:.3f}\n",
+             events_old / seconds_old / 1e6, events_now / seconds_now / 1e6,
+             (events_now / seconds_now) / (events_old / seconds_old));
 }
 }  // namespace
 
