@@ -835,10 +835,13 @@ void Engine<D>::scan_list(std::int32_t i) {
   const double near2 = width2_ * (1.0 + state_lookup_margin);
   const std::int32_t* partners = partners_.begin(i);
   const int partner_count = partners_.size(i);
-  int k = 0;
-  for (; k + 4 <= n; k += 4) {
-    const Particle* q[4] = {&particles_[list[k]], &particles_[list[k + 1]],
-                            &particles_[list[k + 2]], &particles_[list[k + 3]]};
+  for (int k = 0; k < n; k += 4) {
+    // A last, partial block repeats its last candidate in the missing lanes, masked off below.
+    const int last = n - 1;
+    const std::int32_t j[4] = {list[k], list[std::min(k + 1, last)], list[std::min(k + 2, last)],
+                               list[std::min(k + 3, last)]};
+    const Particle* q[4] = {&particles_[j[0]], &particles_[j[1]], &particles_[j[2]],
+                            &particles_[j[3]]};
     const double window = search_bound(i) - now_;
     const v4 dt = now_ - v4{q[0]->time, q[1]->time, q[2]->time, q[3]->time};
     const v4 zero = {0.0, 0.0, 0.0, 0.0};
@@ -857,23 +860,23 @@ void Engine<D>::scan_list(std::int32_t i) {
     m4 pass = (approach < 0.0) & (r2 - boundary2 <= -2.0 * approach * window);
     m4 near_inside = {0, 0, 0, 0};
     if (has_step_) {
-      const m4 j = {list[k], list[k + 1], list[k + 2], list[k + 3]};
-      for (int m = 0; m < partner_count; ++m) near_inside |= j == partners[m];
+      const m4 jv = {j[0], j[1], j[2], j[3]};
+      for (int m = 0; m < partner_count; ++m) near_inside |= jv == partners[m];
       near_inside &= r2 < near2;
       const m4 core_possible = (approach < 0.0) & (r2 - 1.0 <= -2.0 * approach * window);
       const m4 step_possible = ~(r2 + window * (2.0 * approach + window * speed2) < width2_);
       pass = near_inside ? (core_possible | step_possible) : pass;
     }
-    unsigned bits = unsigned(pass[0] & 1) | unsigned(pass[1] & 2) | unsigned(pass[2] & 4) |
-                    unsigned(pass[3] & 8);
+    unsigned bits = (unsigned(pass[0] & 1) | unsigned(pass[1] & 2) | unsigned(pass[2] & 4) |
+                     unsigned(pass[3] & 8)) &
+                    ((1u << std::min(4, n - k)) - 1u);
     while (bits != 0) {
       const int l = __builtin_ctz(bits);
-      offer_pair(i, list[k + l], search_bound(i), r2[l], approach[l], speed2[l],
+      offer_pair(i, j[l], search_bound(i), r2[l], approach[l], speed2[l],
                  (near_inside[l] & 1) != 0);
       bits &= bits - 1u;
     }
   }
-  for (; k < n; ++k) consider_pair<true>(i, xi, list[k], nullptr);
   counts_.candidates += n;
 }
 
