@@ -29,6 +29,8 @@ std::string InvariantReport::describe() const {
 namespace {
 // Rescale internal velocities when the internal temperature leaves [1e-2, 1e2].
 constexpr double rescale_below = 1e-2, rescale_above = 1e2;
+// Candidates per block of the vector filter of neighbour-list scans.
+constexpr int filter_lanes = 8;
 // Cell coordinates are 16-bit (the 3D schedule fits one cache line): at most this many cells
 // per side (a larger box gets larger cells).
 constexpr int max_cells_per_side = 32767;
@@ -828,48 +830,56 @@ void Engine<D>::scan_list(std::int32_t i) {
   // order, with the relative state computed here (the values consider_pair would compute), so
   // the result is exactly that of consider_pair for every candidate; the others cost no
   // unpredictable branch.
-  using v4 = double __attribute__((vector_size(32)));
-  using m4 = long long __attribute__((vector_size(32)));
+  constexpr int lanes = filter_lanes;
+  using vd = double __attribute__((vector_size(8 * lanes)));
+  using vm = long long __attribute__((vector_size(8 * lanes)));
   const double half = 0.5 * box_side_;
   const double boundary2 = has_step_ ? width2_ : 1.0;
   const double near2 = width2_ * (1.0 + state_lookup_margin);
   const std::int32_t* partners = partners_.begin(i);
   const int partner_count = partners_.size(i);
-  for (int k = 0; k < n; k += 4) {
+  for (int k = 0; k < n; k += lanes) {
     // A last, partial block repeats its last candidate in the missing lanes, masked off below.
-    const int last = n - 1;
-    const std::int32_t j[4] = {list[k], list[std::min(k + 1, last)], list[std::min(k + 2, last)],
-                               list[std::min(k + 3, last)]};
-    const Particle* q[4] = {&particles_[j[0]], &particles_[j[1]], &particles_[j[2]],
-                            &particles_[j[3]]};
+    std::int32_t j[lanes];
+    const Particle* q[lanes];
+    vd dt, zero;
+    for (int l = 0; l < lanes; ++l) {
+      j[l] = list[std::min(k + l, n - 1)];
+      q[l] = &particles_[j[l]];
+      dt[l] = q[l]->time;
+      zero[l] = 0.0;
+    }
     const double window = search_bound(i) - now_;
-    const v4 dt = now_ - v4{q[0]->time, q[1]->time, q[2]->time, q[3]->time};
-    const v4 zero = {0.0, 0.0, 0.0, 0.0};
-    v4 r2 = zero, approach = zero, speed2 = zero;
+    dt = now_ - dt;
+    vd r2 = zero, approach = zero, speed2 = zero;
     for (int d = 0; d < D; ++d) {
-      const v4 qx = {q[0]->position[d], q[1]->position[d], q[2]->position[d], q[3]->position[d]};
-      const v4 qv = {q[0]->velocity[d], q[1]->velocity[d], q[2]->velocity[d], q[3]->velocity[d]};
-      const v4 dx = xi[d] - (qx + qv * dt);
-      const v4 s = dx > half ? zero + box_side_ : (dx < -half ? zero - box_side_ : zero);
-      const v4 r = dx - s;
-      const v4 v = p.velocity[d] - qv;
+      vd qx, qv;
+      for (int l = 0; l < lanes; ++l) {
+        qx[l] = q[l]->position[d];
+        qv[l] = q[l]->velocity[d];
+      }
+      const vd dx = xi[d] - (qx + qv * dt);
+      const vd s = dx > half ? zero + box_side_ : (dx < -half ? zero - box_side_ : zero);
+      const vd r = dx - s;
+      const vd v = p.velocity[d] - qv;
       r2 += r * r;
       approach += r * v;
       speed2 += v * v;
     }
-    m4 pass = (approach < 0.0) & (r2 - boundary2 <= -2.0 * approach * window);
-    m4 near_inside = {0, 0, 0, 0};
+    vm pass = (approach < 0.0) & (r2 - boundary2 <= -2.0 * approach * window);
+    vm near_inside = pass & 0;
     if (has_step_) {
-      const m4 jv = {j[0], j[1], j[2], j[3]};
+      vm jv;
+      for (int l = 0; l < lanes; ++l) jv[l] = j[l];
       for (int m = 0; m < partner_count; ++m) near_inside |= jv == partners[m];
       near_inside &= r2 < near2;
-      const m4 core_possible = (approach < 0.0) & (r2 - 1.0 <= -2.0 * approach * window);
-      const m4 step_possible = ~(r2 + window * (2.0 * approach + window * speed2) < width2_);
+      const vm core_possible = (approach < 0.0) & (r2 - 1.0 <= -2.0 * approach * window);
+      const vm step_possible = ~(r2 + window * (2.0 * approach + window * speed2) < width2_);
       pass = near_inside ? (core_possible | step_possible) : pass;
     }
-    unsigned bits = (unsigned(pass[0] & 1) | unsigned(pass[1] & 2) | unsigned(pass[2] & 4) |
-                     unsigned(pass[3] & 8)) &
-                    ((1u << std::min(4, n - k)) - 1u);
+    unsigned bits = 0;
+    for (int l = 0; l < lanes; ++l) bits |= unsigned(pass[l] & 1) << l;
+    bits &= (1u << std::min(lanes, n - k)) - 1u;
     while (bits != 0) {
       const int l = __builtin_ctz(bits);
       offer_pair(i, j[l], search_bound(i), r2[l], approach[l], speed2[l],
