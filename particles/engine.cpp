@@ -31,6 +31,7 @@ namespace {
 constexpr double rescale_below = 1e-2, rescale_above = 1e2;
 // Candidates per block of the vector filter of neighbour-list scans.
 constexpr int filter_lanes = 8;
+static_assert(filter_lanes >= 1 && filter_lanes < 32);  // a lane mask in one unsigned
 // Cell coordinates are 16-bit (the 3D schedule fits one cache line): at most this many cells
 // per side (a larger box gets larger cells).
 constexpr int max_cells_per_side = 32767;
