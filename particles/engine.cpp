@@ -29,6 +29,8 @@ std::string InvariantReport::describe() const {
 namespace {
 // Rescale internal velocities when the internal temperature leaves [1e-2, 1e2].
 constexpr double rescale_below = 1e-2, rescale_above = 1e2;
+// Neighbour-list scans request their candidates' records first from this many particles on.
+constexpr std::int64_t list_prefetch_threshold = 16384;
 // Candidates per block of the vector filter of neighbour-list scans.
 constexpr int filter_lanes = 8;
 static_assert(filter_lanes >= 1 && filter_lanes < 32);  // a lane mask in one unsigned
@@ -823,7 +825,11 @@ void Engine<D>::scan_list(std::int32_t i) {
   for (int d = 0; d < D; ++d) xi[d] = p.position[d];  // p is at now_
   const std::int32_t* list = neighbours_.begin(i);
   const int n = neighbours_.size(i);
-  for (int k = 0; k < n; ++k) __builtin_prefetch(&particles_[list[k]]);
+  // The candidates' records are requested first where they no longer stay in the cache (3D
+  // nu = 0.5, N = 32000: without it -6%); in small systems they do, and the requests only cost
+  // (the paper's case (a), N = 6400, in its clusters: +4% without them).
+  if (count_ >= list_prefetch_threshold)
+    for (int k = 0; k < n; ++k) __builtin_prefetch(&particles_[list[k]]);
   // A filter, four candidates at a time, of the test of consider_pair's early rejection: the
   // same expressions (so the same rounding), the pair state of each (a compare against the
   // particle's partners), and the bound at the start of the block, which is only later than
