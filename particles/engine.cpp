@@ -759,7 +759,6 @@ void Engine<D>::predict_crossing(std::int32_t i) {
 }
 
 template <int D>
-template <bool minimum_image>
 inline void Engine<D>::consider_pair(std::int32_t i, const std::array<double, D>& position_i,
                                      std::int32_t j, const double* shift) {
   const Particle& p = particles_[i];
@@ -768,15 +767,7 @@ inline void Engine<D>::consider_pair(std::int32_t i, const std::array<double, D>
   const double dt = now_ - q.time;
   double r2 = 0.0, approach = 0.0, speed2 = 0.0;
   for (int d = 0; d < D; ++d) {
-    double r;
-    if constexpr (minimum_image) {
-      // The image handle_pair_event will use (same expression, same rounding).
-      const double dx = position_i[d] - (q.position[d] + q.velocity[d] * dt);
-      const double s = dx > 0.5 * box_side_ ? box_side_ : (dx < -0.5 * box_side_ ? -box_side_ : 0.0);
-      r = dx - s;
-    } else {
-      r = position_i[d] - (q.position[d] + q.velocity[d] * dt) - shift[d];
-    }
+    const double r = position_i[d] - (q.position[d] + q.velocity[d] * dt) - shift[d];
     const double v = p.velocity[d] - q.velocity[d];
     r2 += r * r;
     approach += r * v;
@@ -830,13 +821,13 @@ void Engine<D>::scan_list(std::int32_t i) {
   // (the paper's case (a), N = 6400, in its clusters: +4% without them).
   if (count_ >= list_prefetch_threshold)
     for (int k = 0; k < n; ++k) __builtin_prefetch(&particles_[list[k]]);
-  // A filter, four candidates at a time, of the test of consider_pair's early rejection: the
-  // same expressions (so the same rounding), the pair state of each (a compare against the
-  // particle's partners), and the bound at the start of the block, which is only later than
-  // the bound each candidate meets in offer_pair. The candidates it passes are offered, in list
-  // order, with the relative state computed here (the values consider_pair would compute), so
-  // the result is exactly that of consider_pair for every candidate; the others cost no
-  // unpredictable branch.
+  // Each candidate's relative state, `filter_lanes` candidates at a time in vector form, with
+  // the minimum image handle_pair_event will use (same expressions, same rounding). Then a
+  // filter: the test of offer_pair's early rejection, with the pair state of each (a compare
+  // against the particle's partners) and the bound at the start of the block, which is only
+  // later than the bound each candidate meets in offer_pair. The candidates it passes are
+  // offered in list order, so the result is exactly that of offering every candidate; the
+  // others cost no unpredictable branch.
   constexpr int lanes = filter_lanes;
   using vd = double __attribute__((vector_size(8 * lanes)));
   using vm = long long __attribute__((vector_size(8 * lanes)));
@@ -849,12 +840,12 @@ void Engine<D>::scan_list(std::int32_t i) {
     // A last, partial block repeats its last candidate in the missing lanes, masked off below.
     std::int32_t j[lanes];
     const Particle* q[lanes];
-    vd dt, zero;
+    const vd zero{};
+    vd dt;
     for (int l = 0; l < lanes; ++l) {
       j[l] = list[std::min(k + l, n - 1)];
       q[l] = &particles_[j[l]];
       dt[l] = q[l]->time;
-      zero[l] = 0.0;
     }
     const double window = search_bound(i) - now_;
     dt = now_ - dt;
@@ -874,7 +865,7 @@ void Engine<D>::scan_list(std::int32_t i) {
       speed2 += v * v;
     }
     vm pass = (approach < 0.0) & (r2 - boundary2 <= -2.0 * approach * window);
-    vm near_inside = pass & 0;
+    vm near_inside{};
     if (has_step_) {
       vm jv;
       for (int l = 0; l < lanes; ++l) jv[l] = j[l];
@@ -993,10 +984,10 @@ void Engine<D>::scan_cells(std::int32_t i, std::int32_t other, bool full, int ax
     for (int d = 0; d < D; ++d) s[d] = shift[d][offsets[k][d]];
     std::int32_t j = heads[k];
     do {
-      if (j != i) consider_pair<false>(i, xi, j, s);
+      if (j != i) consider_pair(i, xi, j, s);
       candidates += j != i;
       if constexpr (pair) {
-        if (j != other) consider_pair<false>(other, xo, j, s);
+        if (j != other) consider_pair(other, xo, j, s);
         candidates += j != other;
       }
       j = particles_[j].next_in_cell;
@@ -1753,9 +1744,11 @@ void Engine<D>::save(BinaryWriter& w) const {
   w.put_vector(original_id_);
   w.put_vector(heap_);
   w.put_vector(bucket_head_);
-  std::vector<QueueLinks> nodes(count_);  // 3D: the times are derived on load
-  for (std::int32_t i = 0; i < count_; ++i) nodes[i] = links(i);
-  w.put_vector(nodes);
+  if constexpr (D == 3) {  // 2D: the links are in the schedules; 3D: the times are derived
+    std::vector<QueueLinks> nodes(count_);
+    for (std::int32_t i = 0; i < count_; ++i) nodes[i] = links(i);
+    w.put_vector(nodes);
+  }
   w.put(overflow_head_);
   w.put_vector(pending_);
   w.put(base_bucket_);
@@ -1813,18 +1806,14 @@ Engine<D>::Engine(const EngineParameters& parameters, BinaryReader& r) : paramet
   original_id_ = r.get_vector<std::int32_t>();
   heap_ = r.get_vector<HeapEntry>();
   bucket_head_ = r.get_vector<std::int32_t>();
-  {
+  if constexpr (D == 3) {  // 2D: the links came with the schedules
     const auto nodes = r.get_vector<QueueLinks>();
     if (nodes.size() != schedule_.size())
       throw std::runtime_error("checkpoint: inconsistent engine state");
-    if constexpr (D == 3) {
-      reserve_on_huge_pages(queue_, nodes.size());
-      queue_.resize(nodes.size());
-    }
-    for (std::size_t i = 0; i < nodes.size(); ++i) {
-      links(std::int32_t(i)) = nodes[i];
-      if constexpr (D == 3) queue_[i].time = event_time(std::int32_t(i));  // derived
-    }
+    reserve_on_huge_pages(queue_, nodes.size());
+    queue_.resize(nodes.size());
+    for (std::size_t i = 0; i < nodes.size(); ++i)
+      queue_[i] = {nodes[i], event_time(std::int32_t(i))};  // the time: derived
   }
   overflow_head_ = r.get<std::int32_t>();
   pending_ = r.get_vector<PendingInsert>();

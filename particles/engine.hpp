@@ -207,7 +207,7 @@ class Engine {
   // Cell mode: the scan of i, and with `pair` the same scan for `other` (in i's cell) at once.
   template <bool pair>
   void scan_cells(std::int32_t i, std::int32_t other, bool full, int axis, int side);
-  template <bool minimum_image>
+  // Cell scans: candidate j of i (at now_), shifted by its cell's periodic image.
   void consider_pair(std::int32_t i, const std::array<double, D>& position_i, std::int32_t j,
                      const double* shift);
   // The rest of consider_pair, from the pair's relative state (r.r, r.v, v.v) and its step
