@@ -212,6 +212,29 @@ TEST(ParticleRun, ResumeIsBitIdenticalForALargeRenumberedSystem) {
   expect_identical_results(whole, split);
 }
 
+// 3D keeps its queue links in a node array of their own (2D: in the schedules), so the
+// checkpoint carries them separately: a resume in 3D, on cells (a shoulder) and on neighbour
+// lists (dense hard spheres), must also end as the uninterrupted run.
+TEST(ParticleRun, ResumeIsBitIdenticalIn3DOnCellsAndOnLists) {
+  for (const char* system : {"packing_fraction = 0.05\nrestitution = 0.9\n[potential]\nphi = 1e-3\n",
+                             "packing_fraction = 0.45\nrestitution = 0.95\n"}) {
+    auto text = [system](double stop_tau) {
+      return fmt::format(
+          "[system]\ndimension = 3\nparticles = 500\n{}[preparation]\nseed = 4\n"
+          "equilibration_collisions = 5\n[run]\nstop_tau = {}\ntc = 1e-5\n"
+          "[output]\nsamples_per_decade = 10\nsnapshots_tau = [0.5]\n",
+          system, stop_tau);
+    };
+    const auto whole = scratch("whole3d"), split = scratch("split3d");
+    run_particles(parse_case(text(1.0), "w"), whole, quiet());
+    ASSERT_TRUE(run_particles(parse_case(text(0.37), "s"), split, quiet()).completed);
+    RunOptions resume = quiet();
+    resume.resume = true;
+    ASSERT_TRUE(run_particles(parse_case(text(1.0), "s"), split, resume).completed);
+    expect_identical_results(whole, split);
+  }
+}
+
 TEST(ParticleRun, ResumeRefusesADifferentCase) {
   const auto dir = scratch("refuse");
   run_particles(parse_case(cooling_case_text(0.3), "refuse"), dir, quiet());
