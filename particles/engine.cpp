@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <immintrin.h>
 #include <stdexcept>
 
 namespace freecool::particles {
@@ -50,6 +51,36 @@ constexpr double grazing_bounce_floor2 = grazing_bounce_floor * grazing_bounce_f
 // Relative margin on the squared list range: a particle is re-anchored when round-off may have
 // carried it a hair beyond skin/2.
 constexpr double list_range_margin = 1e-9;
+
+// Square roots of a GCC vector of doubles, in the widest instructions the build has (each
+// lane correctly rounded, as std::sqrt).
+template <class V>
+inline void vector_sqrt(V& x) {  // in place: a 64-byte vector passed by value changes the ABI
+  static_assert(sizeof(V) % 16 == 0);
+#if defined(__AVX512F__)
+  if constexpr (sizeof(V) % 64 == 0) {
+    __m512d part[sizeof(V) / 64];
+    std::memcpy(part, &x, sizeof(V));
+    // (The masked form: GCC 12 warns about the unmasked one's undefined pass-through.)
+    for (auto& v : part) v = _mm512_mask_sqrt_pd(v, __mmask8(0xff), v);
+    std::memcpy(&x, part, sizeof(V));
+    return;
+  }
+#endif
+#if defined(__AVX__)
+  if constexpr (sizeof(V) % 32 == 0) {
+    __m256d part[sizeof(V) / 32];
+    std::memcpy(part, &x, sizeof(V));
+    for (auto& v : part) v = _mm256_sqrt_pd(v);
+    std::memcpy(&x, part, sizeof(V));
+    return;
+  }
+#endif
+  __m128d part[sizeof(V) / 16];
+  std::memcpy(part, &x, sizeof(V));
+  for (auto& v : part) v = _mm_sqrt_pd(v);
+  std::memcpy(&x, part, sizeof(V));
+}
 
 // The automatic neighbour-list skin (0: cells only) for a packing fraction: lists pay off once
 // a scan of the 3^D cells holds several times more candidates than the range sphere
@@ -778,9 +809,8 @@ inline void Engine<D>::consider_pair(std::int32_t i, const std::array<double, D>
 }
 
 template <int D>
-inline void Engine<D>::offer_pair(std::int32_t i, std::int32_t j, double bound, double r2,
-                                  double approach, double speed2, bool inside) {
-  Schedule& ps = schedule_[i];
+inline bool Engine<D>::may_beat(double bound, double r2, double approach, double speed2,
+                                bool inside) const {
   // Outside every boundary, a separating pair has no event, and an approaching one cannot reach
   // the boundary ahead (core, or the step when there is one) before gap / (2 |r.v|) (the root's
   // denominator is at most 2 |r.v|): skip pairs that cannot beat the best event found so far
@@ -796,16 +826,28 @@ inline void Engine<D>::offer_pair(std::int32_t i, std::int32_t j, double bound, 
     const bool step_possible = !(r2 + window * (2.0 * approach + window * speed2) < width2_);
     candidate = inside ? (core_possible | step_possible) : candidate;
   }
-  if (!candidate) return;
-  const PairPrediction next = predict_pair(r2, approach, speed2, inside, has_step_, width2_);
+  return candidate;
+}
+
+template <int D>
+inline void Engine<D>::accept_pair(std::int32_t i, std::int32_t j, double bound,
+                                   const PairPrediction& next) {
   if (next.kind == PairEventKind::none) return;
   const double time = now_ + next.delay;
   if (time < bound) {
+    Schedule& ps = schedule_[i];
     ps.pair_time = time;
     ps.partner = j;
     ps.partner_counter = particles_[j].counter;
     ps.pair_kind = next.kind;
   }
+}
+
+template <int D>
+inline void Engine<D>::offer_pair(std::int32_t i, std::int32_t j, double bound, double r2,
+                                  double approach, double speed2, bool inside) {
+  if (!may_beat(bound, r2, approach, speed2, inside)) return;
+  accept_pair(i, j, bound, predict_pair(r2, approach, speed2, inside, has_step_, width2_));
 }
 
 template <int D>
@@ -878,11 +920,57 @@ void Engine<D>::scan_list(std::int32_t i) {
     unsigned bits = 0;
     for (int l = 0; l < lanes; ++l) bits |= unsigned(pass[l] & 1) << l;
     bits &= (1u << std::min(lanes, n - k)) - 1u;
+    if (bits == 0) continue;
+    // The predictions of the whole block in vector form: predict_pair's expressions, lane by
+    // lane the branch each lane would take, one square root and one division per lane (in
+    // clusters ~92% of the candidates that pass become the new best, so nearly every one is
+    // predicted). The one branch left to predict_pair itself: a separating pair that round-off
+    // put a hair past the rim.
+    const vm approaching = approach < 0.0;
+    const vm moving = speed2 > 0.0;
+    const vd gap_core = r2 - 1.0;
+    const vd disc_core = approach * approach - speed2 * gap_core;
+    const vm core = moving & (has_step_ ? near_inside : ~vm{}) & approaching & (disc_core > 0.0);
+    vd argument = disc_core, numerator = gap_core;
+    vm outward{}, inward{}, scalar{};
+    if (has_step_) {
+      const vd room = width2_ - r2;
+      const vd disc_out = approach * approach + speed2 * room;
+      const vd gap_step = r2 - width2_;
+      const vd disc_in = approach * approach - speed2 * gap_step;
+      outward = moving & near_inside & ~core;
+      inward = moving & ~near_inside & approaching & (disc_in > 0.0);
+      scalar = outward & ~approaching & (room <= 0.0);
+      argument = core ? disc_core : (outward ? (disc_out > 0.0 ? disc_out : zero) : disc_in);
+      numerator = core ? gap_core : (outward ? (approaching ? zero : room) : gap_step);
+    }
+    argument = argument > 0.0 ? argument : zero;
+    vd root = argument;
+    vector_sqrt(root);
+    // core / inward: gap / (-b + root); outward, b >= 0: room / (b + root); outward, b < 0:
+    // (-b + root) / v^2.
+    const vd forward = -approach + root;
+    numerator = outward & approaching ? forward : numerator;
+    const vd denominator =
+        outward ? (approaching ? speed2 : approach + root) : forward;
+    vd delay = numerator / denominator;
+    delay = (core | inward) & (numerator <= 0.0) ? zero : delay;
     while (bits != 0) {
       const int l = __builtin_ctz(bits);
-      offer_pair(i, j[l], search_bound(i), r2[l], approach[l], speed2[l],
-                 (near_inside[l] & 1) != 0);
       bits &= bits - 1u;
+      const bool inside = (near_inside[l] & 1) != 0;
+      const double bound = search_bound(i);
+      if (!may_beat(bound, r2[l], approach[l], speed2[l], inside)) continue;
+      PairPrediction next;
+      if (scalar[l] & 1) {
+        next = predict_pair(r2[l], approach[l], speed2[l], inside, has_step_, width2_);
+      } else if ((core[l] | outward[l] | inward[l]) & 1) {
+        next.delay = delay[l];
+        next.kind = (core[l] & 1) ? PairEventKind::core
+                                  : ((outward[l] & 1) ? PairEventKind::step_outward
+                                                      : PairEventKind::step_inward);
+      }
+      accept_pair(i, j[l], bound, next);
     }
   }
   counts_.candidates += n;

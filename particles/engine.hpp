@@ -215,6 +215,10 @@ class Engine {
   // it is earlier.
   void offer_pair(std::int32_t i, std::int32_t j, double bound, double r2, double approach,
                   double speed2, bool inside);
+  // offer_pair's two halves: the early rejection (false: the pair cannot have an event before
+  // `bound`), and i's new event from the prediction if it is earlier than `bound`.
+  bool may_beat(double bound, double r2, double approach, double speed2, bool inside) const;
+  void accept_pair(std::int32_t i, std::int32_t j, double bound, const PairPrediction& next);
   // The time before which i's search keeps events: its pair event so far and, in list mode,
   // its next list update (every pair is predicted again then, so later events need not be
   // found; Smallenburg 2022).
