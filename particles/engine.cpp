@@ -149,6 +149,7 @@ Engine<D>::Engine(const EngineParameters& parameters, std::span<const double> po
   particles_.resize(count_);
   reserve_on_huge_pages(schedule_, std::size_t(count_));
   schedule_.resize(count_);
+  last_core_.assign(count_, -never);
   for (std::int64_t i = 0; i < count_; ++i) {
     Particle& p = particles_[i];
     Schedule& s = schedule_[i];
@@ -164,7 +165,6 @@ Engine<D>::Engine(const EngineParameters& parameters, std::span<const double> po
     }
     p.time = 0.0;
     s.pair_time = never;
-    s.last_core_time = -never;
     for (int d = 0; d < D; ++d) s.axis_time[d] = never;
     s.partner = -1;
     p.next_in_cell = s.previous_in_cell = -1;
@@ -547,7 +547,6 @@ void Engine<D>::heap_sift_down(std::size_t k) {
 template <int D>
 void Engine<D>::queue_insert(std::int32_t i) {
   const double time = event_time(i);
-  if constexpr (D == 3) queue_[i].time = time;
   const std::int64_t b = bucket_of(time);
   if (b <= base_bucket_)
     heap_push(i, time);
@@ -628,7 +627,7 @@ void Engine<D>::redistribute_overflow() {
   std::int32_t j = overflow_head_;
   while (j >= 0) {
     const std::int32_t next = links(j).next;
-    if (bucket_of(queued_time(j)) - base_bucket_ <= bucket_mask_) {
+    if (bucket_of(event_time(j)) - base_bucket_ <= bucket_mask_) {
       list_remove(overflow_head_, j);
       queue_insert(j);
     }
@@ -645,7 +644,7 @@ void Engine<D>::queue_refill() {
       flush_pending();
       std::int64_t earliest = std::numeric_limits<std::int64_t>::max();
       for (std::int32_t j = overflow_head_; j >= 0; j = links(j).next)
-        earliest = std::min(earliest, bucket_of(queued_time(j)));
+        earliest = std::min(earliest, bucket_of(event_time(j)));
       if (earliest == std::numeric_limits<std::int64_t>::max()) return;  // nothing will happen
       base_bucket_ = earliest;
       redistribute_overflow();
@@ -667,7 +666,7 @@ void Engine<D>::queue_refill() {
         if (lists_) prefetch_list(j);
       }
       const std::int32_t next = links(j).next;
-      heap_push(j, queued_time(j));
+      heap_push(j, event_time(j));
       j = next;
     }
     head = -1;
@@ -696,9 +695,7 @@ void Engine<D>::queue_build() {
   while (buckets < 2 * count_) buckets *= 2;
   bucket_mask_ = buckets - 1;
   reserve_on_huge_pages(bucket_head_, std::size_t(buckets));
-  if constexpr (D == 3) reserve_on_huge_pages(queue_, std::size_t(count_));
   bucket_head_.assign(std::size_t(buckets), -1);
-  if constexpr (D == 3) queue_.assign(count_, QueueNode{{-1, -1, slot_overflow}, never});
   for (std::int32_t i = 0; i < count_; ++i) links(i) = {-1, -1, slot_overflow};
   heap_.clear();
   heap_.reserve(64);
@@ -757,8 +754,6 @@ void Engine<D>::select_cell_crossing(std::int32_t i) {
     axis = earlier ? d : axis;
   }
   s.cross_axis = std::uint8_t(axis);
-  s.cross_direction =
-      std::int8_t(best < never ? (particles_[i].velocity[axis] > 0.0 ? axis + 1 : -(axis + 1)) : 0);
 }
 
 template <int D>
@@ -1140,7 +1135,7 @@ void Engine<D>::handle_pair_event(std::int32_t i) {
     case PairEventKind::core: {
       double restitution = parameters_.restitution;
       if (internal_tc_ > 0.0 && restitution < 1.0 &&
-          (now_ - ps.last_core_time < internal_tc_ || now_ - qs.last_core_time < internal_tc_)) {
+          (now_ - last_core_[i] < internal_tc_ || now_ - last_core_[j] < internal_tc_)) {
         restitution = 1.0;
         elastic_by_tc = true;
       }
@@ -1223,7 +1218,7 @@ void Engine<D>::handle_pair_event(std::int32_t i) {
     case PairOutcome::core:
       ++counts_.core;
       if (elastic_by_tc) ++counts_.made_elastic;
-      ps.last_core_time = qs.last_core_time = now_;
+      last_core_[i] = last_core_[j] = now_;
       dissipated_ -= result.kinetic_energy_change * velocity_scale_ * velocity_scale_;
       break;
     case PairOutcome::capture: ++counts_.capture; break;
@@ -1251,7 +1246,7 @@ void Engine<D>::handle_cell_crossing(std::int32_t i) {
   now_ = s.axis_time[axis];
   advance_particle(p);
   remove_from_cell(i);
-  const int side = s.cross_direction > 0 ? 1 : -1;
+  const int side = p.velocity[axis] > 0.0 ? 1 : -1;
   // Put the particle exactly on the face it crosses, so cell and position always agree.
   if (side > 0) {
     if (++s.cell[axis] == cells_per_side_) {
@@ -1358,7 +1353,6 @@ void Engine<D>::prefetch_advance() {
   }
   lane.node = j;
   if (j < 0) return;
-  if constexpr (D == 3) __builtin_prefetch(&queue_[j]);  // 2D: in the schedule
   __builtin_prefetch(&particles_[j]);
   __builtin_prefetch(&schedule_[j]);
   if (lists_) prefetch_list(j);
@@ -1382,8 +1376,8 @@ void Engine<D>::prefetch_cells(std::int32_t i) const {
   if (s.cross_time() < s.pair_time) {
     // A crossing: the neighbourhood of the cell it enters.
     const int axis = s.cross_axis;
-    if (s.cross_direction != 0) {
-      c[axis] += s.cross_direction > 0 ? 1 : -1;
+    if (s.cross_time() < never) {
+      c[axis] += particles_[i].velocity[axis] > 0.0 ? 1 : -1;
       c[axis] = c[axis] < 0 ? n - 1 : (c[axis] >= n ? 0 : c[axis]);
     }
   } else if (s.partner >= 0) {
@@ -1442,18 +1436,21 @@ void Engine<D>::reorder_by_cell() {
   renumbered.resize(count_);
   schedules.resize(count_);
   std::vector<std::int32_t> ids(count_);
+  std::vector<double> last_core(count_);
   std::vector<std::array<double, D>> anchors(anchor_.size());
   for (std::int32_t k = 0; k < count_; ++k) {
     const std::int32_t old = order[k];
     if (lists_) anchors[k] = anchor_[old];
     renumbered[k] = particles_[old];
     schedules[k] = schedule_[old];
+    last_core[k] = last_core_[old];
     if (schedules[k].partner >= 0) schedules[k].partner = rank[schedules[k].partner];
     ids[k] = original_id_[old];
   }
   particles_.swap(renumbered);
   schedule_.swap(schedules);
   original_id_.swap(ids);
+  last_core_.swap(last_core);
   partners_.renumber(order, rank);
   if (lists_) neighbours_.renumber(order, rank);
   anchor_.swap(anchors);
@@ -1470,9 +1467,9 @@ void Engine<D>::maintenance() {
   for (Particle& p : particles_) p.time -= shift;
   for (Schedule& s : schedule_) {
     s.pair_time -= shift;
-    s.last_core_time -= shift;
     for (int d = 0; d < D; ++d) s.axis_time[d] -= shift;
   }
+  for (double& t : last_core_) t -= shift;
   window_last_time_ -= shift;
   now_ = 0.0;
   if (count_ >= reorder_threshold) reorder_by_cell();
@@ -1492,7 +1489,7 @@ void Engine<D>::maintenance() {
       for (int d = 0; d < D; ++d) p.velocity[d] *= lambda;
       ++p.counter;
     }
-    for (Schedule& s : schedule_) s.last_core_time /= lambda;
+    for (double& t : last_core_) t /= lambda;
     velocity_scale_ /= lambda;
     internal_phi_ = parameters_.phi / (velocity_scale_ * velocity_scale_);
     internal_tc_ = parameters_.tc * velocity_scale_;
@@ -1588,7 +1585,7 @@ void Engine<D>::restart_clock(double temperature) {
     p.time = 0.0;
     ++p.counter;
   }
-  for (Schedule& s : schedule_) s.last_core_time = -never;
+  std::fill(last_core_.begin(), last_core_.end(), -never);
   now_ = 0.0;
   velocity_scale_ = 1.0;
   time_offset_ = 0.0;
@@ -1735,10 +1732,6 @@ InvariantReport Engine<D>::check_invariants(double tolerance) const {
     if (!lists_ && s.cross_axis < D) {
       for (int d = 0; d < D; ++d)
         if (s.axis_time[d] < s.cross_time()) ++report.inconsistent_lists;
-      const int axis = s.cross_axis;
-      const int direction =
-          s.cross_time() < never ? (p.velocity[axis] > 0.0 ? axis + 1 : -(axis + 1)) : 0;
-      if (s.cross_direction != direction) ++report.inconsistent_lists;
     }
     const auto listed = [&](std::int32_t a, std::int32_t b) { return neighbours_.contains(a, b); };
     if (lists_) {
@@ -1792,16 +1785,21 @@ InvariantReport Engine<D>::check_invariants(double tolerance) const {
     if (bit(0) != bit(n) || bit(n + 1) != bit(1)) ++report.inconsistent_lists;
   }
   // The event queue: each heap entry carries its particle's event time and knows its place, and
-  // every other node (bucket and overflow lists, the log) the time it was queued with, which is
-  // its event time (queue_refill reads that time instead of the schedule).
+  // a particle in a bucket's list is in the bucket of its event time, ahead of the current one
+  // and within a year (queue_refill moves a bucket into the heap on that promise).
   for (std::size_t k = 0; k < heap_.size(); ++k) {
     const std::int32_t j = heap_[k].particle;
     if (j < 0 || j >= count_ || links(j).slot != slot_heap || links(j).next != std::int32_t(k) ||
         !(heap_[k].time == event_time(j)))
       ++report.inconsistent_lists;
   }
-  for (std::int32_t i = 0; i < count_; ++i)
-    if (links(i).slot != slot_heap && !(queued_time(i) == event_time(i))) ++report.inconsistent_lists;
+  for (std::int32_t i = 0; i < count_; ++i) {
+    const std::int32_t slot = links(i).slot;
+    if (slot < 0) continue;  // heap, overflow, log
+    const std::int64_t b = bucket_of(event_time(i));
+    if (b <= base_bucket_ || b - base_bucket_ > bucket_mask_ || (b & bucket_mask_) != slot)
+      ++report.inconsistent_lists;
+  }
   return report;
 }
 
@@ -1810,7 +1808,7 @@ std::size_t Engine<D>::bytes() const {
   return particles_.capacity() * sizeof(Particle) + schedule_.capacity() * sizeof(Schedule) +
          heap_.capacity() * sizeof(HeapEntry) +
          original_id_.capacity() * sizeof(std::int32_t) +
-         queue_.capacity() * sizeof(QueueNode) + bucket_head_.capacity() * sizeof(std::int32_t) +
+         last_core_.capacity() * sizeof(double) + bucket_head_.capacity() * sizeof(std::int32_t) +
          cell_head_.capacity() * sizeof(std::int32_t) + partners_.bytes() + neighbours_.bytes() +
          anchor_.capacity() * sizeof(std::array<double, D>) + occupied_.capacity() +
          list_mark_.capacity() + fresh_list_.capacity() * sizeof(std::int32_t) + sizeof(*this);
@@ -1820,7 +1818,7 @@ std::size_t Engine<D>::bytes() const {
 
 template <int D>
 void Engine<D>::save(BinaryWriter& w) const {
-  w.put(std::uint32_t(0x46434536));  // "FCE6" (FCE5 had separate 2D queue nodes, FCE4 80-byte 3D schedules)
+  w.put(std::uint32_t(0x46434537));  // "FCE7" (FCE6 had separate 3D queue nodes, FCE5 2D ones)
   w.put(std::int32_t(D));
   w.put(count_);
   w.put(parameters_);
@@ -1828,15 +1826,11 @@ void Engine<D>::save(BinaryWriter& w) const {
   w.put(cell_side_);
   w.put(cells_per_side_);
   w.put_vector(particles_);
-  w.put_vector(schedule_);
+  w.put_vector(schedule_);  // with the queue links
+  w.put_vector(last_core_);
   w.put_vector(original_id_);
   w.put_vector(heap_);
   w.put_vector(bucket_head_);
-  if constexpr (D == 3) {  // 2D: the links are in the schedules; 3D: the times are derived
-    std::vector<QueueLinks> nodes(count_);
-    for (std::int32_t i = 0; i < count_; ++i) nodes[i] = links(i);
-    w.put_vector(nodes);
-  }
   w.put(overflow_head_);
   w.put_vector(pending_);
   w.put(base_bucket_);
@@ -1870,11 +1864,11 @@ void Engine<D>::save(BinaryWriter& w) const {
 template <int D>
 Engine<D>::Engine(const EngineParameters& parameters, BinaryReader& r) : parameters_(parameters) {
   const auto magic = r.get<std::uint32_t>();
-  if (magic >= 0x46434531 && magic <= 0x46434535)
+  if (magic >= 0x46434531 && magic <= 0x46434536)
     throw std::runtime_error(fmt::format(
         "checkpoint: written by an older freecool (engine format FCE{}); it cannot be resumed "
         "by this version, start the run again", magic - 0x46434530));
-  if (magic != 0x46434536 || r.get<std::int32_t>() != D)
+  if (magic != 0x46434537 || r.get<std::int32_t>() != D)
     throw std::runtime_error("checkpoint: not an engine state of this dimension");
   count_ = r.get<std::int64_t>();
   prefetch_ahead_ = count_ > prefetch_threshold;
@@ -1891,18 +1885,10 @@ Engine<D>::Engine(const EngineParameters& parameters, BinaryReader& r) : paramet
   range2_ = range * range;
   particles_ = r.get_vector<Particle>();
   schedule_ = r.get_vector<Schedule>();
+  last_core_ = r.get_vector<double>();
   original_id_ = r.get_vector<std::int32_t>();
   heap_ = r.get_vector<HeapEntry>();
   bucket_head_ = r.get_vector<std::int32_t>();
-  if constexpr (D == 3) {  // 2D: the links came with the schedules
-    const auto nodes = r.get_vector<QueueLinks>();
-    if (nodes.size() != schedule_.size())
-      throw std::runtime_error("checkpoint: inconsistent engine state");
-    reserve_on_huge_pages(queue_, nodes.size());
-    queue_.resize(nodes.size());
-    for (std::size_t i = 0; i < nodes.size(); ++i)
-      queue_[i] = {nodes[i], event_time(std::int32_t(i))};  // the time: derived
-  }
   overflow_head_ = r.get<std::int32_t>();
   pending_ = r.get_vector<PendingInsert>();
   pending_.reserve(pending_capacity);
@@ -1940,7 +1926,7 @@ Engine<D>::Engine(const EngineParameters& parameters, BinaryReader& r) : paramet
   dissipated_ = r.get<double>();
   counts_ = r.get<EventCounts>();
   if (std::int64_t(particles_.size()) != count_ || std::int64_t(schedule_.size()) != count_ ||
-      (D == 3 && std::int64_t(queue_.size()) != count_))
+      std::int64_t(last_core_.size()) != count_)
     throw std::runtime_error("checkpoint: inconsistent engine state");
   // The randomly accessed arrays on huge pages, as in a run started afresh.
   move_to_huge_pages(particles_);

@@ -158,10 +158,8 @@ class Engine {
   struct QueueLinks {
     std::int32_t next, previous, slot;
   };
-  struct NoLinks {};
   struct alignas(64) Schedule {  // exactly one cache line, 2D and 3D
     double pair_time;       // predicted pair event (internal time), `never` if none
-    double last_core_time;  // TC model: internal time of the last core collision
     // Cell mode: internal time of the next face crossing along each axis (`never` at rest). A
     // crossing changes only its own axis, so its successor costs one division. List mode:
     // axis_time[0] is the next list update. The next crossing / list update is
@@ -171,12 +169,12 @@ class Engine {
     std::uint32_t partner_counter;  // partner's collision counter at prediction
     std::int32_t previous_in_cell;
     std::int16_t cell[D];           // cell coordinates (cells per side <= max_cells_per_side)
-    std::int8_t cross_direction;    // +-(axis+1) of the next crossing, 0 if none
-    std::uint8_t cross_axis;        // axis of the next crossing (list mode: 0)
+    std::uint8_t cross_axis;        // axis of the next crossing (list mode: 0); its direction
+                                    // is that of the velocity along it
     PairEventKind pair_kind;
-    // 2D: the queue links live here, in the line every event of the particle reads anyway (3D
-    // has no room: they are in queue_).
-    [[no_unique_address]] std::conditional_t<D == 2, QueueLinks, NoLinks> links;
+    // The queue links, in the line every event of the particle reads anyway (and which holds
+    // its event time).
+    QueueLinks links;
     double cross_time() const { return axis_time[cross_axis]; }
   };
   static_assert(sizeof(Schedule) == 64);
@@ -299,29 +297,11 @@ class Engine {
 
   std::vector<Particle> particles_;
   std::vector<Schedule> schedule_;
+  std::vector<double> last_core_;  // TC model: internal time of each one's last core collision
   std::vector<std::int32_t> original_id_;  // input index of each (renumbered) particle
   std::vector<HeapEntry> heap_;               // the current bucket, as a heap
-  // 3D: each particle's queue links in a 32-byte record (one cache line per node touched), with
-  // the event time it was queued with. That time equals event_time() whenever the node is in a
-  // list or the log (every change of a schedule's times is followed by queue_update), so moving
-  // a bucket into the heap reads only its nodes, not the schedules: those are requested then
-  // instead, for the events about to come. 2D: the links are in the schedule (no queue_), and
-  // that line holds the event time too.
-  struct alignas(32) QueueNode {
-    QueueLinks links;
-    double time;
-  };
-  std::vector<QueueNode> queue_;
-  QueueLinks& links(std::int32_t i) {
-    if constexpr (D == 2) return schedule_[i].links; else return queue_[i].links;
-  }
-  const QueueLinks& links(std::int32_t i) const {
-    if constexpr (D == 2) return schedule_[i].links; else return queue_[i].links;
-  }
-  // The time i was queued with; equal to event_time(i) while i waits in a list or the log.
-  double queued_time(std::int32_t i) const {
-    if constexpr (D == 2) return event_time(i); else return queue_[i].time;
-  }
+  QueueLinks& links(std::int32_t i) { return schedule_[i].links; }
+  const QueueLinks& links(std::int32_t i) const { return schedule_[i].links; }
   std::vector<std::int32_t> bucket_head_;      // first particle of each bucket's list
   std::int32_t overflow_head_ = -1;
   // Large N: insertions into buckets far ahead wait in this log (slot -3, next = place in the
