@@ -153,14 +153,17 @@ TEST(StepCrossing, RationalisedUpdateIsAccurateForTinySteps) {
 
 struct TwoBody {
   Engine<3> engine;
-  TwoBody(double phi, double restitution, std::vector<double> x, std::vector<double> v)
-      : engine(make(phi, restitution), x, v) {}
-  static EngineParameters make(double phi, double restitution) {
+  // skin 0: cells; > 0: neighbour lists (their scans predict in vector form, cells in scalar).
+  TwoBody(double skin, double phi, double restitution, std::vector<double> x,
+          std::vector<double> v)
+      : engine(make(skin, phi, restitution), x, v) {}
+  static EngineParameters make(double skin, double phi, double restitution) {
     EngineParameters p;
     p.box_side = 20.0;
     p.phi = phi;
     p.width = width;
     p.restitution = restitution;
+    p.neighbour_skin = skin;
     return p;
   }
   void run_to(double t) {
@@ -175,10 +178,19 @@ struct TwoBody {
   }
 };
 
-TEST(TwoBodyEngine, HeadOnCoreCollisionForSeveralRestitutions) {
+// Every two-body case on cells and on neighbour lists: the two layouts predict through
+// different code (scalar, and a vector form of the same expressions).
+class TwoBodyEngine : public testing::TestWithParam<double> {};
+INSTANTIATE_TEST_SUITE_P(Layouts, TwoBodyEngine, testing::Values(0.0, 1.5),
+                         [](const testing::TestParamInfo<double>& info) {
+                           return info.param > 0.0 ? "lists" : "cells";
+                         });
+
+TEST_P(TwoBodyEngine, HeadOnCoreCollisionForSeveralRestitutions) {
   for (double r : {1.0, 0.8, 0.3}) {
     // Closing speed 1 from a gap of 3: contact at t = 2.
-    TwoBody pair(0.0, r, {5, 5, 5, 8, 5, 5}, {0.5, 0, 0, -0.5, 0, 0});
+    TwoBody pair(GetParam(), 0.0, r, {5, 5, 5, 8, 5, 5}, {0.5, 0, 0, -0.5, 0, 0});
+    EXPECT_EQ(pair.engine.uses_neighbour_lists(), GetParam() > 0.0);
     pair.run_to(1.999);
     EXPECT_EQ(pair.engine.counts().core, 0);
     pair.run_to(2.001);
@@ -191,9 +203,9 @@ TEST(TwoBodyEngine, HeadOnCoreCollisionForSeveralRestitutions) {
   }
 }
 
-TEST(TwoBodyEngine, ObliqueCollisionKeepsTheTangentialVelocity) {
+TEST_P(TwoBodyEngine, ObliqueCollisionKeepsTheTangentialVelocity) {
   // 2D-like oblique hit: impact parameter 0.6 -> n = (-0.8, -0.6) at contact.
-  TwoBody pair(0.0, 0.5, {5, 5.6, 5, 8, 5, 5}, {1.0, 0, 0, 0, 0, 0});
+  TwoBody pair(GetParam(), 0.0, 0.5, {5, 5.6, 5, 8, 5, 5}, {1.0, 0, 0, 0, 0, 0});
   pair.run_to(3.0);
   ASSERT_EQ(pair.engine.counts().core, 1);
   std::vector<double> v;
@@ -208,10 +220,10 @@ TEST(TwoBodyEngine, ObliqueCollisionKeepsTheTangentialVelocity) {
   EXPECT_NEAR(v[0] + v[3], 1.0, 1e-15);  // momentum
 }
 
-TEST(TwoBodyEngine, CaptureCoreEscapeInAWell) {
+TEST_P(TwoBodyEngine, CaptureCoreEscapeInAWell) {
   // Well phi = -0.1: capture at |r| = 1.5 (t = 1.5), speed sqrt(1 + 0.4); elastic core at
   // t = 1.5 + 0.5/sqrt(1.4); escape 0.5/sqrt(1.4) later with the initial speeds back.
-  TwoBody pair(-0.1, 1.0, {5, 5, 5, 8, 5, 5}, {0.5, 0, 0, -0.5, 0, 0});
+  TwoBody pair(GetParam(), -0.1, 1.0, {5, 5, 5, 8, 5, 5}, {0.5, 0, 0, -0.5, 0, 0});
   const double inner = 0.5 / std::sqrt(1.4);
   pair.run_to(1.5 - 1e-9);
   EXPECT_EQ(pair.engine.counts().capture, 0);
@@ -231,10 +243,34 @@ TEST(TwoBodyEngine, CaptureCoreEscapeInAWell) {
   EXPECT_NEAR(pair.vx(1), 0.5, 1e-14);
 }
 
-TEST(TwoBodyEngine, InelasticPairIsBoundByTheRimOfAWell) {
+TEST_P(TwoBodyEngine, PassageThroughAWellOnAChordThatMissesTheCore) {
+  // r = x1 - x0 = (3, 1.2, 0), v = (-1, 0, 0): captured at r = (0.9, 1.2, 0) (t = 2.1), n =
+  // (0.6, 0.8, 0), v_n = -0.6 -> -sqrt(0.36 + 4 |phi|) = -sqrt(0.76) (reduced mass 1/2), v_t
+  // kept: |v'|^2 = 1.4, r.v' = -1.5 sqrt(0.76). Closest approach^2 = 2.25 - (r.v')^2 / 1.4 =
+  // 1.0286 > 1: no core; the pair leaves the well at the other end of the chord, -2 r.v' / 1.4
+  // after the capture, approaching all the way to the middle of the chord.
+  TwoBody pair(GetParam(), -0.1, 1.0, {5, 5, 5, 8, 6.2, 5}, {0.5, 0, 0, -0.5, 0, 0});
+  const double capture = 2.1, escape = capture + 2.0 * 1.5 * std::sqrt(0.76) / 1.4;
+  pair.run_to(capture - 1e-9);
+  EXPECT_EQ(pair.engine.counts().capture, 0);
+  pair.run_to(capture + 1e-9);
+  EXPECT_EQ(pair.engine.counts().capture, 1);
+  pair.run_to(escape - 1e-9);
+  EXPECT_EQ(pair.engine.counts().escape, 0);
+  EXPECT_EQ(pair.engine.inside_pairs(), 1);
+  pair.run_to(escape + 1e-9);
+  EXPECT_EQ(pair.engine.counts().escape, 1);
+  EXPECT_EQ(pair.engine.inside_pairs(), 0);
+  pair.run_to(8.0);
+  EXPECT_EQ(pair.engine.counts().core, 0);
+  EXPECT_EQ(pair.engine.counts().pair_events(), 2);
+  EXPECT_NEAR(pair.engine.kinetic_energy(), 0.25, 1e-14);  // back outside: the initial energy
+}
+
+TEST_P(TwoBodyEngine, InelasticPairIsBoundByTheRimOfAWell) {
   // r = 0.5: after the core the normal speed is 0.5 sqrt(1.4); 0.35 < 4|phi| = 0.4, so the pair
   // bounces at the rim and stays bound, bouncing between core and rim; energy balance holds.
-  TwoBody pair(-0.1, 0.5, {5, 5, 5, 8, 5, 5}, {0.5, 0, 0, -0.5, 0, 0});
+  TwoBody pair(GetParam(), -0.1, 0.5, {5, 5, 5, 8, 5, 5}, {0.5, 0, 0, -0.5, 0, 0});
   const double e0 = pair.engine.kinetic_energy() + pair.engine.potential_energy();
   pair.run_to(3.5);  // capture 1.5, core 1.92, rim 2.77, core again 3.61
   EXPECT_EQ(pair.engine.counts().capture, 1);
@@ -247,9 +283,9 @@ TEST(TwoBodyEngine, InelasticPairIsBoundByTheRimOfAWell) {
   EXPECT_TRUE(pair.engine.check_invariants().ok());
 }
 
-TEST(TwoBodyEngine, BounceOffAShoulder) {
+TEST_P(TwoBodyEngine, BounceOffAShoulder) {
   // phi = 0.3 > v_n^2/4 = 0.25: bounce at |r| = 1.5, t = 1.5, velocities reversed, no core.
-  TwoBody pair(0.3, 1.0, {5, 5, 5, 8, 5, 5}, {0.5, 0, 0, -0.5, 0, 0});
+  TwoBody pair(GetParam(), 0.3, 1.0, {5, 5, 5, 8, 5, 5}, {0.5, 0, 0, -0.5, 0, 0});
   pair.run_to(1.5 + 1e-9);
   EXPECT_EQ(pair.engine.counts().bounce, 1);
   EXPECT_EQ(pair.engine.inside_pairs(), 0);
@@ -257,7 +293,7 @@ TEST(TwoBodyEngine, BounceOffAShoulder) {
   pair.run_to(5.0);
   EXPECT_EQ(pair.engine.counts().core, 0);
   // phi = 0.1 < 0.25: the pair climbs the shoulder (slower), hits the core and leaves.
-  TwoBody over(0.1, 1.0, {5, 5, 5, 8, 5, 5}, {0.5, 0, 0, -0.5, 0, 0});
+  TwoBody over(GetParam(), 0.1, 1.0, {5, 5, 5, 8, 5, 5}, {0.5, 0, 0, -0.5, 0, 0});
   over.run_to(1.5 + 1e-9);
   EXPECT_EQ(over.engine.counts().capture, 1);
   EXPECT_NEAR(over.vx(0), 0.5 * std::sqrt(0.6), 1e-14);
@@ -267,43 +303,47 @@ TEST(TwoBodyEngine, BounceOffAShoulder) {
   EXPECT_NEAR(over.vx(0), -0.5, 1e-14);
 }
 
-TEST(TwoBodyEngine, StartingAtContactAndAtTheStep) {
+TEST_P(TwoBodyEngine, StartingAtContactAndAtTheStep) {
   // At contact, approaching: the collision happens at t = 0.
-  TwoBody contact(0.0, 1.0, {5, 5, 5, 6, 5, 5}, {0.5, 0, 0, -0.5, 0, 0});
+  TwoBody contact(GetParam(), 0.0, 1.0, {5, 5, 5, 6, 5, 5}, {0.5, 0, 0, -0.5, 0, 0});
   contact.run_to(1e-12);
   EXPECT_EQ(contact.engine.counts().core, 1);
   EXPECT_NEAR(contact.vx(0), -0.5, 1e-15);
   // Exactly at the step (|r| = 1.5 = omega), outside by the geometry (|r| < omega is inside),
   // approaching a well: captured at t = 0.
-  TwoBody step(-0.1, 1.0, {5, 5, 5, 6.5, 5, 5}, {0.5, 0, 0, -0.5, 0, 0});
+  TwoBody step(GetParam(), -0.1, 1.0, {5, 5, 5, 6.5, 5, 5}, {0.5, 0, 0, -0.5, 0, 0});
   EXPECT_EQ(step.engine.inside_pairs(), 0);
   step.run_to(1e-12);
   EXPECT_EQ(step.engine.counts().capture, 1);
   EXPECT_EQ(step.engine.inside_pairs(), 1);
   // Exactly at the step, separating from a shoulder: nothing happens.
-  TwoBody away(0.1, 1.0, {5, 5, 5, 6.5, 5, 5}, {-0.5, 0, 0, 0.5, 0, 0});
+  TwoBody away(GetParam(), 0.1, 1.0, {5, 5, 5, 6.5, 5, 5}, {-0.5, 0, 0, 0.5, 0, 0});
   away.run_to(3.0);
   EXPECT_EQ(away.engine.counts().pair_events(), 0);
 }
 
-TEST(TwoBodyEngine, GrazingPassesAcrossPeriodicBoundaries) {
+TEST_P(TwoBodyEngine, GrazingPassesAcrossPeriodicBoundaries) {
   // A pair meeting across the periodic boundary (x = 19.5 and x = 0.5 are 1 apart through it).
-  TwoBody across(0.0, 1.0, {18.0, 5, 5, 1.0, 5.999, 5}, {0.5, 0, 0, -0.5, 0, 0});
+  TwoBody across(GetParam(), 0.0, 1.0, {18.0, 5, 5, 1.0, 5.999, 5}, {0.5, 0, 0, -0.5, 0, 0});
   across.run_to(4.0);
   EXPECT_EQ(across.engine.counts().core, 1);  // impact parameter 0.999 < 1
-  TwoBody miss(0.0, 1.0, {18.0, 5, 5, 1.0, 6.001, 5}, {0.5, 0, 0, -0.5, 0, 0});
+  TwoBody miss(GetParam(), 0.0, 1.0, {18.0, 5, 5, 1.0, 6.001, 5}, {0.5, 0, 0, -0.5, 0, 0});
   miss.run_to(4.0);
   EXPECT_EQ(miss.engine.counts().core, 0);
-  EXPECT_GT(miss.engine.counts().cell_crossing, 0);
+  if (GetParam() > 0.0)
+    EXPECT_GT(miss.engine.counts().list_updates, 0);
+  else
+    EXPECT_GT(miss.engine.counts().cell_crossing, 0);
 }
 
-TEST(TwoBodyEngine, PairSkimmingTheRimOfAWellKeepsMovingInTime) {
+TEST_P(TwoBodyEngine, PairSkimmingTheRimOfAWellKeepsMovingInTime) {
   // A bound pair one ulp inside the rim, moving tangentially: it meets the rim at an angle of
   // ~1e-8 rad, where reversing v_n ~ 1e-8 |v| (and later ~1e-17 |v|) is lost in round-off and
   // exact whispering-gallery bounces would need ~1e7 events per unit time. Grazing bounces are
   // reflected at the minimum angle grazing_bounce_floor = 1e-5 instead: about
   // |v| / (2 omega 1e-5) = 3.3e4 bounces per unit time, energy and the bound state kept.
-  TwoBody pair(-0.1, 1.0, {5, 5, 5, std::nextafter(6.5, 0.0), 5, 5}, {0, 0.5, 0, 0, -0.5, 0});
+  TwoBody pair(GetParam(), -0.1, 1.0, {5, 5, 5, std::nextafter(6.5, 0.0), 5, 5},
+               {0, 0.5, 0, 0, -0.5, 0});
   ASSERT_EQ(pair.engine.inside_pairs(), 1);
   const double e0 = pair.engine.kinetic_energy() + pair.engine.potential_energy();
   AdvanceLimits limits;
