@@ -149,7 +149,7 @@ Engine<D>::Engine(const EngineParameters& parameters, std::span<const double> po
   particles_.resize(count_);
   reserve_on_huge_pages(schedule_, std::size_t(count_));
   schedule_.resize(count_);
-  last_core_.assign(count_, -never);
+  last_core_.assign(D == 3 ? count_ : 0, -never);
   for (std::int64_t i = 0; i < count_; ++i) {
     Particle& p = particles_[i];
     Schedule& s = schedule_[i];
@@ -165,6 +165,7 @@ Engine<D>::Engine(const EngineParameters& parameters, std::span<const double> po
     }
     p.time = 0.0;
     s.pair_time = never;
+    if constexpr (D == 2) s.last_core_time = -never;
     for (int d = 0; d < D; ++d) s.axis_time[d] = never;
     s.partner = -1;
     p.next_in_cell = s.previous_in_cell = -1;
@@ -1135,7 +1136,7 @@ void Engine<D>::handle_pair_event(std::int32_t i) {
     case PairEventKind::core: {
       double restitution = parameters_.restitution;
       if (internal_tc_ > 0.0 && restitution < 1.0 &&
-          (now_ - last_core_[i] < internal_tc_ || now_ - last_core_[j] < internal_tc_)) {
+          (now_ - last_core(i) < internal_tc_ || now_ - last_core(j) < internal_tc_)) {
         restitution = 1.0;
         elastic_by_tc = true;
       }
@@ -1218,7 +1219,7 @@ void Engine<D>::handle_pair_event(std::int32_t i) {
     case PairOutcome::core:
       ++counts_.core;
       if (elastic_by_tc) ++counts_.made_elastic;
-      last_core_[i] = last_core_[j] = now_;
+      last_core(i) = last_core(j) = now_;
       dissipated_ -= result.kinetic_energy_change * velocity_scale_ * velocity_scale_;
       break;
     case PairOutcome::capture: ++counts_.capture; break;
@@ -1436,14 +1437,14 @@ void Engine<D>::reorder_by_cell() {
   renumbered.resize(count_);
   schedules.resize(count_);
   std::vector<std::int32_t> ids(count_);
-  std::vector<double> last_core(count_);
+  std::vector<double> last_core(last_core_.size());  // 3D (2D: in the schedules)
   std::vector<std::array<double, D>> anchors(anchor_.size());
   for (std::int32_t k = 0; k < count_; ++k) {
     const std::int32_t old = order[k];
     if (lists_) anchors[k] = anchor_[old];
     renumbered[k] = particles_[old];
     schedules[k] = schedule_[old];
-    last_core[k] = last_core_[old];
+    if constexpr (D == 3) last_core[k] = last_core_[old];
     if (schedules[k].partner >= 0) schedules[k].partner = rank[schedules[k].partner];
     ids[k] = original_id_[old];
   }
@@ -1469,7 +1470,7 @@ void Engine<D>::maintenance() {
     s.pair_time -= shift;
     for (int d = 0; d < D; ++d) s.axis_time[d] -= shift;
   }
-  for (double& t : last_core_) t -= shift;
+  for (std::int32_t i = 0; i < count_; ++i) last_core(i) -= shift;
   window_last_time_ -= shift;
   now_ = 0.0;
   if (count_ >= reorder_threshold) reorder_by_cell();
@@ -1489,7 +1490,7 @@ void Engine<D>::maintenance() {
       for (int d = 0; d < D; ++d) p.velocity[d] *= lambda;
       ++p.counter;
     }
-    for (double& t : last_core_) t /= lambda;
+    for (std::int32_t i = 0; i < count_; ++i) last_core(i) /= lambda;
     velocity_scale_ /= lambda;
     internal_phi_ = parameters_.phi / (velocity_scale_ * velocity_scale_);
     internal_tc_ = parameters_.tc * velocity_scale_;
@@ -1585,7 +1586,7 @@ void Engine<D>::restart_clock(double temperature) {
     p.time = 0.0;
     ++p.counter;
   }
-  std::fill(last_core_.begin(), last_core_.end(), -never);
+  for (std::int32_t i = 0; i < count_; ++i) last_core(i) = -never;
   now_ = 0.0;
   velocity_scale_ = 1.0;
   time_offset_ = 0.0;
@@ -1827,7 +1828,7 @@ void Engine<D>::save(BinaryWriter& w) const {
   w.put(cells_per_side_);
   w.put_vector(particles_);
   w.put_vector(schedule_);  // with the queue links
-  w.put_vector(last_core_);
+  w.put_vector(last_core_);  // 3D (2D: in the schedules)
   w.put_vector(original_id_);
   w.put_vector(heap_);
   w.put_vector(bucket_head_);
@@ -1926,7 +1927,7 @@ Engine<D>::Engine(const EngineParameters& parameters, BinaryReader& r) : paramet
   dissipated_ = r.get<double>();
   counts_ = r.get<EventCounts>();
   if (std::int64_t(particles_.size()) != count_ || std::int64_t(schedule_.size()) != count_ ||
-      std::int64_t(last_core_.size()) != count_)
+      std::int64_t(last_core_.size()) != (D == 3 ? count_ : 0))
     throw std::runtime_error("checkpoint: inconsistent engine state");
   // The randomly accessed arrays on huge pages, as in a run started afresh.
   move_to_huge_pages(particles_);

@@ -158,6 +158,7 @@ class Engine {
   struct QueueLinks {
     std::int32_t next, previous, slot;
   };
+  struct NoTime {};
   struct alignas(64) Schedule {  // exactly one cache line, 2D and 3D
     double pair_time;       // predicted pair event (internal time), `never` if none
     // Cell mode: internal time of the next face crossing along each axis (`never` at rest). A
@@ -175,6 +176,9 @@ class Engine {
     // The queue links, in the line every event of the particle reads anyway (and which holds
     // its event time).
     QueueLinks links;
+    // 2D: the TC model's memory (internal time of the last core collision) fits the line too;
+    // 3D has no room, it is in last_core_.
+    [[no_unique_address]] std::conditional_t<D == 2, double, NoTime> last_core_time;
     double cross_time() const { return axis_time[cross_axis]; }
   };
   static_assert(sizeof(Schedule) == 64);
@@ -297,7 +301,10 @@ class Engine {
 
   std::vector<Particle> particles_;
   std::vector<Schedule> schedule_;
-  std::vector<double> last_core_;  // TC model: internal time of each one's last core collision
+  std::vector<double> last_core_;  // 3D: the TC model's memory (2D: in the schedules)
+  double& last_core(std::int32_t i) {
+    if constexpr (D == 2) return schedule_[i].last_core_time; else return last_core_[i];
+  }
   std::vector<std::int32_t> original_id_;  // input index of each (renumbered) particle
   std::vector<HeapEntry> heap_;               // the current bucket, as a heap
   QueueLinks& links(std::int32_t i) { return schedule_[i].links; }
