@@ -951,11 +951,16 @@ void Engine<D>::scan_list(std::int32_t i) {
         outward ? (approaching ? speed2 : approach + root) : forward;
     vd delay = numerator / denominator;
     delay = (core | inward) & (numerator <= 0.0) ? zero : delay;
+      // The bound and the best event so far stay in registers through the block (accepting an
+    // event makes its time the bound: search_bound is min(pair_time, next update)); the
+    // schedule is written once, at the end of the block.
+    double bound = search_bound(i);
+    int best = -1;
+    PairEventKind best_kind = PairEventKind::none;
     while (bits != 0) {
       const int l = __builtin_ctz(bits);
       bits &= bits - 1u;
       const bool inside = (near_inside[l] & 1) != 0;
-      const double bound = search_bound(i);
       if (!may_beat(bound, r2[l], approach[l], speed2[l], inside)) continue;
       PairPrediction next;
       if (scalar[l] & 1) {
@@ -966,7 +971,20 @@ void Engine<D>::scan_list(std::int32_t i) {
                                   : ((outward[l] & 1) ? PairEventKind::step_outward
                                                       : PairEventKind::step_inward);
       }
-      accept_pair(i, j[l], bound, next);
+      if (next.kind == PairEventKind::none) continue;
+      const double time = now_ + next.delay;
+      if (time < bound) {
+        bound = time;
+        best = l;
+        best_kind = next.kind;
+      }
+    }
+    if (best >= 0) {
+      Schedule& ps = schedule_[i];
+      ps.pair_time = bound;
+      ps.partner = j[best];
+      ps.partner_counter = particles_[j[best]].counter;
+      ps.pair_kind = best_kind;
     }
   }
   counts_.candidates += n;
