@@ -787,10 +787,10 @@ void Engine<D>::predict_crossing(std::int32_t i) {
 
 template <int D>
 inline void Engine<D>::consider_pair(std::int32_t i, const std::array<double, D>& position_i,
-                                     std::int32_t j, const double* shift) {
+                                     std::int32_t j, const double* shift, Best& best) {
   const Particle& p = particles_[i];
   const Particle& q = particles_[j];
-  const double bound = search_bound(i);
+  const double bound = best.bound;
   const double dt = now_ - q.time;
   double r2 = 0.0, approach = 0.0, speed2 = 0.0;
   for (int d = 0; d < D; ++d) {
@@ -801,7 +801,11 @@ inline void Engine<D>::consider_pair(std::int32_t i, const std::array<double, D>
     speed2 += v * v;
   }
   const bool inside = has_step_ && r2 < width2_ * (1.0 + state_lookup_margin) && is_inside(i, j);
-  offer_pair(i, j, bound, r2, approach, speed2, inside);
+  if (!may_beat(bound, r2, approach, speed2, inside)) return;
+  const PairPrediction next = predict_pair(r2, approach, speed2, inside, has_step_, width2_);
+  if (next.kind == PairEventKind::none) return;
+  const double time = now_ + next.delay;
+  if (time < bound) best = {time, j, next.kind};
 }
 
 template <int D>
@@ -826,27 +830,6 @@ inline bool Engine<D>::may_beat(double bound, double r2, double approach, double
 }
 
 template <int D>
-inline void Engine<D>::accept_pair(std::int32_t i, std::int32_t j, double bound,
-                                   const PairPrediction& next) {
-  if (next.kind == PairEventKind::none) return;
-  const double time = now_ + next.delay;
-  if (time < bound) {
-    Schedule& ps = schedule_[i];
-    ps.pair_time = time;
-    ps.partner = j;
-    ps.partner_counter = particles_[j].counter;
-    ps.pair_kind = next.kind;
-  }
-}
-
-template <int D>
-inline void Engine<D>::offer_pair(std::int32_t i, std::int32_t j, double bound, double r2,
-                                  double approach, double speed2, bool inside) {
-  if (!may_beat(bound, r2, approach, speed2, inside)) return;
-  accept_pair(i, j, bound, predict_pair(r2, approach, speed2, inside, has_step_, width2_));
-}
-
-template <int D>
 void Engine<D>::scan_list(std::int32_t i) {
   ++counts_.scans;
   const Particle& p = particles_[i];
@@ -861,9 +844,9 @@ void Engine<D>::scan_list(std::int32_t i) {
     for (int k = 0; k < n; ++k) __builtin_prefetch(&particles_[list[k]]);
   // Each candidate's relative state, `filter_lanes` candidates at a time in vector form, with
   // the minimum image handle_pair_event will use (same expressions, same rounding). Then a
-  // filter: the test of offer_pair's early rejection, with the pair state of each (a compare
+  // filter: the test of may_beat (the early rejection), with the pair state of each (a compare
   // against the particle's partners) and the bound at the start of the block, which is only
-  // later than the bound each candidate meets in offer_pair. The candidates it passes are
+  // later than the bound each candidate meets in may_beat. The candidates it passes are
   // offered in list order, so the result is exactly that of offering every candidate; the
   // others cost no unpredictable branch.
   constexpr int lanes = filter_lanes;
@@ -1081,21 +1064,37 @@ void Engine<D>::scan_cells(std::int32_t i, std::int32_t other, bool full, int ax
     ++found;
   }
   std::int64_t candidates = 0;  // counted here, in a register (layout decisions)
+  // The bounds and best events so far in registers (accepting an event makes its time the
+  // bound: search_bound is the pair time in cell mode), written to the schedules at the end.
+  Best best_i{search_bound(i), -1, PairEventKind::none}, best_other{};
+  if constexpr (pair) best_other = {search_bound(other), -1, PairEventKind::none};
   for (int k = 0; k < found; ++k) {
     double s[D];
     for (int d = 0; d < D; ++d) s[d] = shift[d][offsets[k][d]];
     std::int32_t j = heads[k];
     do {
-      if (j != i) consider_pair(i, xi, j, s);
+      if (j != i) consider_pair(i, xi, j, s, best_i);
       candidates += j != i;
       if constexpr (pair) {
-        if (j != other) consider_pair(other, xo, j, s);
+        if (j != other) consider_pair(other, xo, j, s, best_other);
         candidates += j != other;
       }
       j = particles_[j].next_in_cell;
     } while (j >= 0);
   }
+  commit_best(i, best_i);
+  if constexpr (pair) commit_best(other, best_other);
   counts_.candidates += candidates;
+}
+
+template <int D>
+inline void Engine<D>::commit_best(std::int32_t i, const Best& best) {
+  if (best.partner < 0) return;
+  Schedule& ps = schedule_[i];
+  ps.pair_time = best.bound;
+  ps.partner = best.partner;
+  ps.partner_counter = particles_[best.partner].counter;
+  ps.pair_kind = best.kind;
 }
 
 template <int D>

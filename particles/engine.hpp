@@ -209,18 +209,20 @@ class Engine {
   // Cell mode: the scan of i, and with `pair` the same scan for `other` (in i's cell) at once.
   template <bool pair>
   void scan_cells(std::int32_t i, std::int32_t other, bool full, int axis, int side);
-  // Cell scans: candidate j of i (at now_), shifted by its cell's periodic image.
+  // A search's best event so far: its time (the bound for the candidates after it) and kind.
+  struct Best {
+    double bound;
+    std::int32_t partner;
+    PairEventKind kind;
+  };
+  // Cell scans: candidate j of i (at now_), shifted by its cell's periodic image; `best` is
+  // i's best event so far, written to its schedule by commit_best at the end of the scan.
   void consider_pair(std::int32_t i, const std::array<double, D>& position_i, std::int32_t j,
-                     const double* shift);
-  // The rest of consider_pair, from the pair's relative state (r.r, r.v, v.v) and its step
-  // state: the early rejection against i's current bound, the prediction, and i's new event if
-  // it is earlier.
-  void offer_pair(std::int32_t i, std::int32_t j, double bound, double r2, double approach,
-                  double speed2, bool inside);
-  // offer_pair's two halves: the early rejection (false: the pair cannot have an event before
-  // `bound`), and i's new event from the prediction if it is earlier than `bound`.
+                     const double* shift, Best& best);
+  void commit_best(std::int32_t i, const Best& best);
+  // The early rejection, from the pair's relative state (r.r, r.v, v.v) and its step state:
+  // false if the pair cannot have an event before `bound`.
   bool may_beat(double bound, double r2, double approach, double speed2, bool inside) const;
-  void accept_pair(std::int32_t i, std::int32_t j, double bound, const PairPrediction& next);
   // The time before which i's search keeps events: its pair event so far and, in list mode,
   // its next list update (every pair is predicted again then, so later events need not be
   // found; Smallenburg 2022).
