@@ -149,7 +149,7 @@ Engine<D>::Engine(const EngineParameters& parameters, std::span<const double> po
   particles_.resize(count_);
   reserve_on_huge_pages(schedule_, std::size_t(count_));
   schedule_.resize(count_);
-  last_core_.assign(D == 3 ? count_ : 0, -never);
+  last_core_.resize(D == 3 ? count_ : 0);
   for (std::int64_t i = 0; i < count_; ++i) {
     Particle& p = particles_[i];
     Schedule& s = schedule_[i];
@@ -165,7 +165,7 @@ Engine<D>::Engine(const EngineParameters& parameters, std::span<const double> po
     }
     p.time = 0.0;
     s.pair_time = never;
-    if constexpr (D == 2) s.last_core_time = -never;
+    last_core(std::int32_t(i)) = -never;
     for (int d = 0; d < D; ++d) s.axis_time[d] = never;
     s.partner = -1;
     p.next_in_cell = s.previous_in_cell = -1;
@@ -868,7 +868,9 @@ void Engine<D>::scan_list(std::int32_t i) {
       q[l] = &particles_[j[l]];
       dt[l] = q[l]->time;
     }
-    const double window = search_bound(i) - now_;
+    // The bound at the start of the block: the filter's window, and the accept loop's bound.
+    Best best{search_bound(i), -1, PairEventKind::none};
+    const double window = best.bound - now_;
     dt = now_ - dt;
     vd r2 = zero, approach = zero, speed2 = zero;
     for (int d = 0; d < D; ++d) {
@@ -934,17 +936,14 @@ void Engine<D>::scan_list(std::int32_t i) {
         outward ? (approaching ? speed2 : approach + root) : forward;
     vd delay = numerator / denominator;
     delay = (core | inward) & (numerator <= 0.0) ? zero : delay;
-      // The bound and the best event so far stay in registers through the block (accepting an
+    // The bound and the best event so far stay in registers through the block (accepting an
     // event makes its time the bound: search_bound is min(pair_time, next update)); the
     // schedule is written once, at the end of the block.
-    double bound = search_bound(i);
-    int best = -1;
-    PairEventKind best_kind = PairEventKind::none;
     while (bits != 0) {
       const int l = __builtin_ctz(bits);
       bits &= bits - 1u;
       const bool inside = (near_inside[l] & 1) != 0;
-      if (!may_beat(bound, r2[l], approach[l], speed2[l], inside)) continue;
+      if (!may_beat(best.bound, r2[l], approach[l], speed2[l], inside)) continue;
       PairPrediction next;
       if (scalar[l] & 1) {
         next = predict_pair(r2[l], approach[l], speed2[l], inside, has_step_, width2_);
@@ -956,19 +955,9 @@ void Engine<D>::scan_list(std::int32_t i) {
       }
       if (next.kind == PairEventKind::none) continue;
       const double time = now_ + next.delay;
-      if (time < bound) {
-        bound = time;
-        best = l;
-        best_kind = next.kind;
-      }
+      if (time < best.bound) best = {time, j[l], next.kind};
     }
-    if (best >= 0) {
-      Schedule& ps = schedule_[i];
-      ps.pair_time = bound;
-      ps.partner = j[best];
-      ps.partner_counter = particles_[j[best]].counter;
-      ps.pair_kind = best_kind;
-    }
+    commit_best(i, best);
   }
   counts_.candidates += n;
 }
