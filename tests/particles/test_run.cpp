@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <string>
 
 #include "core/h5.hpp"
@@ -19,8 +20,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / "freecool_particles_tests" / name;
+fs::path scratch_path(const std::string& name) {
+  return fs::temp_directory_path() / "freecool_particles_tests" / name;
+}
+
+fs::path scratch(const std::string& name) {  // emptied
+  const fs::path dir = scratch_path(name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -59,6 +64,22 @@ void expect_identical_results(const fs::path& a, const fs::path& b) {
     EXPECT_EQ(sa.open_group(child).read_doubles("position"), sb.open_group(child).read_doubles("position"));
     EXPECT_EQ(sa.open_group(child).read_doubles("velocity"), sb.open_group(child).read_doubles("velocity"));
   }
+}
+
+// The case text(end) run in one go (directory `tag`_whole), and again (`tag`_split) stopped at
+// text(middle) and resumed to text(end): both must end with identical results. Returns the
+// uninterrupted run's summary.
+RunSummary expect_resume_is_bit_identical(const std::function<std::string(double)>& text,
+                                          double middle, double end, const std::string& tag) {
+  const auto whole = scratch(tag + "_whole"), split = scratch(tag + "_split");
+  const RunSummary uninterrupted = run_particles(parse_case(text(end), "whole"), whole, quiet());
+  EXPECT_TRUE(uninterrupted.completed);
+  EXPECT_TRUE(run_particles(parse_case(text(middle), "split"), split, quiet()).completed);
+  RunOptions resume = quiet();
+  resume.resume = true;
+  EXPECT_TRUE(run_particles(parse_case(text(end), "split"), split, resume).completed);
+  expect_identical_results(whole, split);
+  return uninterrupted;
 }
 
 TEST(ParticleRun, WritesTheInterfaceDatasetsOnTheLogClock) {
@@ -158,17 +179,11 @@ TEST(ParticleRun, SameSeedSameTrajectoryOtherSeedOtherTrajectory) {
 }
 
 TEST(ParticleRun, ResumeAndPeriodicCheckpointsAreBitIdentical) {
-  const auto whole = scratch("whole"), split = scratch("split"), often = scratch("often");
-  run_particles(parse_case(cooling_case_text(2.0), "whole"), whole, quiet());
   // Stop at tau = 0.7 (off the clock), then resume to tau = 2.
-  const auto first = run_particles(parse_case(cooling_case_text(0.7), "split"), split, quiet());
-  ASSERT_TRUE(first.completed);
-  RunOptions resume = quiet();
-  resume.resume = true;
-  const auto second = run_particles(parse_case(cooling_case_text(2.0), "split"), split, resume);
-  ASSERT_TRUE(second.completed);
-  expect_identical_results(whole, split);
+  expect_resume_is_bit_identical([](double tau) { return cooling_case_text(tau); }, 0.7, 2.0,
+                                 "cooling");
   // Checkpointing after every batch of events does not perturb the trajectory.
+  const auto whole = scratch_path("cooling_whole"), often = scratch("often");
   run_particles(parse_case(cooling_case_text(2.0, 1, "checkpoint_wall_seconds = 1e-9\n"), "often"),
                 often, quiet());
   expect_identical_results(whole, often);
@@ -202,19 +217,13 @@ TEST(ParticleRun, ResumeIsBitIdenticalForALargeRenumberedSystem) {
         "[run]\nstop_tau = {}\n[output]\nsamples_per_decade = 5\nsnapshots_tau = [0.1, 0.25]\n",
         n, stop_tau);
   };
-  const auto whole = scratch("large_whole"), split = scratch("large_split");
-  const auto a = run_particles(parse_case(text(0.25), "w"), whole, quiet());
-  ASSERT_GT(a.counts.events() + a.counts.invalidated, 3 * 8 * n);  // several renumberings
-  run_particles(parse_case(text(0.12), "s"), split, quiet());
-  RunOptions resume = quiet();
-  resume.resume = true;
-  run_particles(parse_case(text(0.25), "s"), split, resume);
-  expect_identical_results(whole, split);
+  const auto a = expect_resume_is_bit_identical(text, 0.12, 0.25, "large");
+  EXPECT_GT(a.counts.events() + a.counts.invalidated, 3 * 8 * n);  // several renumberings
 }
 
-// 3D keeps its queue links in a node array of their own (2D: in the schedules), so the
-// checkpoint carries them separately: a resume in 3D, on cells (a shoulder) and on neighbour
-// lists (dense hard spheres), must also end as the uninterrupted run.
+// The 3D schedule line differs from the 2D one (its TC memory is an array of its own): a resume
+// in 3D, on cells (a shoulder) and on neighbour lists (dense hard spheres), must also end as
+// the uninterrupted run.
 TEST(ParticleRun, ResumeIsBitIdenticalIn3DOnCellsAndOnLists) {
   for (const char* system : {"packing_fraction = 0.05\nrestitution = 0.9\n[potential]\nphi = 1e-3\n",
                              "packing_fraction = 0.45\nrestitution = 0.95\n"}) {
@@ -225,13 +234,7 @@ TEST(ParticleRun, ResumeIsBitIdenticalIn3DOnCellsAndOnLists) {
           "[output]\nsamples_per_decade = 10\nsnapshots_tau = [0.5]\n",
           system, stop_tau);
     };
-    const auto whole = scratch("whole3d"), split = scratch("split3d");
-    run_particles(parse_case(text(1.0), "w"), whole, quiet());
-    ASSERT_TRUE(run_particles(parse_case(text(0.37), "s"), split, quiet()).completed);
-    RunOptions resume = quiet();
-    resume.resume = true;
-    ASSERT_TRUE(run_particles(parse_case(text(1.0), "s"), split, resume).completed);
-    expect_identical_results(whole, split);
+    expect_resume_is_bit_identical(text, 0.37, 1.0, "resume3d");
   }
 }
 
