@@ -985,6 +985,31 @@ void Engine<D>::scan_pair(std::int32_t i, std::int32_t j) {
   }
 }
 
+namespace {
+// The cells of a slab in scan_cells' bit layout (cell_bit = a0 + 3 a1 + 9 a2): those whose
+// a_axis is 1 + side.
+template <int D>
+constexpr std::uint32_t slab_bits(int axis, int side) {
+  std::uint32_t mask = 0;
+  for (int k = 0; k < (D == 2 ? 9 : 27); ++k) {
+    int place = k;
+    for (int d = 0; d < axis; ++d) place /= 3;
+    if (place % 3 == 1 + side) mask |= 1u << k;
+  }
+  return mask;
+}
+}  // namespace
+
+template <int D>
+inline std::uint32_t Engine<D>::slab_mask(int axis, int side) {
+  static constexpr auto masks = [] {
+    std::array<std::array<std::uint32_t, 2>, D> m{};
+    for (int d = 0; d < D; ++d) m[d] = {slab_bits<D>(d, -1), slab_bits<D>(d, 1)};
+    return m;
+  }();
+  return masks[axis][side > 0];
+}
+
 template <int D>
 template <bool pair>
 void Engine<D>::scan_cells(std::int32_t i, std::int32_t other, bool full, int axis, int side) {
@@ -995,61 +1020,58 @@ void Engine<D>::scan_cells(std::int32_t i, std::int32_t other, bool full, int ax
   if constexpr (pair)
     for (int d = 0; d < D; ++d) xo[d] = particles_[other].position[d];  // at now_ too
   const int n = cells_per_side_;
+  const std::int16_t* cell = schedule_[i].cell;
+  // The three cells along each axis (c - 1, c, c + 1, periodically wrapped) and the image
+  // shift of each, by selects (whether a cell is at the box's edge is unpredictable).
   std::int32_t coord[D][3];
   double shift[D][3];
-  for (int d = 0; d < D; ++d)
-    for (int o = -1; o <= 1; ++o) {
-      std::int32_t c = schedule_[i].cell[d] + o;
-      double s = 0.0;
-      if (c < 0) { c += n; s = -box_side_; }
-      else if (c >= n) { c -= n; s = box_side_; }
-      coord[d][o + 1] = c;
-      shift[d][o + 1] = s;
-    }
-  int lo[D], hi[D];
-  for (int d = 0; d < D; ++d) { lo[d] = 0; hi[d] = 2; }
-  if (!full) lo[axis] = hi[axis] = side + 1;
+  for (int d = 0; d < D; ++d) {
+    const std::int32_t c = cell[d];
+    const bool low = c == 0, high = c == n - 1;
+    coord[d][0] = low ? n - 1 : c - 1;
+    coord[d][1] = c;
+    coord[d][2] = high ? 0 : c + 1;
+    shift[d][0] = low ? -box_side_ : 0.0;
+    shift[d][1] = 0.0;
+    shift[d][2] = high ? box_side_ : 0.0;
+  }
   // Gather the occupied cells first: one load of the occupancy bits per row of three cells
   // along x, then a visit of the set bits only (at the occupancies of dilute gases, "is this
-  // cell empty" is a coin toss the branch predictor keeps losing, and most cells are).
+  // cell empty" is a coin toss the branch predictor keeps losing, and most cells are). Every
+  // row of the 3^D block is read, each into the bits of its cells at the fixed places
+  // cell_bit = a0 + 3 a1 + 9 a2 (a_d = 0, 1, 2 for c_d - 1, c_d, c_d + 1), and a slab keeps its
+  // cells by a mask: fixed loops, no per-row bookkeeping (these bits are in the cache, or
+  // requested ahead with the whole block by prefetch_cells).
   constexpr int most = D == 2 ? 9 : 27;
-  constexpr int rows_most = most / 3;
-  std::int32_t heads[most];
-  std::int8_t offsets[most][D];
-  std::int32_t row_start[rows_most];  // cell index of x = 0 in each row
-  std::int8_t row_offsets[rows_most][2];
   std::uint32_t occupied = 0;
-  int rows = 0;
+  std::int32_t row_start[most / 3];  // cell index of x = 0 in row a1 + 3 a2
   {
-    const int x = schedule_[i].cell[0];  // bit x is cell x - 1 (padded rows)
-    const std::uint32_t width_mask = (1u << (hi[0] - lo[0] + 1)) - 1u;
-    const int bit_shift = (x & 7) + lo[0];
-    auto add_row = [&](std::int32_t row, int a1, int a2) {
+    const int x = cell[0];  // bit x + 1 is cell x (padded rows)
+    const std::uint8_t* bits = occupied_.data() + (x >> 3);
+    const int bit_shift = x & 7;  // so that bits 0, 1, 2 are cells x - 1, x, x + 1
+    auto add_row = [&](int r, std::int32_t row) {
       std::uint64_t word;
-      std::memcpy(&word, occupied_.data() + std::size_t(row) * occupied_stride_ + (x >> 3), 8);
-      occupied |= (std::uint32_t(word >> bit_shift) & width_mask) << (3 * rows);
-      row_start[rows] = row * n;
-      row_offsets[rows][0] = std::int8_t(a1);
-      row_offsets[rows][1] = std::int8_t(a2);
-      ++rows;
+      std::memcpy(&word, bits + std::size_t(row) * occupied_stride_, 8);
+      occupied |= (std::uint32_t(word >> bit_shift) & 7u) << (3 * r);
+      row_start[r] = row * n;
     };
     if constexpr (D == 2) {
-      for (int a1 = lo[1]; a1 <= hi[1]; ++a1) add_row(coord[1][a1], a1, 0);
+      for (int a1 = 0; a1 < 3; ++a1) add_row(a1, coord[1][a1]);
     } else {
-      for (int a2 = lo[2]; a2 <= hi[2]; ++a2)
-        for (int a1 = lo[1]; a1 <= hi[1]; ++a1) add_row(coord[2][a2] * n + coord[1][a1], a1, a2);
+      for (int a2 = 0; a2 < 3; ++a2)
+        for (int a1 = 0; a1 < 3; ++a1) add_row(a1 + 3 * a2, coord[2][a2] * n + coord[1][a1]);
     }
+    if (!full) occupied &= slab_mask(axis, side);
   }
+  std::int32_t heads[most];
+  std::uint8_t bit_of[most];
   int found = 0;
   while (occupied != 0) {
     const int k = __builtin_ctz(occupied);
     occupied &= occupied - 1u;
-    const int row = k / 3, a0 = lo[0] + k % 3;
-    heads[found] = cell_head_[row_start[row] + coord[0][a0]];
+    heads[found] = cell_head_[row_start[k / 3] + coord[0][k % 3]];
     __builtin_prefetch(&particles_[heads[found]]);  // occupied: a particle, not -1
-    offsets[found][0] = std::int8_t(a0);
-    offsets[found][1] = row_offsets[row][0];
-    if constexpr (D == 3) offsets[found][2] = row_offsets[row][1];
+    bit_of[found] = std::uint8_t(k);
     ++found;
   }
   std::int64_t candidates = 0;  // counted here, in a register (layout decisions)
@@ -1059,7 +1081,7 @@ void Engine<D>::scan_cells(std::int32_t i, std::int32_t other, bool full, int ax
   if constexpr (pair) best_other = {search_bound(other), -1, PairEventKind::none};
   for (int k = 0; k < found; ++k) {
     double s[D];
-    for (int d = 0; d < D; ++d) s[d] = shift[d][offsets[k][d]];
+    for (int d = 0, place = bit_of[k]; d < D; ++d, place /= 3) s[d] = shift[d][place % 3];
     std::int32_t j = heads[k];
     do {
       if (j != i) consider_pair(i, xi, j, s, best_i);

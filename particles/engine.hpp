@@ -209,6 +209,8 @@ class Engine {
   // Cell mode: the scan of i, and with `pair` the same scan for `other` (in i's cell) at once.
   template <bool pair>
   void scan_cells(std::int32_t i, std::int32_t other, bool full, int axis, int side);
+  // scan_cells' occupancy bits of the slab entered along `axis` towards `side` (+-1).
+  static std::uint32_t slab_mask(int axis, int side);
   // A search's best event so far: its time (the bound for the candidates after it) and kind.
   struct Best {
     double bound;
