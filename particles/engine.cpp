@@ -986,16 +986,20 @@ void Engine<D>::scan_pair(std::int32_t i, std::int32_t j) {
 }
 
 namespace {
-// The cells of a slab in scan_cells' bit layout (cell_bit = a0 + 3 a1 + 9 a2): those whose
-// a_axis is 1 + side.
+// scan_cells' bit layout: bit k = a0 + 3 a1 + 9 a2 is the cell at offset a_d - 1 along axis d.
+constexpr std::array<std::array<std::uint8_t, 3>, 27> cell_places = [] {
+  std::array<std::array<std::uint8_t, 3>, 27> places{};
+  for (int k = 0; k < 27; ++k)
+    places[k] = {std::uint8_t(k % 3), std::uint8_t(k / 3 % 3), std::uint8_t(k / 9)};
+  return places;
+}();
+
+// The cells of a slab in that layout: those whose a_axis is 1 + side.
 template <int D>
 constexpr std::uint32_t slab_bits(int axis, int side) {
   std::uint32_t mask = 0;
-  for (int k = 0; k < (D == 2 ? 9 : 27); ++k) {
-    int place = k;
-    for (int d = 0; d < axis; ++d) place /= 3;
-    if (place % 3 == 1 + side) mask |= 1u << k;
-  }
+  for (int k = 0; k < (D == 2 ? 9 : 27); ++k)
+    if (cell_places[k][axis] == 1 + side) mask |= 1u << k;
   return mask;
 }
 }  // namespace
@@ -1022,44 +1026,48 @@ void Engine<D>::scan_cells(std::int32_t i, std::int32_t other, bool full, int ax
   const int n = cells_per_side_;
   const std::int16_t* cell = schedule_[i].cell;
   // The three cells along each axis (c - 1, c, c + 1, periodically wrapped) and the image
-  // shift of each, by selects (whether a cell is at the box's edge is unpredictable).
+  // shift of each, by arithmetic rather than branches (whether a cell is at the box's edge is
+  // unpredictable).
   std::int32_t coord[D][3];
   double shift[D][3];
   for (int d = 0; d < D; ++d) {
     const std::int32_t c = cell[d];
-    const bool low = c == 0, high = c == n - 1;
-    coord[d][0] = low ? n - 1 : c - 1;
+    const std::int32_t low = -std::int32_t(c == 0), high = -std::int32_t(c == n - 1);  // 0 or -1
+    coord[d][0] = c - 1 + (n & low);
     coord[d][1] = c;
-    coord[d][2] = high ? 0 : c + 1;
-    shift[d][0] = low ? -box_side_ : 0.0;
+    coord[d][2] = (c + 1) & ~high;
+    shift[d][0] = double(low) * box_side_;
     shift[d][1] = 0.0;
-    shift[d][2] = high ? box_side_ : 0.0;
+    shift[d][2] = double(-high) * box_side_;
   }
   // Gather the occupied cells first: one load of the occupancy bits per row of three cells
   // along x, then a visit of the set bits only (at the occupancies of dilute gases, "is this
   // cell empty" is a coin toss the branch predictor keeps losing, and most cells are). Every
   // row of the 3^D block is read, each into the bits of its cells at the fixed places
-  // cell_bit = a0 + 3 a1 + 9 a2 (a_d = 0, 1, 2 for c_d - 1, c_d, c_d + 1), and a slab keeps its
-  // cells by a mask: fixed loops, no per-row bookkeeping (these bits are in the cache, or
-  // requested ahead with the whole block by prefetch_cells).
+  // a0 + 3 a1 + 9 a2 (a_d = 0, 1, 2 for c_d - 1, c_d, c_d + 1), and a slab keeps its cells by a
+  // mask: fixed loops, no per-row bookkeeping (these bits are in the cache, or requested ahead
+  // with the whole block by prefetch_cells).
   constexpr int most = D == 2 ? 9 : 27;
   std::uint32_t occupied = 0;
-  std::int32_t row_start[most / 3];  // cell index of x = 0 in row a1 + 3 a2
   {
     const int x = cell[0];  // bit x + 1 is cell x (padded rows)
     const std::uint8_t* bits = occupied_.data() + (x >> 3);
     const int bit_shift = x & 7;  // so that bits 0, 1, 2 are cells x - 1, x, x + 1
-    auto add_row = [&](int r, std::int32_t row) {
+    auto row_bits = [&](std::size_t offset) {
       std::uint64_t word;
-      std::memcpy(&word, bits + std::size_t(row) * occupied_stride_, 8);
-      occupied |= (std::uint32_t(word >> bit_shift) & 7u) << (3 * r);
-      row_start[r] = row * n;
+      std::memcpy(&word, bits + offset, 8);
+      return std::uint32_t(word >> bit_shift) & 7u;
     };
+    std::size_t y_offset[3];
+    for (int a = 0; a < 3; ++a) y_offset[a] = std::size_t(coord[1][a]) * occupied_stride_;
     if constexpr (D == 2) {
-      for (int a1 = 0; a1 < 3; ++a1) add_row(a1, coord[1][a1]);
+      for (int a1 = 0; a1 < 3; ++a1) occupied |= row_bits(y_offset[a1]) << (3 * a1);
     } else {
-      for (int a2 = 0; a2 < 3; ++a2)
-        for (int a1 = 0; a1 < 3; ++a1) add_row(a1 + 3 * a2, coord[2][a2] * n + coord[1][a1]);
+      for (int a2 = 0; a2 < 3; ++a2) {
+        const std::size_t z_offset = std::size_t(coord[2][a2]) * std::size_t(n) * occupied_stride_;
+        for (int a1 = 0; a1 < 3; ++a1)
+          occupied |= row_bits(z_offset + y_offset[a1]) << (3 * a1 + 9 * a2);
+      }
     }
     if (!full) occupied &= slab_mask(axis, side);
   }
@@ -1069,7 +1077,10 @@ void Engine<D>::scan_cells(std::int32_t i, std::int32_t other, bool full, int ax
   while (occupied != 0) {
     const int k = __builtin_ctz(occupied);
     occupied &= occupied - 1u;
-    heads[found] = cell_head_[row_start[k / 3] + coord[0][k % 3]];
+    const std::uint8_t* a = cell_places[k].data();
+    std::int32_t index = coord[D - 1][a[D - 1]];
+    for (int d = D - 2; d >= 0; --d) index = index * n + coord[d][a[d]];
+    heads[found] = cell_head_[index];
     __builtin_prefetch(&particles_[heads[found]]);  // occupied: a particle, not -1
     bit_of[found] = std::uint8_t(k);
     ++found;
@@ -1081,7 +1092,7 @@ void Engine<D>::scan_cells(std::int32_t i, std::int32_t other, bool full, int ax
   if constexpr (pair) best_other = {search_bound(other), -1, PairEventKind::none};
   for (int k = 0; k < found; ++k) {
     double s[D];
-    for (int d = 0, place = bit_of[k]; d < D; ++d, place /= 3) s[d] = shift[d][place % 3];
+    for (int d = 0; d < D; ++d) s[d] = shift[d][cell_places[bit_of[k]][d]];
     std::int32_t j = heads[k];
     do {
       if (j != i) consider_pair(i, xi, j, s, best_i);
