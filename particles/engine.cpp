@@ -732,9 +732,11 @@ void Engine<D>::predict_cell_crossing(std::int32_t i) {
   auto& axis_time = schedule_[i].axis_time;
   for (int d = 0; d < D; ++d) {
     const double v = p.velocity[d];
-    const bool forward = v > 0.0;
-    const double face = (schedule_[i].cell[d] + (forward ? 1 : 0)) * cell_side_;
-    double distance = forward ? face - p.position[d] : p.position[d] - face;
+    const int forward = v > 0.0;
+    const double face = (schedule_[i].cell[d] + forward) * cell_side_;
+    // face - x forward, x - face backward (a negation is exact); by arithmetic, as the
+    // direction is unpredictable.
+    double distance = (face - p.position[d]) * double(2 * forward - 1);
     distance = distance < 0.0 ? 0.0 : distance;
     const double speed = std::abs(v);
     axis_time[d] = speed > 0.0 ? p.time + distance / speed : never;
@@ -744,7 +746,7 @@ void Engine<D>::predict_cell_crossing(std::int32_t i) {
 
 template <int D>
 void Engine<D>::select_cell_crossing(std::int32_t i) {
-  // By selects rather than branches: which axis wins is unpredictable.
+  // By selects and arithmetic rather than branches: which axis wins is unpredictable.
   Schedule& s = schedule_[i];
   const auto& axis_time = s.axis_time;
   double best = axis_time[0];
@@ -752,7 +754,7 @@ void Engine<D>::select_cell_crossing(std::int32_t i) {
   for (int d = 1; d < D; ++d) {
     const bool earlier = axis_time[d] < best;
     best = earlier ? axis_time[d] : best;
-    axis = earlier ? d : axis;
+    axis += (d - axis) & -int(earlier);
   }
   s.cross_axis = std::uint8_t(axis);
 }
@@ -1286,22 +1288,17 @@ void Engine<D>::handle_cell_crossing(std::int32_t i) {
   now_ = s.axis_time[axis];
   advance_particle(p);
   remove_from_cell(i);
-  const int side = p.velocity[axis] > 0.0 ? 1 : -1;
-  // Put the particle exactly on the face it crosses, so cell and position always agree.
-  if (side > 0) {
-    if (++s.cell[axis] == cells_per_side_) {
-      s.cell[axis] = 0;
-      p.position[axis] = 0.0;
-    } else {
-      p.position[axis] = s.cell[axis] * cell_side_;
-    }
-  } else {
-    p.position[axis] = s.cell[axis] * cell_side_;
-    if (--s.cell[axis] < 0) {
-      s.cell[axis] = cells_per_side_ - 1;
-      p.position[axis] = cells_per_side_ * cell_side_;
-    }
-  }
+  // Put the particle exactly on the face it crosses, so cell and position always agree: the
+  // new cell's lower face going up (0 after wrapping), its upper face going down (the box side
+  // after wrapping). By arithmetic: the direction is unpredictable.
+  const int up = p.velocity[axis] > 0.0;
+  const int side = 2 * up - 1;
+  const int n = cells_per_side_;
+  int cell = s.cell[axis] + side;
+  cell += n & -int(cell < 0);
+  cell &= -int(cell != n);
+  s.cell[axis] = std::int16_t(cell);
+  p.position[axis] = (cell + 1 - up) * cell_side_;
   insert_in_cell(i);
   ++counts_.cell_crossing;
   // Only the slab of cells that has just come into range can hold new partners.
