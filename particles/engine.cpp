@@ -466,7 +466,10 @@ void Engine<D>::list_push(std::int32_t& head, std::int32_t i, std::int32_t slot)
   QueueLinks& own = links(i);
   own.previous = -1;
   own.next = head;
-  if (head >= 0) links(head).previous = i;
+  // The old head (if any) points back to i; an empty list rewrites particle 0's link with its
+  // own value instead of a branch (whether the bucket is empty is unpredictable).
+  QueueLinks& old_head = links(std::max(head, 0));
+  old_head.previous = head >= 0 ? i : old_head.previous;
   head = i;
   own.slot = slot;
 }
@@ -548,7 +551,11 @@ void Engine<D>::heap_sift_down(std::size_t k) {
 template <int D>
 void Engine<D>::queue_insert(std::int32_t i) {
   const double time = event_time(i);
-  const std::int64_t b = bucket_of(time);
+  queue_insert(i, time, bucket_of(time));
+}
+
+template <int D>
+void Engine<D>::queue_insert(std::int32_t i, double time, std::int64_t b) {
   if (b <= base_bucket_)
     heap_push(i, time);
   else if (b - base_bucket_ > bucket_mask_)
@@ -608,7 +615,8 @@ void Engine<D>::queue_remove(std::int32_t i) {
 template <int D>
 void Engine<D>::queue_update(std::int32_t i) {
   const double time = event_time(i);
-  if (links(i).slot == slot_heap && bucket_of(time) <= base_bucket_) {
+  const std::int64_t b = bucket_of(time);
+  if (links(i).slot == slot_heap && b <= base_bucket_) {
     const std::size_t k = std::size_t(links(i).next);
     const double old = heap_[k].time;
     heap_[k].time = time;
@@ -618,7 +626,7 @@ void Engine<D>::queue_update(std::int32_t i) {
       heap_sift_down(k);
   } else {
     queue_remove(i);
-    queue_insert(i);
+    queue_insert(i, time, b);
   }
   if (heap_.empty()) queue_refill();
 }

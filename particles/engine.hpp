@@ -273,6 +273,7 @@ class Engine {
   void queue_build();
   void queue_update(std::int32_t i);
   void queue_insert(std::int32_t i);
+  void queue_insert(std::int32_t i, double time, std::int64_t bucket);  // bucket_of(time)
   void queue_remove(std::int32_t i);
   void queue_refill();
   void redistribute_overflow();
