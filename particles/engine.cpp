@@ -468,8 +468,9 @@ void Engine<D>::list_push(std::int32_t& head, std::int32_t i, std::int32_t slot)
   own.next = head;
   // The old head (if any) points back to i; an empty list rewrites particle 0's link with its
   // own value instead of a branch (whether the bucket is empty is unpredictable).
-  QueueLinks& old_head = links(std::max(head, 0));
-  old_head.previous = head >= 0 ? i : old_head.previous;
+  const std::int32_t empty = head >> 31;  // -1 if the list is empty, else 0
+  QueueLinks& old_head = links(head & ~empty);
+  old_head.previous = (i & ~empty) | (old_head.previous & empty);
   head = i;
   own.slot = slot;
 }
