@@ -82,6 +82,36 @@ inline void vector_sqrt(V& x) {  // in place: a 64-byte vector passed by value c
   std::memcpy(&x, part, sizeof(V));
 }
 
+// Bit l set for each lane l of a vector compare's result (lanes of 64 bits, all ones or all
+// zeros) in one or two instructions: GCC 12 turns a lane-by-lane loop into an extraction and a
+// shift per lane.
+template <class M>
+inline unsigned lane_bits(const M& m) {
+  static_assert(sizeof(M) % 16 == 0 && sizeof(M) <= 64);
+  unsigned bits = 0;
+#if defined(__AVX512F__)
+  if constexpr (sizeof(M) == 64) {
+    __m512i v;
+    std::memcpy(&v, &m, sizeof v);
+    return unsigned(_mm512_test_epi64_mask(v, v));
+  }
+#endif
+#if defined(__AVX__)
+  if constexpr (sizeof(M) % 32 == 0) {
+    __m256d part[sizeof(M) / 32];
+    std::memcpy(part, &m, sizeof(M));
+    for (std::size_t k = 0; k < sizeof(M) / 32; ++k)
+      bits |= unsigned(_mm256_movemask_pd(part[k])) << (4 * k);
+    return bits;
+  }
+#endif
+  __m128d part[sizeof(M) / 16];
+  std::memcpy(part, &m, sizeof(M));
+  for (std::size_t k = 0; k < sizeof(M) / 16; ++k)
+    bits |= unsigned(_mm_movemask_pd(part[k])) << (2 * k);
+  return bits;
+}
+
 // The automatic neighbour-list skin (0: cells only) for a packing fraction: lists pay off once
 // a scan of the 3^D cells holds several times more candidates than the range sphere
 // (measured with bench_particles, see particles/README.md).
@@ -909,8 +939,7 @@ void Engine<D>::scan_list(std::int32_t i) {
       const vm step_possible = ~(r2 + window * (2.0 * approach + window * speed2) < width2_);
       pass = near_inside ? (core_possible | step_possible) : pass;
     }
-    unsigned bits = 0;
-    for (int l = 0; l < lanes; ++l) bits |= unsigned(pass[l] & 1) << l;
+    unsigned bits = lane_bits(pass);
     bits &= (1u << std::min(lanes, n - k)) - 1u;
     if (bits == 0) continue;
     // The predictions of the whole block in vector form: predict_pair's expressions, lane by
