@@ -496,11 +496,13 @@ void Engine<D>::list_push(std::int32_t& head, std::int32_t i, std::int32_t slot)
   QueueLinks& own = links(i);
   own.previous = -1;
   own.next = head;
-  // The old head (if any) points back to i; an empty list rewrites particle 0's link with its
-  // own value instead of a branch (whether the bucket is empty is unpredictable).
-  const std::int32_t empty = head >> 31;  // -1 if the list is empty, else 0
-  QueueLinks& old_head = links(head & ~empty);
-  old_head.previous = (i & ~empty) | (old_head.previous & empty);
+  // The old head (if any) points back to i; for an empty list the store goes to a spare link
+  // instead. The address is chosen by integer masks, not a branch (whether the bucket is empty
+  // is unpredictable), and nothing is loaded (the old head's line may be far).
+  const auto empty = std::uintptr_t(std::intptr_t(head >> 31));  // all ones if empty, else 0
+  const auto old_head = reinterpret_cast<std::uintptr_t>(&links(head & ~std::int32_t(empty)));
+  const auto spare = reinterpret_cast<std::uintptr_t>(&spare_links_);
+  reinterpret_cast<QueueLinks*>((old_head & ~empty) | (spare & empty))->previous = i;
   head = i;
   own.slot = slot;
 }

@@ -313,6 +313,7 @@ class Engine {
   std::vector<std::int32_t> original_id_;  // input index of each (renumbered) particle
   std::vector<HeapEntry> heap_;               // the current bucket, as a heap
   QueueLinks& links(std::int32_t i) { return schedule_[i].links; }
+  QueueLinks spare_links_{};  // where list_push's back link goes when the list was empty
   const QueueLinks& links(std::int32_t i) const { return schedule_[i].links; }
   std::vector<std::int32_t> bucket_head_;      // first particle of each bucket's list
   std::int32_t overflow_head_ = -1;
