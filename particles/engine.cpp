@@ -136,6 +136,14 @@ constexpr std::size_t pending_capacity = 128;
 // QueueLinks::slot of a particle not in a bucket list: in the current bucket's heap, in the
 // overflow list, or in the log of deferred insertions.
 constexpr std::int32_t slot_heap = -1, slot_overflow = -2, slot_deferred = -3;
+// The 3^D block of cells around a cell in a fixed order: entry k = a0 + 3 a1 + 9 a2 is the
+// cell at offset a_d - 1 along axis d (scan_cells' bit layout, for_each_neighbour_cell's order).
+constexpr std::array<std::array<std::uint8_t, 3>, 27> cell_places = [] {
+  std::array<std::array<std::uint8_t, 3>, 27> places{};
+  for (int k = 0; k < 27; ++k)
+    places[k] = {std::uint8_t(k % 3), std::uint8_t(k / 3 % 3), std::uint8_t(k / 9)};
+  return places;
+}();
 }  // namespace
 
 // Calls visit(cell index, periodic shift[D]) for the 3^D cells around `cell` (itself included);
@@ -145,22 +153,33 @@ template <int D>
 template <class Visit>
 void Engine<D>::for_each_neighbour_cell(const std::int16_t* cell, Visit&& visit) const {
   const int n = cells_per_side_;
-  int total = 1;
-  for (int d = 0; d < D; ++d) total *= 3;
-  for (int k = 0; k < total; ++k) {
-    std::int16_t c[D];
-    double shift[D];
-    int code = k;
-    for (int d = 0; d < D; ++d) {
-      const int o = code % 3 - 1;
-      code /= 3;
-      int x = cell[d] + o;
-      shift[d] = 0.0;
-      if (x < 0) { x += n; shift[d] = -box_side_; }
-      else if (x >= n) { x -= n; shift[d] = box_side_; }
-      c[d] = std::int16_t(x);
-    }
-    visit(cell_index(c), static_cast<const double*>(shift));
+  std::int32_t coord[D][3];
+  double shift[D][3];
+  block_of(cell, coord, shift);
+  for (int k = 0; k < (D == 2 ? 9 : 27); ++k) {
+    const std::uint8_t* a = cell_places[k].data();
+    std::int32_t index = coord[D - 1][a[D - 1]];
+    for (int d = D - 2; d >= 0; --d) index = index * n + coord[d][a[d]];
+    double s[D];
+    for (int d = 0; d < D; ++d) s[d] = shift[d][a[d]];
+    visit(index, static_cast<const double*>(s));
+  }
+}
+
+template <int D>
+void Engine<D>::block_of(const std::int16_t* cell, std::int32_t (&coord)[D][3],
+                         double (&shift)[D][3]) const {
+  // By arithmetic rather than branches: whether a cell is at the box's edge is unpredictable.
+  const int n = cells_per_side_;
+  for (int d = 0; d < D; ++d) {
+    const std::int32_t c = cell[d];
+    const std::int32_t low = -std::int32_t(c == 0), high = -std::int32_t(c == n - 1);  // 0 or -1
+    coord[d][0] = c - 1 + (n & low);
+    coord[d][1] = c;
+    coord[d][2] = (c + 1) & ~high;
+    shift[d][0] = double(low) * box_side_;
+    shift[d][1] = 0.0;
+    shift[d][2] = double(-high) * box_side_;
   }
 }
 
@@ -401,10 +420,9 @@ void Engine<D>::for_each_within_list_range(std::int32_t i, Visit&& visit) const 
   int n = 0;
   for_each_neighbour_cell(schedule_[i].cell, [&](std::int32_t cell, const double* shift) {
     heads[n] = cell_head_[cell];
-    if (heads[n] >= 0) {
-      __builtin_prefetch(&particles_[heads[n]]);
-      __builtin_prefetch(&anchor_[heads[n]]);
-    }
+    const std::int32_t first = heads[n] & ~(heads[n] >> 31);  // an empty cell requests particle 0
+    __builtin_prefetch(&particles_[first]);
+    __builtin_prefetch(&anchor_[first]);
     for (int d = 0; d < D; ++d) shifts[n][d] = shift[d];
     ++n;
   });
@@ -1028,15 +1046,8 @@ void Engine<D>::scan_pair(std::int32_t i, std::int32_t j) {
 }
 
 namespace {
-// scan_cells' bit layout: bit k = a0 + 3 a1 + 9 a2 is the cell at offset a_d - 1 along axis d.
-constexpr std::array<std::array<std::uint8_t, 3>, 27> cell_places = [] {
-  std::array<std::array<std::uint8_t, 3>, 27> places{};
-  for (int k = 0; k < 27; ++k)
-    places[k] = {std::uint8_t(k % 3), std::uint8_t(k / 3 % 3), std::uint8_t(k / 9)};
-  return places;
-}();
 
-// The cells of a slab in that layout: those whose a_axis is 1 + side.
+// The cells of a slab in scan_cells' layout (cell_places): those whose a_axis is 1 + side.
 template <int D>
 constexpr std::uint32_t slab_bits(int axis, int side) {
   std::uint32_t mask = 0;
@@ -1067,21 +1078,9 @@ void Engine<D>::scan_cells(std::int32_t i, std::int32_t other, bool full, int ax
     for (int d = 0; d < D; ++d) xo[d] = particles_[other].position[d];  // at now_ too
   const int n = cells_per_side_;
   const std::int16_t* cell = schedule_[i].cell;
-  // The three cells along each axis (c - 1, c, c + 1, periodically wrapped) and the image
-  // shift of each, by arithmetic rather than branches (whether a cell is at the box's edge is
-  // unpredictable).
   std::int32_t coord[D][3];
   double shift[D][3];
-  for (int d = 0; d < D; ++d) {
-    const std::int32_t c = cell[d];
-    const std::int32_t low = -std::int32_t(c == 0), high = -std::int32_t(c == n - 1);  // 0 or -1
-    coord[d][0] = c - 1 + (n & low);
-    coord[d][1] = c;
-    coord[d][2] = (c + 1) & ~high;
-    shift[d][0] = double(low) * box_side_;
-    shift[d][1] = 0.0;
-    shift[d][2] = double(-high) * box_side_;
-  }
+  block_of(cell, coord, shift);
   // Gather the occupied cells first: one load of the occupancy bits per row of three cells
   // along x, then a visit of the set bits only (at the occupancies of dilute gases, "is this
   // cell empty" is a coin toss the branch predictor keeps losing, and most cells are). Every

@@ -260,6 +260,9 @@ class Engine {
   std::int32_t cell_index(const std::int16_t* cell) const;
   template <class Visit>
   void for_each_neighbour_cell(const std::int16_t* cell, Visit&& visit) const;
+  // The three cells along each axis around `cell` (c - 1, c, c + 1, periodically wrapped) and
+  // the shift of each (what a position there must lose to come next to `cell`).
+  void block_of(const std::int16_t* cell, std::int32_t (&coord)[D][3], double (&shift)[D][3]) const;
   void insert_in_cell(std::int32_t i);
   void remove_from_cell(std::int32_t i);
   void clear_cells();  // every cell empty (heads and occupancy bits)
