@@ -1099,13 +1099,20 @@ void Engine<D>::scan_cells(std::int32_t i, std::int32_t other, bool full, int ax
       std::memcpy(&word, bits + offset, 8);
       return std::uint32_t(word >> bit_shift) & 7u;
     };
+    // A slab across y (z) reads its one row (plane) of rows again in place of the others,
+    // whose bits the slab's mask drops: the same line, no further miss in a large system.
+    const int slab_row = 1 + side;
+    const std::int32_t across_y = -std::int32_t(!full & (axis == 1));  // -1 or 0
+    const std::int32_t across_z = -std::int32_t(!full & (axis == 2));
     std::size_t y_offset[3];
-    for (int a = 0; a < 3; ++a) y_offset[a] = std::size_t(coord[1][a]) * occupied_stride_;
+    for (int a = 0; a < 3; ++a)
+      y_offset[a] = std::size_t(coord[1][a + ((slab_row - a) & across_y)]) * occupied_stride_;
     if constexpr (D == 2) {
       for (int a1 = 0; a1 < 3; ++a1) occupied |= row_bits(y_offset[a1]) << (3 * a1);
     } else {
       for (int a2 = 0; a2 < 3; ++a2) {
-        const std::size_t z_offset = std::size_t(coord[2][a2]) * std::size_t(n) * occupied_stride_;
+        const std::size_t z_offset = std::size_t(coord[2][a2 + ((slab_row - a2) & across_z)]) *
+                                     std::size_t(n) * occupied_stride_;
         for (int a1 = 0; a1 < 3; ++a1)
           occupied |= row_bits(z_offset + y_offset[a1]) << (3 * a1 + 9 * a2);
       }
