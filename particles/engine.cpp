@@ -144,6 +144,23 @@ constexpr std::array<std::array<std::uint8_t, 3>, 27> cell_places = [] {
     places[k] = {std::uint8_t(k % 3), std::uint8_t(k / 3 % 3), std::uint8_t(k / 9)};
   return places;
 }();
+
+// The cells of a slab in scan_cells' layout (cell_places): those whose a_axis is 1 + side.
+template <int D>
+constexpr std::uint32_t slab_bits(int axis, int side) {
+  std::uint32_t mask = 0;
+  for (int k = 0; k < (D == 2 ? 9 : 27); ++k)
+    if (cell_places[k][axis] == 1 + side) mask |= 1u << k;
+  return mask;
+}
+
+// Cell coordinate c + side (side = +-1) on a periodic axis of n cells, by integer masks (the
+// direction is unpredictable).
+inline int step_cell(int c, int side, int n) {
+  c += side;
+  c += n & -int(c < 0);
+  return c & -int(c != n);
+}
 }  // namespace
 
 // Calls visit(cell index, periodic shift[D]) for the 3^D cells around `cell` (itself included);
@@ -1045,18 +1062,6 @@ void Engine<D>::scan_pair(std::int32_t i, std::int32_t j) {
   }
 }
 
-namespace {
-
-// The cells of a slab in scan_cells' layout (cell_places): those whose a_axis is 1 + side.
-template <int D>
-constexpr std::uint32_t slab_bits(int axis, int side) {
-  std::uint32_t mask = 0;
-  for (int k = 0; k < (D == 2 ? 9 : 27); ++k)
-    if (cell_places[k][axis] == 1 + side) mask |= 1u << k;
-  return mask;
-}
-}  // namespace
-
 template <int D>
 inline std::uint32_t Engine<D>::slab_mask(int axis, int side) {
   static constexpr auto masks = [] {
@@ -1340,9 +1345,7 @@ void Engine<D>::handle_cell_crossing(std::int32_t i) {
   const int up = p.velocity[axis] > 0.0;
   const int side = 2 * up - 1;
   const int n = cells_per_side_;
-  int cell = s.cell[axis] + side;
-  cell += n & -int(cell < 0);
-  cell &= -int(cell != n);
+  const int cell = step_cell(s.cell[axis], side, n);
   s.cell[axis] = std::int16_t(cell);
   p.position[axis] = (cell + 1 - up) * cell_side_;
   insert_in_cell(i);
@@ -1454,32 +1457,32 @@ template <int D>
 void Engine<D>::prefetch_cells(std::int32_t i) const {
   const Schedule& s = schedule_[i];
   const int n = cells_per_side_;
-  int c[D];
+  std::int16_t c[D];
   for (int d = 0; d < D; ++d) c[d] = s.cell[d];
   if (s.cross_time() < s.pair_time) {
     // A crossing: the neighbourhood of the cell it enters.
     const int axis = s.cross_axis;
-    if (s.cross_time() < never) {
-      c[axis] += particles_[i].velocity[axis] > 0.0 ? 1 : -1;
-      c[axis] = c[axis] < 0 ? n - 1 : (c[axis] >= n ? 0 : c[axis]);
-    }
+    if (s.cross_time() < never)
+      c[axis] = std::int16_t(step_cell(c[axis], particles_[i].velocity[axis] > 0.0 ? 1 : -1, n));
   } else if (s.partner >= 0) {
     __builtin_prefetch(&particles_[s.partner]);
     __builtin_prefetch(&schedule_[s.partner]);
   }
+  // The rows of scan_cells' block: occupancy bits and both ends of the three cell heads.
+  std::int32_t coord[D][3];
+  double shift[D][3];
+  block_of(c, coord, shift);
   const int x = c[0];
-  const int xm = x == 0 ? n - 1 : x - 1, xp = x == n - 1 ? 0 : x + 1;
   auto row = [&](std::int32_t r) {
     __builtin_prefetch(occupied_.data() + std::size_t(r) * occupied_stride_ + (x >> 3));
-    __builtin_prefetch(&cell_head_[std::size_t(r) * n + xm]);
-    __builtin_prefetch(&cell_head_[std::size_t(r) * n + xp]);
+    __builtin_prefetch(&cell_head_[std::size_t(r) * n + coord[0][0]]);
+    __builtin_prefetch(&cell_head_[std::size_t(r) * n + coord[0][2]]);
   };
-  auto wrap = [&](int v) { return v < 0 ? v + n : (v >= n ? v - n : v); };
   if constexpr (D == 2) {
-    for (int o = -1; o <= 1; ++o) row(wrap(c[1] + o));
+    for (int a1 = 0; a1 < 3; ++a1) row(coord[1][a1]);
   } else {
-    for (int o2 = -1; o2 <= 1; ++o2)
-      for (int o1 = -1; o1 <= 1; ++o1) row(wrap(c[2] + o2) * n + wrap(c[1] + o1));
+    for (int a2 = 0; a2 < 3; ++a2)
+      for (int a1 = 0; a1 < 3; ++a1) row(coord[2][a2] * n + coord[1][a1]);
   }
 }
 
