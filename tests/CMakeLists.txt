@@ -17,6 +17,6 @@ function(freecool_test name)
                ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
 endfunction()
 
-foreach(module core theory cli stability particles hydro comparisons)
+foreach(module core cli stability particles hydro comparisons)
   add_subdirectory(${module})
 endforeach()

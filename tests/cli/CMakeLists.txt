@@ -1,1 +1,1 @@
-freecool_test(cli_tests SOURCES cli_test.cpp LIBS freecool_core)
+freecool_test(cli_test SOURCES cli_test.cpp LIBS freecool_core)

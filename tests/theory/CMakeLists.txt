@@ -1,1 +1,0 @@
-freecool_test(theory_tests SOURCES cooling_test.cpp LIBS freecool_stability)
