@@ -16,6 +16,7 @@
 #include <set>
 #include <sstream>
 
+#include "core/geometry.hpp"
 #include "core/kinetic.hpp"
 
 namespace freecool {
@@ -380,22 +381,7 @@ void check_known_keys(std::string_view source, const toml::table& root) {
 }
 
 void check_derived(std::string_view source, const Case& c) {
-  const double side = c.box_side();
-  const double width = c.potential.width;
-  if (!(side > 2.0 * width))
-    fail(source,
-         fmt::format("key 'system.packing_fraction' = {}: the box side L = {:.4g} from N = {} "
-                     "must exceed twice the step radius (2 omega = {}); use more particles or "
-                     "a lower packing fraction",
-                     c.system.packing_fraction, side, c.system.particles, 2.0 * width));
-  const double spacing = c.lattice_nearest_distance();
-  if (!(spacing > 1.0))
-    fail(source,
-         fmt::format("key 'system.packing_fraction' = {} is too large for the preparation "
-                     "lattice ({} with N = {}): nearest-neighbour distance {:.4g} must exceed one "
-                     "diameter",
-                     c.system.packing_fraction, c.system.dimension == 2 ? "square" : "FCC",
-                     c.system.particles, spacing));
+  if (const auto problem = geometry_problem(c); !problem.empty()) fail(source, problem);
   const auto& run = c.run;
   if (!run.stop_tau && !run.stop_collisions_per_particle && !run.stop_temperature &&
       !run.stop_wall_seconds)
@@ -430,12 +416,7 @@ double Case::enskog_time() const {
 }
 
 double Case::lattice_nearest_distance() const {
-  const double side = box_side();
-  const double n = double(system.particles);
-  if (system.dimension == 2) return side / std::ceil(std::sqrt(n) - 1e-9);
-  // FCC: 4 sites per cubic cell of side a; nearest neighbours at a / sqrt(2).
-  const double cells = std::ceil(std::cbrt(n / 4.0) - 1e-9);
-  return side / cells / std::sqrt(2.0);
+  return preparation_lattice(system.dimension, system.particles, box_side()).nearest_distance;
 }
 
 Case parse_case(std::string_view toml_text, std::string_view source_name,

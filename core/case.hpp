@@ -93,7 +93,7 @@ struct Case {
   double number_density() const;   // n = N / L^D
   double enskog_time() const;      // t_E at T0 = 1
   // Nearest-neighbour distance of the preparation lattice (square in 2D, FCC in 3D) that
-  // holds N particles in the box; must exceed one diameter.
+  // holds N particles in the box (core/geometry.hpp); must exceed one diameter.
   double lattice_nearest_distance() const;
   bool dissipative() const { return system.restitution < 1.0; }
 };

@@ -8,6 +8,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "core/geometry.hpp"
 #include "core/kinetic.hpp"
 
 namespace freecool::particles {
@@ -26,29 +27,21 @@ EngineParameters engine_parameters(const Case& run_case, const EngineTuning& tun
 }
 
 std::vector<double> lattice_positions(int dimension, std::int64_t particles, double box_side) {
+  const Lattice lattice = preparation_lattice(dimension, particles, box_side);
+  const double packing_fraction =
+      kinetic::particle_volume(dimension) * double(particles) / std::pow(box_side, dimension);
+  require_lattice_fits(lattice, particles, packing_fraction);
+  const std::int64_t per_side = lattice.cells_per_side;
+  const double cell = lattice.cell_side;
   std::vector<double> sites;
-  double spacing = 0.0, max_packing = 0.0;
-  std::int64_t per_side = 0;
+  sites.reserve(std::size_t(lattice.sites()) * dimension);
   if (dimension == 2) {
-    per_side = std::int64_t(std::ceil(std::sqrt(double(particles))));
-    while (per_side * per_side < particles) ++per_side;
-    while (per_side > 1 && (per_side - 1) * (per_side - 1) >= particles) --per_side;
-    spacing = box_side / double(per_side);
-    max_packing = double(particles) * kinetic::particle_volume(2) / double(per_side * per_side);
     for (std::int64_t y = 0; y < per_side; ++y)
       for (std::int64_t x = 0; x < per_side; ++x) {
-        sites.push_back((x + 0.5) * spacing);
-        sites.push_back((y + 0.5) * spacing);
+        sites.push_back((x + 0.5) * cell);
+        sites.push_back((y + 0.5) * cell);
       }
   } else {
-    per_side = std::int64_t(std::ceil(std::cbrt(double(particles) / 4.0)));
-    while (4 * per_side * per_side * per_side < particles) ++per_side;
-    while (per_side > 1 && 4 * (per_side - 1) * (per_side - 1) * (per_side - 1) >= particles)
-      --per_side;
-    const double cell = box_side / double(per_side);
-    spacing = cell / std::sqrt(2.0);  // FCC nearest-neighbour distance
-    const double cube = double(per_side) * std::sqrt(2.0);
-    max_packing = double(particles) * kinetic::particle_volume(3) / (cube * cube * cube);
     const double basis[4][3] = {{0, 0, 0}, {0.5, 0.5, 0}, {0.5, 0, 0.5}, {0, 0.5, 0.5}};
     for (std::int64_t z = 0; z < per_side; ++z)
       for (std::int64_t y = 0; y < per_side; ++y)
@@ -59,12 +52,6 @@ std::vector<double> lattice_positions(int dimension, std::int64_t particles, dou
             sites.push_back((z + b[2] + 0.25) * cell);
           }
   }
-  if (spacing < 1.0)
-    throw InputError(fmt::format(
-        "system.packing_fraction = {}: too large for the {} lattice start with N = {} "
-        "(nearest-neighbour distance {:.4g} < 1 diameter); allowed: packing_fraction <= {:.6g}",
-        kinetic::particle_volume(dimension) * double(particles) / std::pow(box_side, dimension),
-        dimension == 2 ? "square" : "FCC", particles, spacing, max_packing));
   const std::int64_t available = std::int64_t(sites.size()) / dimension;
   std::vector<double> positions;
   positions.reserve(std::size_t(particles) * dimension);
@@ -107,7 +94,8 @@ void validate_particle_case(const Case& run_case) {
         "least 3 interaction ranges ({:.4g}) wide; use more particles{}",
         s.particles, side, s.packing_fraction, 3.0 * range,
         run_case.potential.phi != 0.0 ? " or a smaller potential.width" : ""));
-  lattice_positions(s.dimension, s.particles, side);  // throws if the lattice does not fit
+  require_lattice_fits(preparation_lattice(s.dimension, s.particles, side), s.particles,
+                       s.packing_fraction);
 }
 
 template <int D>

@@ -1,1 +1,2 @@
 freecool_test(core_test SOURCES kinetic_test.cpp case_test.cpp h5_test.cpp LIBS freecool_core)
+freecool_test(core_geometry_test SOURCES geometry_test.cpp LIBS freecool_core)
