@@ -13,6 +13,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/case_identity.hpp"
 #include "core/clock.hpp"
 #include "core/h5.hpp"
 #include "core/kinetic.hpp"
@@ -104,33 +105,6 @@ std::vector<double> sorted_snapshot_taus(const Case& c) {
   std::sort(taus.begin(), taus.end());
   taus.erase(std::unique(taus.begin(), taus.end()), taus.end());
   return taus;
-}
-
-// Keys that must agree between a checkpoint and the case it is resumed with.
-void require_same_physics(const Case& saved, const Case& now) {
-  auto check = [](const char* key, auto a, auto b) {
-    if (!(a == b))
-      throw InputError(fmt::format(
-          "--resume: the checkpoint was written for a different case ({} was {}, is now {}); "
-          "only run.stop_* and run.checkpoint_wall_seconds may change on resume",
-          key, fmt::format("{}", a), fmt::format("{}", b)));
-  };
-  check("system.dimension", saved.system.dimension, now.system.dimension);
-  check("system.particles", saved.system.particles, now.system.particles);
-  check("system.packing_fraction", saved.system.packing_fraction, now.system.packing_fraction);
-  check("system.restitution", saved.system.restitution, now.system.restitution);
-  check("potential.phi", saved.potential.phi, now.potential.phi);
-  check("potential.width", saved.potential.width, now.potential.width);
-  check("preparation.seed", saved.preparation.seed, now.preparation.seed);
-  check("preparation.equilibration_collisions", saved.preparation.equilibration_collisions,
-        now.preparation.equilibration_collisions);
-  check("run.tc", saved.run.tc, now.run.tc);
-  check("output.samples_per_decade", saved.output.samples_per_decade,
-        now.output.samples_per_decade);
-  check("output.first_tau", saved.output.first_tau, now.output.first_tau);
-  check("output.elastic_samples", saved.output.elastic_samples, now.output.elastic_samples);
-  if (sorted_snapshot_taus(saved) != sorted_snapshot_taus(now))
-    throw InputError("--resume: output.snapshots_tau differs from the checkpoint's case");
 }
 
 std::string format_duration(double seconds) {
@@ -481,7 +455,8 @@ class ParticleRun {
     if (r.get<std::int32_t>() != D)
       throw InputError("--resume: the checkpoint has a different system.dimension");
     const Case saved = parse_case(r.get_string(), "checkpoint");
-    require_same_physics(saved, case_);
+    require_same_physics(saved, case_, ResultKind::particles, "--resume",
+                         fmt::format("the checkpoint '{}'", checkpoint_path_.string()));
     engine_ = std::make_unique<Engine<D>>(engine_parameters(case_, options_.tuning), r);
     state_.series.load(r);
     const auto count = r.get<std::uint64_t>();

@@ -1,0 +1,31 @@
+// Which case keys define the physics of a result (a particle or hydro run), and the one check
+// that a result about to be continued (--resume) or reused (compare --reuse, sweeps) belongs
+// to the case at hand. Every other key is run control (stop conditions, checkpoint interval).
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/case.hpp"
+
+namespace freecool {
+
+enum class ResultKind { particles, hydro };
+
+// The dotted keys that must agree for a result of this kind, in schema order.
+std::vector<std::string> physics_keys(ResultKind kind);
+
+// A physics key whose value differs, with both values as the case file writes them.
+struct KeyDifference {
+  std::string key, saved, now;
+};
+std::vector<KeyDifference> physics_differences(const Case& saved, const Case& now,
+                                               ResultKind kind);
+
+// Throws InputError "<context>: <what> belongs to a different case (KEY was A, is now B; ...)"
+// naming every differing key, if there is one.
+void require_same_physics(const Case& saved, const Case& now, ResultKind kind,
+                          std::string_view context, std::string_view what);
+
+}  // namespace freecool
