@@ -1,6 +1,8 @@
 // Shared subcommand plumbing: the CASE/--out/--set options and the run folder.
 #include "apps/common.hpp"
 
+#include "core/run_directory.hpp"
+
 namespace freecool::apps {
 
 void add_case_options(CLI::App& command, CaseCommandOptions& options) {
@@ -18,9 +20,7 @@ Case load_case(const CaseCommandOptions& options) {
 }
 
 std::filesystem::path run_directory(const CaseCommandOptions& options, const Case& run_case) {
-  std::filesystem::path directory =
-      options.out_dir.empty() ? std::filesystem::path("runs") / run_case.name
-                              : std::filesystem::path(options.out_dir);
+  const auto directory = freecool::run_directory(options.out_dir, run_case.name);
   std::filesystem::create_directories(directory);
   return directory;
 }

@@ -28,7 +28,7 @@ void add_case_options(CLI::App& command, CaseCommandOptions& options);
 // Loads and validates the case (throws InputError).
 Case load_case(const CaseCommandOptions& options);
 
-// The run folder (created if needed): --out, or runs/<case stem>/.
+// The run folder (created if needed): --out, or runs/<case stem>/ (core/run_directory.hpp).
 std::filesystem::path run_directory(const CaseCommandOptions& options, const Case& run_case);
 
 }  // namespace freecool::apps
