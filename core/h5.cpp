@@ -90,8 +90,9 @@ void Handle::close() {
 }
 
 // ---------------------------------------------------------------- ExtendibleDataset
-ExtendibleDataset::ExtendibleDataset(Handle dataset, hid_t type, std::size_t columns)
-    : dataset_(std::move(dataset)), type_(type), columns_(columns) {}
+ExtendibleDataset::ExtendibleDataset(Handle dataset, hid_t type, std::size_t columns,
+                                     std::size_t rows)
+    : dataset_(std::move(dataset)), type_(type), columns_(columns), rows_(rows) {}
 
 void ExtendibleDataset::append(double value) { append_raw(&value, 1); }
 void ExtendibleDataset::append(std::int64_t value) {
@@ -105,6 +106,25 @@ void ExtendibleDataset::append(std::int64_t value) {
 void ExtendibleDataset::append_row(std::span<const double> row) {
   if (row.size() != columns_) throw Error("HDF5: append_row with the wrong number of columns");
   append_raw(row.data(), 1);
+}
+
+void ExtendibleDataset::append_rows(std::span<const double> values) {
+  if (values.size() % columns_ != 0) throw Error("HDF5: append_rows with a partial row");
+  if (type_ != H5T_NATIVE_DOUBLE) throw Error("HDF5: append_rows of reals to an integer series");
+  if (!values.empty()) append_raw(values.data(), values.size() / columns_);
+}
+
+void ExtendibleDataset::append_rows(std::span<const std::int64_t> values) {
+  if (values.size() % columns_ != 0) throw Error("HDF5: append_rows with a partial row");
+  if (type_ != H5T_NATIVE_INT64) throw Error("HDF5: append_rows of integers to a real series");
+  if (!values.empty()) append_raw(values.data(), values.size() / columns_);
+}
+
+void ExtendibleDataset::truncate(std::size_t rows) {
+  if (rows > rows_) throw Error("HDF5: truncate beyond the rows of a series");
+  const hsize_t dims[2] = {rows, columns_};
+  check(H5Dset_extent(dataset_.id(), dims), "H5Dset_extent");
+  rows_ = rows;
 }
 
 void ExtendibleDataset::append_raw(const void* data, std::size_t count) {
@@ -200,6 +220,24 @@ ExtendibleDataset Group::create_series(const std::string& name, std::size_t colu
                                   properties.id(), H5P_DEFAULT),
                        "H5Dcreate " + name));
   return ExtendibleDataset(std::move(dataset), type, columns);
+}
+
+ExtendibleDataset Group::open_series(const std::string& name, std::size_t columns,
+                                     bool integer) {
+  Handle dataset(check(H5Dopen2(id(), name.c_str(), H5P_DEFAULT), "H5Dopen " + name));
+  Handle space(check(H5Dget_space(dataset.id()), "H5Dget_space"));
+  const int rank = check(H5Sget_simple_extent_ndims(space.id()), "H5Sget_simple_extent_ndims");
+  hsize_t dims[2] = {0, 1}, max_dims[2] = {0, 1};
+  if (rank < 1 || rank > 2) throw Error("HDF5: " + name + " is no series");
+  check(H5Sget_simple_extent_dims(space.id(), dims, max_dims), "H5Sget_simple_extent_dims");
+  if (max_dims[0] != H5S_UNLIMITED || (rank == 2 ? dims[1] : 1) != columns)
+    throw Error(fmt::format("HDF5: {} is no extendible series of {} column(s)", name, columns));
+  const hid_t type = integer ? H5T_NATIVE_INT64 : H5T_NATIVE_DOUBLE;
+  return ExtendibleDataset(std::move(dataset), type, columns, std::size_t(dims[0]));
+}
+
+void Group::remove(const std::string& name) {
+  check(H5Ldelete(id(), name.c_str(), H5P_DEFAULT), "H5Ldelete " + name);
 }
 
 void Group::attribute(const std::string& name, double value) {
@@ -320,11 +358,13 @@ std::vector<std::string> Group::children() const {
 }
 
 // ---------------------------------------------------------------- File
-File File::create(const std::filesystem::path& path, const std::string& case_text) {
+File File::create(const std::filesystem::path& path, const std::string& case_text,
+                  Partial partial) {
   File file;
   file.final_path_ = path;
   file.partial_path_ = path;
   file.partial_path_ += ".partial";
+  file.partial_ = partial;
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
   file.handle_ = Handle(check(
       H5Fcreate(file.partial_path_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT),
@@ -335,14 +375,32 @@ File File::create(const std::filesystem::path& path, const std::string& case_tex
   return file;
 }
 
+File File::reopen(const std::filesystem::path& path, Partial partial) {
+  File file;
+  file.final_path_ = path;
+  file.partial_path_ = path;
+  file.partial_path_ += ".partial";
+  file.partial_ = partial;
+  if (!std::filesystem::exists(file.partial_path_)) {
+    if (!std::filesystem::exists(path))
+      throw Error(fmt::format("HDF5: neither {} nor {} exists", file.partial_path_.string(),
+                              path.string()));
+    std::filesystem::copy_file(path, file.partial_path_);
+  }
+  file.handle_ = Handle(check(H5Fopen(file.partial_path_.c_str(), H5F_ACC_RDWR, H5P_DEFAULT),
+                              "H5Fopen " + file.partial_path_.string()));
+  return file;
+}
+
 File::File(File&& other) noexcept
     : Group(std::move(other.handle_)),
       final_path_(std::exchange(other.final_path_, {})),
       partial_path_(std::exchange(other.partial_path_, {})),
-      committed_(other.committed_) {}
+      committed_(other.committed_),
+      partial_(other.partial_) {}
 
 File::~File() {
-  if (committed_ || partial_path_.empty()) return;
+  if (committed_ || partial_path_.empty() || partial_ == Partial::keep) return;
   handle_.close();
   std::error_code ignored;
   std::filesystem::remove(partial_path_, ignored);

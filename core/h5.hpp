@@ -43,10 +43,15 @@ class Handle {
 class ExtendibleDataset {
  public:
   ExtendibleDataset() = default;
-  ExtendibleDataset(Handle dataset, hid_t type, std::size_t columns);
+  ExtendibleDataset(Handle dataset, hid_t type, std::size_t columns, std::size_t rows = 0);
   void append(double value);
   void append(std::int64_t value);
   void append_row(std::span<const double> row);
+  // Whole rows: values.size() must be a multiple of the columns.
+  void append_rows(std::span<const double> values);
+  void append_rows(std::span<const std::int64_t> values);
+  // Cuts the dataset back to its first `rows` rows (rows <= rows()).
+  void truncate(std::size_t rows);
   std::size_t rows() const { return rows_; }
 
  private:
@@ -75,6 +80,11 @@ class Group {
   void write(const std::string& name, const std::vector<std::string>& values);
   ExtendibleDataset create_series(const std::string& name, std::size_t columns = 1,
                                   bool integer = false);
+  // An extendible dataset made by create_series, to append to (its rows as stored).
+  ExtendibleDataset open_series(const std::string& name, std::size_t columns = 1,
+                                bool integer = false);
+  // Removes a link (a dataset or a whole group) of this group.
+  void remove(const std::string& name);
 
   // Attributes on this group.
   void attribute(const std::string& name, double value);
@@ -102,11 +112,18 @@ class Group {
 
 // A result file being written. Lives at `<path>.partial` until commit() closes it and
 // renames it to `path`. Destroyed without commit (an exception, a failed run): the partial
-// file is removed. Killed: only the .partial name can remain, never the final one.
+// file is removed, unless it was made with Partial::keep (a run whose checkpoints refer to
+// it: a resume reopens it). Killed: only the .partial name can remain, never the final one.
 class File : public Group {
  public:
+  enum class Partial { remove, keep };
   // Writes the provenance attributes: case (TOML text), freecool_version, created.
-  static File create(const std::filesystem::path& path, const std::string& case_text);
+  static File create(const std::filesystem::path& path, const std::string& case_text,
+                     Partial partial = Partial::remove);
+  // Opens `<path>.partial` to continue writing it; if there is none but `path` exists (a
+  // committed result that a resumed run extends), continues a copy of `path` under the
+  // partial name, leaving `path` in place until commit(). Throws Error if neither exists.
+  static File reopen(const std::filesystem::path& path, Partial partial = Partial::keep);
   File(File&& other) noexcept;
   File& operator=(File&& other) = delete;
   ~File();
@@ -118,6 +135,7 @@ class File : public Group {
   File() = default;
   std::filesystem::path final_path_, partial_path_;
   bool committed_ = false;
+  Partial partial_ = Partial::remove;
 };
 
 // A finished result file opened for reading.

@@ -14,7 +14,7 @@ packages=(
   libhdf5-openmpi-dev                          # results: parallel HDF5 1.10
   libfftw3-dev libeigen3-dev                   # structure factors; eigenvalues
   libtomlplusplus-dev libcli11-dev libfmt-dev  # case files, command line, formatting
-  libgtest-dev                                 # tests
+  libgtest-dev libexpat1-dev                   # tests (expat parses the XDMF written)
   python3-matplotlib python3-h5py              # report figures (/usr/bin/python3)
 )
 missing=()

@@ -1,0 +1,26 @@
+// Snapshots in a result file, written when they are taken: one group <parent>/NNNN per
+// snapshot (parent "snapshots" for particles, "fields" for the hydro) with the attributes
+// time and tau, and the datasets the caller writes into it. A resumed run cuts the groups
+// back to the number its checkpoint recorded. A collective (MPI) writer would create the same
+// groups and write each dataset's rows from every rank.
+#pragma once
+
+#include <cstddef>
+#include <string>
+
+#include "core/h5.hpp"
+
+namespace freecool::output {
+
+// "NNNN": the name of snapshot `index`.
+std::string snapshot_name(std::size_t index);
+
+// Creates <parent>/NNNN (and parent on the first snapshot) with attributes time and tau.
+h5::Group create_snapshot(h5::Group& file, const std::string& parent, std::size_t index,
+                          double time, double tau);
+
+// Removes the snapshots numbered `count` and above, and parent itself if none remains.
+// Throws h5::Error if fewer than `count` are there.
+void keep_snapshots(h5::Group& file, const std::string& parent, std::size_t count);
+
+}  // namespace freecool::output
