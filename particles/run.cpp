@@ -11,13 +11,16 @@
 #include <cmath>
 #include <csignal>
 #include <fstream>
-#include <sstream>
+#include <optional>
 
 #include "core/case_identity.hpp"
 #include "core/clock.hpp"
 #include "core/h5.hpp"
 #include "core/kinetic.hpp"
 #include "core/progress.hpp"
+#include "core/snapshots.hpp"
+#include "core/time_series.hpp"
+#include "core/xdmf.hpp"
 #include "particles/preparation.hpp"
 
 namespace freecool::particles {
@@ -56,37 +59,34 @@ struct Series {
   std::vector<double> time, tau, granular_temperature, kinetic_energy, potential_energy,
       energy_dissipated, kurtosis_component, kurtosis_speed, pressure, collisions_per_particle;
   std::vector<std::int64_t> collisions, events;
-
-  void save(BinaryWriter& w) const {
-    for (const auto* v : doubles()) w.put_vector(*v);
-    w.put_vector(collisions);
-    w.put_vector(events);
-  }
-  void load(BinaryReader& r) {
-    for (auto* v : doubles()) *v = r.get_vector<double>();
-    collisions = r.get_vector<std::int64_t>();
-    events = r.get_vector<std::int64_t>();
-  }
-  std::vector<const std::vector<double>*> doubles() const {
-    return {&time, &tau, &granular_temperature, &kinetic_energy, &potential_energy,
-            &energy_dissipated, &kurtosis_component, &kurtosis_speed, &pressure,
-            &collisions_per_particle};
-  }
-  std::vector<std::vector<double>*> doubles() {
-    return {&time, &tau, &granular_temperature, &kinetic_energy, &potential_energy,
-            &energy_dissipated, &kurtosis_component, &kurtosis_speed, &pressure,
-            &collisions_per_particle};
-  }
 };
 
-// A snapshot's positions and velocities are spooled to DIR/particles.snapshots/NNNN.bin as
-// soon as it is taken (atomically), so that neither memory nor the checkpoints grow with the
-// snapshots; the run keeps only their times. particles.h5 gathers them at the end.
+// The datasets of /timeseries, defined once: created, appended, read back on resume.
+const output::TimeSeries<Series> series_fields = {
+    {"time", &Series::time},
+    {"tau", &Series::tau},
+    {"granular_temperature", &Series::granular_temperature},
+    {"kinetic_energy", &Series::kinetic_energy},
+    {"potential_energy", &Series::potential_energy},
+    {"energy_dissipated", &Series::energy_dissipated},
+    {"collisions", &Series::collisions},
+    {"events", &Series::events},
+    {"kurtosis_component", &Series::kurtosis_component,
+     "<v_x^4>/<v_x^2>^2 pooled over the D components"},
+    {"kurtosis_speed", &Series::kurtosis_speed, "mu4/mu2^2 of |v| (central moments)"},
+    {"pressure", &Series::pressure,
+     "virial pressure averaged since the previous sample (kinetic part + core and step "
+     "impulses); the first sample: kinetic part N T/V"},
+    {"collisions_per_particle", &Series::collisions_per_particle},
+};
+
+// The times of a snapshot; its positions and velocities go to the result file when taken.
 struct Snapshot {
   double time = 0.0, tau = 0.0;
 };
 
-// Everything of a run besides the engine; checkpointed with it.
+// Everything of a run besides the engine and the result file; checkpointed with them (the
+// series and the snapshots as the number of rows and groups the partial result file holds).
 struct RunState {
   Series series;
   std::vector<Snapshot> snapshots;
@@ -98,7 +98,9 @@ struct RunState {
   InvariantReport invariants;
 };
 
-constexpr std::string_view checkpoint_magic = "freecool particles checkpoint v2\n";
+constexpr std::string_view checkpoint_magic = "freecool particles checkpoint v3\n";
+
+constexpr std::string_view snapshots_group = "snapshots";
 
 std::vector<double> sorted_snapshot_taus(const Case& c) {
   std::vector<double> taus = c.output.snapshots_tau;
@@ -116,27 +118,13 @@ std::string format_duration(double seconds) {
 
 void write_xdmf(const std::filesystem::path& path, const std::vector<Snapshot>& snapshots,
                 std::int64_t particles, int dimension) {
-  std::ostringstream x;
-  x << "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
-       "<Xdmf Version=\"3.0\">\n <Domain>\n"
-       "  <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
-  for (std::size_t k = 0; k < snapshots.size(); ++k) {
-    const std::string group = fmt::format("particles.h5:/snapshots/{:04d}", k);
-    x << fmt::format("   <Grid Name=\"snapshot {:04d}\" GridType=\"Uniform\">\n", k)
-      << fmt::format("    <Time Value=\"{:.17g}\" />\n", snapshots[k].time)
-      << fmt::format("    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"{}\" />\n",
-                     particles)
-      << fmt::format("    <Geometry GeometryType=\"{}\">\n", dimension == 2 ? "XY" : "XYZ")
-      << fmt::format("     <DataItem Dimensions=\"{} {}\" NumberType=\"Float\" Precision=\"8\" "
-                     "Format=\"HDF\">{}/position</DataItem>\n    </Geometry>\n",
-                     particles, dimension, group)
-      << fmt::format("    <Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Node\">\n"
-                     "     <DataItem Dimensions=\"{} {}\" NumberType=\"Float\" Precision=\"8\" "
-                     "Format=\"HDF\">{}/velocity</DataItem>\n    </Attribute>\n   </Grid>\n",
-                     particles, dimension, group);
-  }
-  x << "  </Grid>\n </Domain>\n</Xdmf>\n";
-  h5::write_file_atomically(path, x.str());
+  std::vector<xdmf::Element> grids;
+  for (std::size_t k = 0; k < snapshots.size(); ++k)
+    grids.push_back(xdmf::point_grid(
+        "snapshot " + output::snapshot_name(k), snapshots[k].time,
+        "particles.h5:/" + std::string(snapshots_group) + "/" + output::snapshot_name(k),
+        particles, dimension));
+  h5::write_file_atomically(path, xdmf::document("particles", std::move(grids)));
 }
 
 template <int D>
@@ -153,10 +141,10 @@ class ParticleRun {
     if (options_.resume) {
       restore();
     } else {
-      std::filesystem::remove_all(out_ / "particles.snapshots");  // an earlier run's spool
       const auto start = std::chrono::steady_clock::now();
       engine_ = std::make_unique<Engine<D>>(prepare_engine<D>(case_, options_.tuning));
       state_.preparation_seconds = seconds_since(start);
+      create_result_file();
       if (!case_.dissipative())
         for (double tau : snapshot_taus_)
           if (tau > 0.0)
@@ -209,6 +197,8 @@ class ParticleRun {
     series.collisions.push_back(e.counts().core);
     series.events.push_back(e.counts().events());
     series.collisions_per_particle.push_back(collisions_per_particle());
+    series_file_.append(series);
+    file_->flush();
     if (options_.check_every_samples > 0 &&
         std::int64_t(series.time.size()) % options_.check_every_samples == 0)
       accumulate_invariants();
@@ -223,10 +213,6 @@ class ParticleRun {
     total.smallest_distance = std::min(total.smallest_distance, report.smallest_distance);
   }
 
-  std::filesystem::path snapshot_path(std::size_t k) const {
-    return out_ / "particles.snapshots" / fmt::format("{:04d}.bin", k);
-  }
-
   void record_snapshot(double time) {
     Snapshot s;
     s.time = time;
@@ -234,27 +220,43 @@ class ParticleRun {
     std::vector<double> position, velocity;
     engine_->positions_at(time, position);
     engine_->velocities(velocity);
-    BinaryWriter w;
-    w.put_vector(position);
-    w.put_vector(velocity);
-    std::filesystem::create_directories(out_ / "particles.snapshots");
-    h5::write_file_atomically(snapshot_path(state_.snapshots.size()), w.bytes());
+    auto group = output::create_snapshot(*file_, std::string(snapshots_group),
+                                         state_.snapshots.size(), s.time, s.tau);
+    group.write("position", position, std::size_t(case_.system.particles), D);
+    group.write("velocity", velocity, std::size_t(case_.system.particles), D);
+    file_->flush();
     state_.snapshots.push_back(s);
   }
 
-  void read_snapshot(std::size_t k, std::vector<double>& position, std::vector<double>& velocity) const {
-    const auto path = snapshot_path(k);
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
-      throw std::runtime_error(fmt::format("snapshot spool file '{}' is missing (the run "
-                                           "directory was changed while the run was stopped)",
-                                           path.string()));
-    BinaryReader r(std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()));
-    position = r.get_vector<double>();
-    velocity = r.get_vector<double>();
-    const auto values = std::size_t(case_.system.particles) * D;
-    if (position.size() != values || velocity.size() != values)
-      throw std::runtime_error(fmt::format("snapshot spool file '{}' is corrupt", path.string()));
+  // The result file under its partial name, written as the run goes: the series' datasets
+  // (with their descriptions and the clock) now, samples and snapshots when taken.
+  void create_result_file() {
+    file_.emplace(h5::File::create(out_ / "particles.h5", case_.text, h5::File::Partial::keep));
+    auto ts = file_->create_group("timeseries");
+    series_file_ = output::SeriesAppender<Series>::create(ts, series_fields);
+    ts.attribute("clock", case_.dissipative()
+                              ? "log-spaced in tau (output.first_tau, output.samples_per_decade) "
+                                "plus the prepared and the final state"
+                              : "evenly spaced in collisions per particle (output.elastic_samples)");
+  }
+
+  // The partial result file as the checkpoint left it: its first `rows` samples and
+  // `snapshots` snapshots, no performance group (a committed result is continued as a copy).
+  void reopen_result_file(std::size_t rows, std::size_t snapshots) {
+    const auto path = out_ / "particles.h5";
+    try {
+      file_.emplace(h5::File::reopen(path));
+      if (file_->exists("performance")) file_->remove("performance");
+      output::keep_snapshots(*file_, std::string(snapshots_group), snapshots);
+      auto ts = file_->open_group("timeseries");
+      series_file_ = output::SeriesAppender<Series>::reopen(ts, series_fields, rows);
+      state_.series = series_fields.read(ts);
+      file_->flush();
+    } catch (const h5::Error& error) {
+      throw InputError(fmt::format("--resume: the result file {}(.partial) does not hold what "
+                                   "the checkpoint recorded ({} samples, {} snapshots): {}",
+                                   path.string(), rows, snapshots, error.what()));
+    }
   }
 
   RunSummary cool() {
@@ -369,7 +371,7 @@ class ParticleRun {
     Series output = state_.series;
     if (!interrupted) {
       record_sample(output, now, false);
-      write_result(output, session);
+      write_result(session);
       summary.completed = true;
       summary.result_file = out_ / "particles.h5";
     }
@@ -423,7 +425,7 @@ class ParticleRun {
     w.put(std::int32_t(D));
     w.put_string(case_.text);
     engine_->save(w);
-    state_.series.save(w);
+    w.put(std::uint64_t(series_file_.rows()));
     w.put(std::uint64_t(state_.snapshots.size()));
     for (const auto& s : state_.snapshots) {
       w.put(s.time);
@@ -444,12 +446,7 @@ class ParticleRun {
                                    checkpoint_path_.string()));
     std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     BinaryReader r(std::move(bytes));
-    const std::string magic = r.get_string();
-    if (magic == "freecool particles checkpoint v1\n")
-      throw InputError(fmt::format("--resume: '{}' was written by an older freecool (checkpoint "
-                                   "v1); this version cannot continue it, start the run again",
-                                   checkpoint_path_.string()));
-    if (magic != checkpoint_magic)
+    if (r.get_string() != checkpoint_magic)
       throw InputError(fmt::format("--resume: '{}' is not a freecool particles checkpoint",
                                    checkpoint_path_.string()));
     if (r.get<std::int32_t>() != D)
@@ -458,15 +455,12 @@ class ParticleRun {
     require_same_physics(saved, case_, ResultKind::particles, "--resume",
                          fmt::format("the checkpoint '{}'", checkpoint_path_.string()));
     engine_ = std::make_unique<Engine<D>>(engine_parameters(case_, options_.tuning), r);
-    state_.series.load(r);
+    const auto rows = r.get<std::uint64_t>();
     const auto count = r.get<std::uint64_t>();
     for (std::uint64_t k = 0; k < count; ++k) {
       Snapshot s;
       s.time = r.get<double>();
       s.tau = r.get<double>();
-      if (!std::filesystem::exists(snapshot_path(k)))
-        throw InputError(fmt::format("--resume: the snapshot spool file '{}' of the checkpoint "
-                                     "is missing", snapshot_path(k).string()));
       state_.snapshots.push_back(s);
     }
     state_.next_clock_sample = r.get<std::int64_t>();
@@ -474,42 +468,11 @@ class ParticleRun {
     state_.wall_seconds = r.get<double>();
     state_.preparation_seconds = r.get<double>();
     state_.invariants = r.get<InvariantReport>();
+    reopen_result_file(std::size_t(rows), std::size_t(count));
   }
 
-  void write_result(const Series& s, double session) {
-    const auto path = out_ / "particles.h5";
-    auto file = h5::File::create(path, case_.text);
-    auto ts = file.create_group("timeseries");
-    ts.write("time", s.time);
-    ts.write("tau", s.tau);
-    ts.write("granular_temperature", s.granular_temperature);
-    ts.write("kinetic_energy", s.kinetic_energy);
-    ts.write("potential_energy", s.potential_energy);
-    ts.write("energy_dissipated", s.energy_dissipated);
-    ts.write("collisions", std::span<const std::int64_t>(s.collisions));
-    ts.write("events", std::span<const std::int64_t>(s.events));
-    ts.write("kurtosis_component", s.kurtosis_component);
-    ts.write("kurtosis_speed", s.kurtosis_speed);
-    ts.write("pressure", s.pressure);
-    ts.write("collisions_per_particle", s.collisions_per_particle);
-    ts.attribute("kurtosis_component", "<v_x^4>/<v_x^2>^2 pooled over the D components");
-    ts.attribute("kurtosis_speed", "mu4/mu2^2 of |v| (central moments)");
-    ts.attribute("pressure", "virial pressure averaged since the previous sample (kinetic part + "
-                             "core and step impulses); the first sample: kinetic part N T/V");
-    ts.attribute("clock", case_.dissipative()
-                              ? "log-spaced in tau (output.first_tau, output.samples_per_decade) "
-                                "plus the prepared and the final state"
-                              : "evenly spaced in collisions per particle (output.elastic_samples)");
-    std::vector<double> position, velocity;
-    for (std::size_t k = 0; k < state_.snapshots.size(); ++k) {
-      const auto& snap = state_.snapshots[k];
-      read_snapshot(k, position, velocity);
-      auto g = file.create_group(fmt::format("snapshots/{:04d}", k));
-      g.write("position", position, std::size_t(case_.system.particles), D);
-      g.write("velocity", velocity, std::size_t(case_.system.particles), D);
-      g.attribute("time", snap.time);
-      g.attribute("tau", snap.tau);
-    }
+  void write_result(double session) {
+    auto& file = *file_;
     const auto& n = engine_->counts();
     auto perf = file.create_group("performance");
     const double wall = state_.wall_seconds + session;
@@ -549,6 +512,8 @@ class ParticleRun {
   std::vector<double> snapshot_taus_;
   std::unique_ptr<Engine<D>> engine_;
   RunState state_;
+  std::optional<h5::File> file_;  // DIR/particles.h5.partial while the run goes
+  output::SeriesAppender<Series> series_file_;
 };
 
 }  // namespace

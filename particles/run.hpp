@@ -36,7 +36,10 @@ struct RunSummary {
   InvariantReport invariants;  // accumulated over the checks made (check_every_samples > 0)
 };
 
-// Runs a case and writes out_dir/particles.h5 (+ particles.xdmf, particles.checkpoint).
+// Runs a case and writes out_dir/particles.h5 (+ particles.xdmf, particles.checkpoint). The
+// result file is written as the run goes (samples and snapshots when taken) under the name
+// particles.h5.partial, renamed when the run completes; a resume continues it from the state
+// its checkpoint recorded.
 // Throws InputError for a case the engine cannot run (box too small, lattice does not fit, a
 // checkpoint of a different case on resume) and std::runtime_error for failures.
 //

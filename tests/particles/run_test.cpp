@@ -189,8 +189,8 @@ TEST(ParticleRun, ResumeAndPeriodicCheckpointsAreBitIdentical) {
   expect_identical_results(whole, often);
 }
 
-// Snapshots are spooled to files as they are taken: the checkpoint carries only their times,
-// so it does not grow with the number of snapshots.
+// Snapshots go to the result file (under its partial name until the run commits it) as they
+// are taken: the checkpoint records only their number and times, so it does not grow with them.
 TEST(ParticleRun, CheckpointsDoNotCarryTheSnapshots) {
   const auto with = scratch("spool_with"), without = scratch("spool_without");
   auto text = cooling_case_text(2.0);
@@ -200,9 +200,12 @@ TEST(ParticleRun, CheckpointsDoNotCarryTheSnapshots) {
   const auto grown = double(fs::file_size(with / "particles.checkpoint")) -
                      double(fs::file_size(without / "particles.checkpoint"));
   EXPECT_LT(grown, 400.0 * 2 * 8);  // less than one snapshot's positions (N D doubles)
-  for (const char* name : {"0000.bin", "0001.bin", "0002.bin"})
-    EXPECT_TRUE(fs::exists(with / "particles.snapshots" / name)) << name;
-  EXPECT_FALSE(fs::exists(without / "particles.snapshots" / "0000.bin"));
+  for (const auto& dir : {with, without}) {
+    EXPECT_FALSE(fs::exists(dir / "particles.h5.partial"));
+    EXPECT_FALSE(fs::exists(dir / "particles.snapshots"));
+  }
+  EXPECT_EQ(h5::InputFile(with / "particles.h5").open_group("snapshots").children().size(), 3u);
+  EXPECT_FALSE(h5::InputFile(without / "particles.h5").exists("snapshots"));
 }
 
 TEST(ParticleRun, ResumeIsBitIdenticalForALargeRenumberedSystem) {
@@ -318,6 +321,37 @@ TEST(ParticlesCommand, SigintWritesACheckpointAndResumeCompletes) {
   EXPECT_FALSE(fs::exists(dir / "particles.h5"));
   EXPECT_EQ(run_command(run + " --resume --set run.stop_wall_seconds=2.5 > /dev/null"), 0);
   EXPECT_TRUE(fs::exists(dir / "particles.h5"));
+}
+
+// A run killed (SIGKILL: no last checkpoint) after a checkpoint, with samples and snapshots
+// in its partial result file past that checkpoint, and resumed: the same file as a run that
+// was never stopped.
+TEST(ParticlesCommand, KilledRunResumedGivesTheUninterruptedResult) {
+  const auto dir = scratch("killed");
+  const std::string text =
+      "[system]\ndimension = 2\nparticles = 3000\npacking_fraction = 0.05\nrestitution = 0.9\n"
+      "[potential]\nphi = -1e-3\n[preparation]\nequilibration_collisions = 2\n"
+      "[run]\nstop_tau = 6\ncheckpoint_wall_seconds = 0.2\n"
+      "[output]\nsamples_per_decade = 40\nsnapshots_tau = [0, 0.2, 0.5, 1, 1.5, 2, 3, 4, 5, 6]\n";
+  const auto file = write_case(dir, text);
+  const std::string killed = (dir / "killed").string(), whole = (dir / "whole").string();
+  EXPECT_EQ(run_command("particles " + file.string() + " --quiet --out " + whole + " > /dev/null"),
+            0);
+  // Killed 0.5 s after its first checkpoint (or after it ended, if it is that quick).
+  const std::string exe = FREECOOL_EXECUTABLE;
+  run_shell("(" + exe + " particles " + file.string() + " --quiet --out " + killed +
+            " > /dev/null 2>&1 & pid=$!; while [ ! -e " + killed +
+            "/particles.checkpoint ] && kill -0 $pid 2> /dev/null; do sleep 0.02; done; "
+            "sleep 0.5; kill -KILL $pid 2> /dev/null; wait $pid) 2> /dev/null");
+  ASSERT_TRUE(fs::exists(fs::path(killed) / "particles.checkpoint"));
+  if (!fs::exists(fs::path(killed) / "particles.h5")) {
+    EXPECT_TRUE(fs::exists(fs::path(killed) / "particles.h5.partial"));
+  }
+  EXPECT_EQ(run_command("particles " + file.string() + " --quiet --resume --out " + killed +
+                        " > /dev/null"),
+            0);
+  expect_identical_results(whole, killed);
+  EXPECT_FALSE(fs::exists(fs::path(killed) / "particles.h5.partial"));
 }
 
 }  // namespace
