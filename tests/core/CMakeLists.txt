@@ -4,3 +4,9 @@ freecool_test(core_case_identity_test SOURCES case_identity_test.cpp LIBS freeco
 freecool_test(core_time_series_test SOURCES time_series_test.cpp LIBS freecool_core)
 find_package(EXPAT REQUIRED)  # parses the XDMF the writer makes (Debian libexpat1-dev)
 freecool_test(core_xdmf_test SOURCES xdmf_test.cpp LIBS freecool_core EXPAT::EXPAT)
+freecool_test(core_time_series_broadcast_test SOURCES time_series_broadcast_test.cpp
+              LIBS freecool_core)
+add_test(NAME TimeSeriesBroadcast.OnTwoRanks
+         COMMAND ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe ${MPIEXEC_NUMPROC_FLAG} 2
+                 $<TARGET_FILE:core_time_series_broadcast_test>)
+set_tests_properties(TimeSeriesBroadcast.OnTwoRanks PROPERTIES LABELS core)
