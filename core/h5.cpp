@@ -375,7 +375,8 @@ File File::create(const std::filesystem::path& path, const std::string& case_tex
   return file;
 }
 
-File File::reopen(const std::filesystem::path& path, Partial partial) {
+File File::reopen(const std::filesystem::path& path, const std::string& case_text,
+                  Partial partial) {
   File file;
   file.final_path_ = path;
   file.partial_path_ = path;
@@ -389,6 +390,8 @@ File File::reopen(const std::filesystem::path& path, Partial partial) {
   }
   file.handle_ = Handle(check(H5Fopen(file.partial_path_.c_str(), H5F_ACC_RDWR, H5P_DEFAULT),
                               "H5Fopen " + file.partial_path_.string()));
+  file.attribute("case", case_text);
+  file.attribute("freecool_version", std::string(freecool::version));
   return file;
 }
 

@@ -122,8 +122,11 @@ class File : public Group {
                      Partial partial = Partial::remove);
   // Opens `<path>.partial` to continue writing it; if there is none but `path` exists (a
   // committed result that a resumed run extends), continues a copy of `path` under the
-  // partial name, leaving `path` in place until commit(). Throws Error if neither exists.
-  static File reopen(const std::filesystem::path& path, Partial partial = Partial::keep);
+  // partial name, leaving `path` in place until commit(). The case and freecool_version
+  // attributes become those of the run that continues it (created stays). Throws Error if
+  // neither file exists.
+  static File reopen(const std::filesystem::path& path, const std::string& case_text,
+                     Partial partial = Partial::keep);
   File(File&& other) noexcept;
   File& operator=(File&& other) = delete;
   ~File();

@@ -19,8 +19,11 @@ std::string snapshot_name(std::size_t index);
 h5::Group create_snapshot(h5::Group& file, const std::string& parent, std::size_t index,
                           double time, double tau);
 
+// Throws h5::Error unless snapshots 0 .. count - 1 are there.
+void require_snapshots(const h5::Group& file, const std::string& parent, std::size_t count);
+
 // Removes the snapshots numbered `count` and above, and parent itself if none remains.
-// Throws h5::Error if fewer than `count` are there.
+// Throws h5::Error, removing nothing, if fewer than `count` are there.
 void keep_snapshots(h5::Group& file, const std::string& parent, std::size_t count);
 
 }  // namespace freecool::output

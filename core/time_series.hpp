@@ -124,7 +124,8 @@ class SeriesAppender {
   }
 
   // The datasets of an earlier create() in `group`, cut back to their first `rows` rows (the
-  // rows a checkpoint recorded). Throws h5::Error if a field holds fewer rows.
+  // rows a checkpoint recorded). Throws h5::Error, leaving the file as it was, if a field
+  // holds fewer rows.
   static SeriesAppender reopen(h5::Group& group, const TimeSeries<Columns>& series,
                                std::size_t rows) {
     SeriesAppender appender(series);
@@ -138,10 +139,10 @@ class SeriesAppender {
               throw h5::Error("HDF5: the series " + std::string(field.name) + " holds " +
                               std::to_string(dataset.rows()) + " rows, fewer than " +
                               std::to_string(rows));
-            dataset.truncate(rows);
             appender.datasets_.push_back(std::move(dataset));
           },
           field.column);
+    for (auto& dataset : appender.datasets_) dataset.truncate(rows);
     appender.rows_ = rows;
     return appender;
   }

@@ -245,11 +245,13 @@ class ParticleRun {
   void reopen_result_file(std::size_t rows, std::size_t snapshots) {
     const auto path = out_ / "particles.h5";
     try {
-      file_.emplace(h5::File::reopen(path));
-      if (file_->exists("performance")) file_->remove("performance");
-      output::keep_snapshots(*file_, std::string(snapshots_group), snapshots);
+      file_.emplace(h5::File::reopen(path, case_.text));
+      // Checked before anything is cut: a refused resume leaves the file as it was.
+      output::require_snapshots(*file_, std::string(snapshots_group), snapshots);
       auto ts = file_->open_group("timeseries");
       series_file_ = output::SeriesAppender<Series>::reopen(ts, series_fields, rows);
+      output::keep_snapshots(*file_, std::string(snapshots_group), snapshots);
+      if (file_->exists("performance")) file_->remove("performance");
       state_.series = series_fields.read(ts);
       file_->flush();
     } catch (const h5::Error& error) {

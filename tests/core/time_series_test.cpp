@@ -107,7 +107,7 @@ TEST(TimeSeries, AppendsAcrossAReopenCutBackToTheCheckpointedRows) {
   ASSERT_TRUE(fs::exists(path.string() + ".partial"));
   ASSERT_FALSE(fs::exists(path));
   {
-    auto file = h5::File::reopen(path);
+    auto file = h5::File::reopen(path, "case");
     auto group = file.open_group("timeseries");
     auto appender = SeriesAppender<Columns>::reopen(group, definition, 3);
     Columns read = definition.read(group);
@@ -128,9 +128,10 @@ TEST(TimeSeries, ReopenRefusesMoreRowsThanTheFileHolds) {
     auto group = file.create_group("timeseries");
     SeriesAppender<Columns>::create(group, definition).append(rows_up_to(2));
   }
-  auto file = h5::File::reopen(path);
+  auto file = h5::File::reopen(path, "case");
   auto group = file.open_group("timeseries");
   EXPECT_THROW(SeriesAppender<Columns>::reopen(group, definition, 3), h5::Error);
+  expect_rows(definition.read(group), 2);  // refused: nothing cut
 }
 
 TEST(TimeSeries, ReopenOfACommittedFileContinuesACopy) {
@@ -142,7 +143,7 @@ TEST(TimeSeries, ReopenOfACommittedFileContinuesACopy) {
     file.commit();
   }
   {
-    auto file = h5::File::reopen(path);
+    auto file = h5::File::reopen(path, "the case that continues it");
     auto group = file.open_group("timeseries");
     auto appender = SeriesAppender<Columns>::reopen(group, definition, 2);
     appender.append(rows_up_to(3));
@@ -151,7 +152,8 @@ TEST(TimeSeries, ReopenOfACommittedFileContinuesACopy) {
     file.commit();
   }
   expect_rows(definition.read(h5::InputFile(path).open_group("timeseries")), 3);
-  EXPECT_THROW(h5::File::reopen(scratch("never_written.h5")), h5::Error);
+  EXPECT_EQ(h5::InputFile(path).read_string_attribute("case"), "the case that continues it");
+  EXPECT_THROW(h5::File::reopen(scratch("never_written.h5"), "case"), h5::Error);
 }
 
 TEST(Snapshots, AreNumberedGroupsCutBackToACount) {
@@ -164,10 +166,13 @@ TEST(Snapshots, AreNumberedGroupsCutBackToACount) {
     }
   }
   {
-    auto file = h5::File::reopen(path);
+    auto file = h5::File::reopen(path, "case");
     keep_snapshots(file, "snapshots", 2);
     EXPECT_EQ(file.open_group("snapshots").children(), (std::vector<std::string>{"0000", "0001"}));
     EXPECT_THROW(keep_snapshots(file, "snapshots", 3), h5::Error);
+    EXPECT_THROW(require_snapshots(file, "snapshots", 3), h5::Error);
+    EXPECT_NO_THROW(require_snapshots(file, "snapshots", 2));
+    EXPECT_EQ(file.open_group("snapshots").children().size(), 2u);  // refused: nothing removed
     auto group = create_snapshot(file, "snapshots", 2, 5.0, 6.0);
     group.write("position", std::vector<double>{9.0});
     file.commit();

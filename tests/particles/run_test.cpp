@@ -79,6 +79,9 @@ RunSummary expect_resume_is_bit_identical(const std::function<std::string(double
   resume.resume = true;
   EXPECT_TRUE(run_particles(parse_case(text(end), "split"), split, resume).completed);
   expect_identical_results(whole, split);
+  // The file holds the case that completed it.
+  EXPECT_EQ(h5::InputFile(whole / "particles.h5").read_string_attribute("case"),
+            h5::InputFile(split / "particles.h5").read_string_attribute("case"));
   return uninterrupted;
 }
 
