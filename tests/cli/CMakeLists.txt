@@ -1,1 +1,2 @@
 freecool_test(cli_test SOURCES cli_test.cpp LIBS freecool_core)
+freecool_test(cli_key_table_test SOURCES key_table_test.cpp)
