@@ -1,5 +1,5 @@
 // `freecool keys`: prints every case key with its type, default, allowed range and meaning
-// (the same table as README.md "Case file").
+// (the table of docs/interface.md "Case file").
 #include <fmt/core.h>
 
 #include <memory>

@@ -1,6 +1,6 @@
 // The case: every input of a freecool run, read from a TOML file (+ --set overrides) and
-// validated at load. Keys and their documentation: README.md "Case file"; the contract
-// with scripts: shared/design/interface.md. To add a key: add the field here and one entry
+// validated at load. Keys and their documentation: docs/interface.md "Case file" (the
+// table `freecool keys --markdown` prints). To add a key: add the field here and one entry
 // to the schema table in case.cpp (type, default, allowed range, one line of doc).
 #pragma once
 

@@ -1,6 +1,6 @@
 // A small RAII layer over the HDF5 C API (parallel build, used serially or from rank 0):
 // files, groups, fixed and extendible datasets, attributes. Every file carries the case
-// text, the freecool version and its creation time (shared/design/interface.md), and is
+// text, the freecool version and its creation time (docs/interface.md), and is
 // written under a temporary name and renamed only by commit(), so a crash or a kill never
 // leaves a file under the final name that looks complete.
 #pragma once

@@ -1,6 +1,6 @@
 // Kinetic-theory formulas shared by every module: contact value of the pair correlation,
 // Enskog collision time, Haff's law and the scaled time tau, psi(Gamma), pressure, a2.
-// Units: diameter d = 1, mass m = 1. Equations: shared/design/physics.md sections 1, 3, 4, 7.
+// Units: diameter d = 1, mass m = 1. Equations: docs/physics.md sections 1, 3, 4, 7.
 #pragma once
 
 #include <cmath>

@@ -1,6 +1,6 @@
 // Navier-Stokes transport coefficients of a granular gas of inelastic hard disks/spheres
 // (D = 2, 3), shared by the PETSc hydro solver and the linear stability analysis, so theory
-// and hydro cannot drift apart. Formulas: shared/design/physics.md section 5 (Enskog elastic
+// and hydro cannot drift apart. Formulas: docs/physics.md section 5 (Enskog elastic
 // forms; Garzo & Dufty, PRE 59, 5895 (1999), inelastic set); sources next to each formula in
 // core/transport.cpp. Units: d = 1, m = 1; n = number density, T = granular temperature.
 #pragma once

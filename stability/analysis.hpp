@@ -1,7 +1,7 @@
 // The stability analysis of one case, as `freecool stability` and the comparisons module use it:
 // critical wave numbers and restitutions (linear.hpp), transition lines (lines.hpp), dispersion
 // relations, and the CVODE mode growth along the mean-field cooling (growth.hpp), plus the
-// writer of stability.h5 (names: shared/design/interface.md; layout documented in
+// writer of stability.h5 (names: docs/interface.md; layout documented in
 // write_stability below).
 #pragma once
 

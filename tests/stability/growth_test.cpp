@@ -2,7 +2,7 @@
 // cooling): with psi = 1 the amplitudes equal exp(eigenvalue x scaled time) (shear) and the
 // matrix exponential of the longitudinal block (from its eigen-decomposition); the base state
 // follows Haff's law in collisions, T = exp(-(1-r^2) C/D) and T = (1+tau)^-2; with a potential it
-// matches the lead's mean-field ODE (stability/cooling.hpp), and the growth window of the shear
+// matches the mean-field ODE of stability/cooling.hpp, and the growth window of the shear
 // mode opens where psi(|phi|/T) reaches its closed-form critical value.
 #include <gtest/gtest.h>
 
