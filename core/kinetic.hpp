@@ -51,7 +51,7 @@ inline double contact_g_log_derivative(int dimension, double packing_fraction) {
 }
 
 // Enskog collision frequency per particle, omega_E = 1/t_E with
-// t_E = d sqrt(pi) / (2^D D nu g_D sqrt(T/m)) (physics.md section 3; the paper, eq. for t_E^0):
+// t_E = d sqrt(pi) / (2^D D nu g_D sqrt(T/m)) (physics.md section 3; the paper's eq. (2)):
 // 2D: (8/sqrt(pi)) nu g_2 sqrt(T); 3D: (24/sqrt(pi)) nu g_3 sqrt(T).
 inline double enskog_collision_frequency(int dimension, double packing_fraction,
                                          double granular_temperature) {
@@ -88,7 +88,7 @@ inline double haff_temperature_from_collisions(double collisions_per_particle, i
 }
 
 // Dissipation factor psi(Gamma), Gamma = |phi|/T (Muller & Luding, Math. Model. Nat. Phenom.
-// 6, 118 (2011); the paper eq. (psi)): 1 for hard particles, exp(-Gamma) for a shoulder
+// 6, 118 (2011); the paper's eq. (7)): 1 for hard particles, exp(-Gamma) for a shoulder
 // (phi > 0), 2 - exp(-Gamma) for a well (phi < 0).
 inline double psi(double phi, double granular_temperature) {
   if (phi == 0.0) return 1.0;

@@ -1,5 +1,5 @@
 // Mean-field homogeneous cooling with the psi(Gamma) dissipation (physics.md section 3;
-// Muller & Luding 2011; the paper's eq. for dT/dt):
+// Muller & Luding 2011; the paper's eqs. (1) and (7)):
 //   d theta / d tau = -2 psi(gamma0/theta) theta^(3/2),  theta = T_g/T0, gamma0 = |phi|/T0,
 // integrated with SUNDIALS CVODE (BDF, dense Newton) in the variables s = ln(1 + tau),
 // y = (ln theta, C), where C is the number of collisions per particle:

@@ -1,5 +1,5 @@
 // Transition lines of the (r, Gamma*) and (r, phi) phase diagrams (physics.md section 6; the
-// paper, eqs. (Gamma_cr) and (Gamma_ca)). With psi the effective dissipation is (1 - r^2) psi:
+// paper, eqs. (10) and (11)). With psi the effective dissipation is (1 - r^2) psi:
 //   shoulder (phi > 0): Gamma*_c = ln[(1 - r^2)/(1 - r_c^2)],            valid 0 <= r <= r_c
 //   well (phi < 0):     Gamma*_c = -ln[(1 - r^2)/(1 - 2 r^2 + r_c^2)],    valid r_c <= r < sqrt((1 + r_c^2)/2)
 // (Gamma* carries the sign of phi; at the upper end of the well's range |Gamma*| -> infinity),
