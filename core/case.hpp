@@ -105,7 +105,7 @@ Case load_case(const std::filesystem::path& file, const std::vector<std::string>
 Case parse_case(std::string_view toml_text, std::string_view source_name,
                 const std::vector<std::string>& overrides = {});
 
-// The documented key table (for README generation and `freecool keys`).
+// The documented key table (for `freecool keys` and the table of docs/interface.md).
 struct KeyDoc {
   std::string key, type, default_value, allowed, doc;
 };
