@@ -11,7 +11,7 @@ namespace freecool::apps {
 void register_keys_command(CLI::App& app) {
   auto* command = app.add_subcommand("keys", "list every case-file key with default and range");
   auto markdown = std::make_shared<bool>(false);
-  command->add_flag("--markdown", *markdown, "print a Markdown table (as in README.md)");
+  command->add_flag("--markdown", *markdown, "print a Markdown table (as in docs/interface.md)");
   command->callback([markdown] {
     if (*markdown) fmt::print("| key | type | default | allowed | meaning |\n|---|---|---|---|---|\n");
     for (const auto& key : case_key_docs()) {

@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
   CLI::App app{
       "freecool: freely cooling granular gases of inelastic hard disks/spheres with a square "
       "well or shoulder,\nrun three ways (event-driven particles, PETSc hydrodynamics, "
-      "SUNDIALS theory) and compared.\nEach subcommand takes a case file (TOML); see README.md "
+      "SUNDIALS theory) and compared.\nEach subcommand takes a case file (TOML); see docs/interface.md "
       "for its keys, or `freecool keys`."};
   app.set_version_flag("--version", fmt::format("freecool {}", freecool::version));
   app.require_subcommand(1);

@@ -51,8 +51,8 @@ std::string printed_table() {
 }
 
 const std::string regenerate =
-    "\nRegenerate the table: replace the lines after the marker with the output of "
-    "`build/apps/freecool keys --markdown`.";
+    "\nRegenerate the table with scripts/update_key_table.sh (it writes the output of "
+    "`build/apps/freecool keys --markdown` after the marker).";
 
 }  // namespace
 
