@@ -219,12 +219,7 @@ CompareSummary run_comparison(const CompareOptions& options) {
   // 1-2. Theory and stability.
   stage("theory", "theory.h5", {}, {});
   const auto theory = read_series_group(directory / "theory.h5", "cooling");
-  if (options.run_stability) {
-    if (stage_available("stability"))
-      stage("stability", "stability.h5", {}, {});
-    else
-      say("stability: subcommand not built, skipped");
-  }
+  if (options.run_stability) stage("stability", "stability.h5", {}, {});
 
   // 3. Particles, with snapshots at tau = 0 and on the analysis clock up to the stop.
   const double stop_tau = run_case.run.stop_tau.value_or(

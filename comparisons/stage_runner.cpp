@@ -79,8 +79,4 @@ void run_stage(const StageCommand& command) {
                            std::to_string(status));
 }
 
-bool stage_available(const std::string& stage) {
-  return run_program({freecool_executable().string(), stage, "--help"}, true) == 0;
-}
-
 }  // namespace freecool::comparisons

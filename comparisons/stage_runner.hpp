@@ -26,9 +26,6 @@ std::filesystem::path freecool_executable();
 // any other failure -> std::runtime_error naming the stage and its status.
 void run_stage(const StageCommand& command);
 
-// True when `freecool <stage> --help` succeeds (the subcommand is built into this binary).
-bool stage_available(const std::string& stage);
-
 // Runs an arbitrary program (argv[0] = path) with the cleaned environment; returns its exit
 // status (128 + signal when killed by a signal).
 int run_program(const std::vector<std::string>& argv, bool quiet = false);
