@@ -194,4 +194,33 @@ double first_crossing(const std::vector<double>& tau, const std::vector<double>&
   return -1.0;
 }
 
+namespace {
+
+double measured_onset(const std::vector<SampleAnalysis>& samples, bool shear,
+                      const ClassificationCriteria& criteria) {
+  std::vector<double> tau, value;
+  for (const auto& s : samples) {
+    tau.push_back(s.tau);
+    value.push_back(shear ? s.measures.shear_enhancement : s.measures.density_enhancement);
+  }
+  return first_crossing(tau, value, shear ? criteria.shear_threshold : criteria.cluster_threshold);
+}
+
+}  // namespace
+
+OnsetTimes onset_times(const std::vector<SampleAnalysis>& particle_samples,
+                       const std::vector<SampleAnalysis>& hydro_samples,
+                       const LinearPrediction& prediction, const ClassificationCriteria& criteria) {
+  OnsetTimes onset;
+  onset.predicted = {
+      first_crossing(prediction.tau, prediction.shear_enhancement, criteria.shear_threshold),
+      first_crossing(prediction.tau, prediction.density_enhancement, criteria.cluster_threshold)};
+  onset.particles = {measured_onset(particle_samples, true, criteria),
+                     measured_onset(particle_samples, false, criteria)};
+  if (!hydro_samples.empty())
+    onset.hydro = {measured_onset(hydro_samples, true, criteria),
+                   measured_onset(hydro_samples, false, criteria)};
+  return onset;
+}
+
 }  // namespace freecool::comparisons

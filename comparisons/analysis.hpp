@@ -4,6 +4,7 @@
 // measures (stability/linear.hpp along the mean-field cooling of the case).
 #pragma once
 
+#include <array>
 #include <vector>
 
 #include "comparisons/classification.hpp"
@@ -66,5 +67,16 @@ LinearPrediction predict_linear_growth(const Case& run_case, const SeriesTable& 
 // samples); -1 when it never does (stored as -1, never NaN).
 double first_crossing(const std::vector<double>& tau, const std::vector<double>& values,
                       double threshold);
+
+// Onset times of the two instabilities (first tau at which shear_enhancement, resp.
+// density_enhancement, reaches its threshold; -1 = not within the run): predicted by the
+// linear theory, measured on the particles and on the hydro fields (-1 without hydro).
+struct OnsetTimes {
+  static constexpr std::array<const char*, 2> kinds = {"shear", "clustering"};
+  std::array<double, 2> predicted{-1.0, -1.0}, particles{-1.0, -1.0}, hydro{-1.0, -1.0};
+};
+OnsetTimes onset_times(const std::vector<SampleAnalysis>& particle_samples,
+                       const std::vector<SampleAnalysis>& hydro_samples,
+                       const LinearPrediction& prediction, const ClassificationCriteria& criteria);
 
 }  // namespace freecool::comparisons

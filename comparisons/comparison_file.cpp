@@ -1,0 +1,207 @@
+// The comparison.h5 writer (layout in comparison_file.hpp and comparisons/README.md).
+#include "comparisons/comparison_file.hpp"
+
+#include <fmt/format.h>
+
+#include <cstdint>
+#include <string>
+
+#include "core/h5.hpp"
+
+namespace freecool::comparisons {
+
+namespace {
+
+void write_samples(h5::Group group, const std::vector<SampleAnalysis>& samples,
+                   const ClassificationCriteria& criteria, const std::string& source) {
+  std::vector<double> tau, time, temperature, density, longitudinal, shear, band, anisotropy, energy;
+  std::vector<std::string> states;
+  std::vector<CoolingState> sequence;
+  for (const auto& s : samples) {
+    tau.push_back(s.tau);
+    time.push_back(s.time);
+    temperature.push_back(s.granular_temperature);
+    density.push_back(s.measures.density_enhancement);
+    longitudinal.push_back(s.measures.longitudinal_enhancement);
+    shear.push_back(s.measures.shear_enhancement);
+    band.push_back(s.measures.band_fraction);
+    anisotropy.push_back(s.measures.band_anisotropy);
+    energy.push_back(s.measures.shear_energy_fraction);
+    states.push_back(state_label(s.state));
+    sequence.push_back(s.state);
+  }
+  group.write("tau", tau);
+  group.write("time", time);
+  group.write("granular_temperature", temperature);
+  group.write("state", states);
+  group.write("density_enhancement", density);
+  group.write("longitudinal_enhancement", longitudinal);
+  group.write("shear_enhancement", shear);
+  group.write("band_fraction", band);
+  group.write("band_anisotropy", anisotropy);
+  group.write("shear_energy_fraction", energy);
+  group.attribute("source", source);
+  group.attribute("modes", criteria.modes);
+  group.attribute("cluster_threshold", criteria.cluster_threshold);
+  group.attribute("shear_threshold", criteria.shear_threshold);
+  group.attribute("band_threshold", criteria.band_threshold);
+  if (!samples.empty())
+    group.attribute("homogeneous_structure_factor",
+                    samples.front().measures.homogeneous_structure_factor);
+  group.attribute(
+      "rule",
+      "density_enhancement >= cluster_threshold: SB if band_anisotropy >= band_threshold else CL; "
+      "else shear_enhancement >= shear_threshold: SS; else HC (comparisons/classification.hpp)");
+  group.attribute("dominant_state", state_label(dominant_state(sequence)));
+}
+
+void write_spectra(h5::Group group, const std::vector<SampleAnalysis>& samples) {
+  if (samples.empty()) return;
+  const auto& modes = samples.front().spectrum.modes;
+  std::vector<double> harmonic, wave_number, tau, density, longitudinal, transverse, dk, lk, tk;
+  for (const auto& m : modes) {
+    for (int d = 0; d < 3; ++d) harmonic.push_back(m.harmonic[d]);
+    wave_number.push_back(m.wave_number);
+  }
+  for (const auto& s : samples) {
+    tau.push_back(s.tau);
+    dk.push_back(s.density_kmin);
+    lk.push_back(s.longitudinal_kmin);
+    tk.push_back(s.transverse_kmin);
+    for (std::size_t i = 0; i < modes.size(); ++i) {
+      const auto& m = i < s.spectrum.modes.size() ? s.spectrum.modes[i] : WaveVectorMode{};
+      density.push_back(m.density);
+      longitudinal.push_back(m.longitudinal);
+      transverse.push_back(m.transverse);
+    }
+  }
+  group.write("tau", tau);
+  group.write("harmonic", harmonic, modes.size(), 3);
+  group.write("wave_number", wave_number);
+  group.write("density", density, samples.size(), modes.size());
+  group.write("longitudinal", longitudinal, samples.size(), modes.size());
+  group.write("transverse", transverse, samples.size(), modes.size());
+  group.write("density_kmin", dk);
+  group.write("longitudinal_kmin", lk);
+  group.write("transverse_kmin", tk);
+  group.attribute("k_min", samples.front().spectrum.k_min());
+  group.attribute("definition",
+                  "S = |rho_k|^2/N, S_L = |khat.j_k|^2/(N T), S_T = |j_perp,k|^2/((D-1) N T); "
+                  "*_kmin = mean over |n| = 1 (comparisons/structure_factor.hpp)");
+}
+
+void write_linear_prediction(h5::Group linear, const LinearPrediction& prediction) {
+  linear.write("tau", prediction.tau);
+  linear.write("collisions_per_particle", prediction.collisions_per_particle);
+  linear.write("density_kmin", prediction.density_kmin);
+  linear.write("transverse_kmin", prediction.transverse_kmin);
+  linear.write("density_enhancement", prediction.density_enhancement);
+  linear.write("shear_enhancement", prediction.shear_enhancement);
+  linear.write("shear_rate_kmin", prediction.shear_rate_kmin);
+  linear.write("density_rate_kmin", prediction.density_rate_kmin);
+  linear.attribute("definition",
+                   "particles' tau = 0 values times exp(2 int lambda(k, C) dC) along the "
+                   "mean-field cooling; lambda from stability/linear.hpp with psi(phi/T)");
+}
+
+void write_clusters(h5::Group clusters, const std::vector<SampleAnalysis>& samples,
+                    double contact_distance) {
+  std::vector<double> tau, count, largest;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const auto& s = samples[i];
+    tau.push_back(s.tau);
+    count.push_back(double(s.clusters));
+    largest.push_back(double(s.largest_cluster));
+    auto g = clusters.create_group(fmt::format("{:04d}", i));
+    g.write("size", s.cluster_sizes.size);
+    g.write("count", s.cluster_sizes.count);
+    g.write("cumulative", s.cluster_sizes.cumulative);
+    g.write("normalised_size", s.cluster_sizes.normalised_size);
+    g.attribute("tau", s.tau);
+    g.attribute("granular_temperature", s.granular_temperature);
+  }
+  clusters.write("tau", tau);
+  clusters.write("clusters", count);
+  clusters.write("largest", largest);
+  clusters.attribute("contact_distance", contact_distance);
+  clusters.attribute("criterion", "centres closer than contact_distance (minimum image), "
+                                  "connected components by union-find");
+}
+
+void write_kurtosis(h5::Group group, const KurtosisSeries& kurtosis) {
+  group.write("tau", kurtosis.tau);
+  if (!kurtosis.component.empty()) group.write("component", kurtosis.component);
+  if (!kurtosis.speed.empty()) group.write("speed", kurtosis.speed);
+  if (!kurtosis.inverse_gamma.empty()) group.write("inverse_gamma", kurtosis.inverse_gamma);
+  group.attribute("maxwell_speed", kurtosis.maxwell_speed);
+  group.attribute("cooling_component", kurtosis.cooling_component);
+}
+
+void write_cooling(h5::Group cooling, const CoolingComparison& c) {
+  cooling.write("particles_tau", c.particles_tau);
+  cooling.write("particles_q_haff", c.particles_q_haff);
+  cooling.write("theory_tau", c.theory_tau);
+  cooling.write("theory_q_haff", c.theory_q_haff);
+  if (!c.hydro_tau.empty()) {
+    cooling.write("hydro_tau", c.hydro_tau);
+    cooling.write("hydro_q_haff", c.hydro_q_haff);
+  }
+  cooling.attribute("homogeneous_until_tau", c.homogeneous_until_tau);
+  cooling.attribute("hydro_max_relative_deviation", c.hydro_max_relative_deviation);
+  cooling.attribute("theory_max_relative_deviation", c.theory_max_relative_deviation);
+  cooling.attribute("hydro_compared_until_tau", c.hydro_compared_until_tau);
+  cooling.attribute("theory_compared_until_tau", c.theory_compared_until_tau);
+  cooling.attribute("deviation_definition",
+                    "max over particle samples with tau <= homogeneous_until_tau (and within "
+                    "the other run, up to *_compared_until_tau) of |T_other(tau)/T_particles(tau)"
+                    " - 1|; -1 when fewer than two samples with tau > 0 could be compared");
+}
+
+void write_onset(h5::Group onset, const OnsetTimes& times) {
+  const std::vector<std::string> kinds(OnsetTimes::kinds.begin(), OnsetTimes::kinds.end());
+  auto values = [](const std::array<double, 2>& a) { return std::vector<double>(a.begin(), a.end()); };
+  onset.write("kind", kinds);
+  onset.write("predicted_tau", values(times.predicted));
+  onset.write("particles_tau", values(times.particles));
+  onset.write("hydro_tau", values(times.hydro));
+  onset.attribute("definition", "first tau at which shear_enhancement (shear) or "
+                                "density_enhancement (clustering) reaches its threshold; "
+                                "-1 = not within the run");
+}
+
+void write_case_attributes(h5::File& file, const Case& run_case, const ComparisonResults& results) {
+  file.attribute("analysis_seconds", results.analysis_seconds);
+  file.attribute("dominant_state", state_label(results.dominant));
+  file.attribute("dimension", run_case.system.dimension);
+  file.attribute("box_side", run_case.box_side());
+  file.attribute("particles", std::int64_t(run_case.system.particles));
+  file.attribute("packing_fraction", run_case.system.packing_fraction);
+  file.attribute("restitution", run_case.system.restitution);
+  file.attribute("phi", run_case.potential.phi);
+}
+
+}  // namespace
+
+void write_comparison_file(const std::filesystem::path& path, const Case& run_case,
+                           const ComparisonResults& results) {
+  auto file = h5::File::create(path, run_case.text);
+  const auto& criteria = results.analysis.criteria;
+  write_samples(file.create_group("classification"), results.particles, criteria,
+                "particles.h5 snapshots");
+  if (!results.hydro.empty())
+    write_samples(file.create_group("hydro_classification"), results.hydro, criteria,
+                  "hydro.h5 fields");
+  auto spectra = file.create_group("structure_factor");
+  write_spectra(spectra.create_group("particles"), results.particles);
+  if (!results.hydro.empty()) write_spectra(spectra.create_group("hydro"), results.hydro);
+  write_linear_prediction(spectra.create_group("linear"), results.prediction);
+  write_clusters(file.create_group("clusters"), results.particles,
+                 results.analysis.contact_distance);
+  write_kurtosis(file.create_group("kurtosis"), results.kurtosis);
+  write_cooling(file.create_group("cooling"), results.cooling);
+  write_onset(file.create_group("onset"), results.onset);
+  write_case_attributes(file, run_case, results);
+  file.commit();
+}
+
+}  // namespace freecool::comparisons

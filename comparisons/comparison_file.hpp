@@ -1,0 +1,32 @@
+// comparison.h5, the result of `freecool compare`: the analysis of one case's particles,
+// hydro and theory (names listed in comparisons/README.md "comparison.h5"; read by
+// report/make_report.py, report/phase_diagram.py and the sweep). The one writer of that file.
+#pragma once
+
+#include <filesystem>
+#include <vector>
+
+#include "comparisons/analysis.hpp"
+#include "comparisons/cooling_comparison.hpp"
+#include "core/case.hpp"
+
+namespace freecool::comparisons {
+
+struct ComparisonResults {
+  std::vector<SampleAnalysis> particles;  // one per particle snapshot, by tau
+  std::vector<SampleAnalysis> hydro;      // one per hydro field sample; empty without hydro
+  LinearPrediction prediction;
+  CoolingComparison cooling;
+  KurtosisSeries kurtosis;
+  OnsetTimes onset;
+  AnalysisOptions analysis;               // the criteria and cluster contact distance used
+  CoolingState dominant = CoolingState::homogeneous;  // of the particles
+  double analysis_seconds = 0.0;
+};
+
+// Writes `file` (under its .partial name until complete; core/h5.hpp) with the case text
+// and the case's system as root attributes.
+void write_comparison_file(const std::filesystem::path& file, const Case& run_case,
+                           const ComparisonResults& results);
+
+}  // namespace freecool::comparisons
