@@ -44,20 +44,15 @@ void register_compare_command(CLI::App& app) {
                       "PETSc options for the hydro stage (repeatable, e.g. --petsc=-ts_type)");
   command->callback([options, compare, no_hydro, no_report, no_stability] {
     comparisons::CompareOptions run = *compare;
-    run.case_file = options->case_file;
-    run.overrides = options->overrides;
+    run.user_case = load_case(*options);  // validates before any stage starts
     run.out_dir = options->out_dir;
     run.run_hydro = !*no_hydro;
     run.write_report = !*no_report;
     run.run_stability = !*no_stability;
-    // Grid 0: the analysis picks its defaults for the case's dimension.
-    run.analysis.spectrum.grid = 0;
-    const auto criteria = compare->analysis.criteria;
-    const double contact = compare->analysis.contact_distance;
-    const Case run_case = load_case(*options);  // validates before any stage starts
-    run.analysis = comparisons::default_analysis_options(run_case.system.dimension);
-    run.analysis.criteria = criteria;
-    run.analysis.contact_distance = contact;
+    // The analysis defaults for the case's dimension, with the criteria given here.
+    run.analysis = comparisons::default_analysis_options(run.user_case.system.dimension);
+    run.analysis.criteria = compare->analysis.criteria;
+    run.analysis.contact_distance = compare->analysis.contact_distance;
     comparisons::run_comparison(run);
   });
 }

@@ -9,13 +9,13 @@
 #include <chrono>
 #include <cmath>
 #include <numbers>
-#include <set>
 
+#include "comparisons/case_keys.hpp"
 #include "comparisons/coarse_grain.hpp"
+#include "comparisons/comparison_case.hpp"
 #include "comparisons/comparison_file.hpp"
 #include "comparisons/cooling_comparison.hpp"
 #include "comparisons/stage_runner.hpp"
-#include "core/clock.hpp"
 
 #ifndef FREECOOL_REPORT_DIR
 #define FREECOOL_REPORT_DIR ""
@@ -50,15 +50,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-std::string toml_array(const std::vector<double>& values) {
-  std::string text = "[";
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    if (i > 0) text += ',';
-    text += fmt::format("{:.9g}", values[i]);
-  }
-  return text + "]";
-}
-
 }  // namespace
 
 CompareSummary run_comparison(const CompareOptions& options) {
@@ -67,50 +58,42 @@ CompareSummary run_comparison(const CompareOptions& options) {
     if (!options.quiet) fmt::print("compare: {}\n", text);
     std::fflush(stdout);
   };
-  const Case run_case = load_case(options.case_file, options.overrides);
-  if (!run_case.dissipative())
+  if (!options.user_case.dissipative())
     throw InputError(fmt::format(
         "system.restitution = {}: compare needs a cooling gas (restitution < 1)",
-        run_case.system.restitution));
+        options.user_case.system.restitution));
   CompareSummary summary;
-  summary.directory = options.out_dir.empty() ? std::filesystem::path("runs") / run_case.name
-                                              : options.out_dir;
+  summary.directory = options.out_dir.empty()
+                          ? std::filesystem::path("runs") / options.user_case.name
+                          : options.out_dir;
   std::filesystem::create_directories(summary.directory);
   const auto directory = std::filesystem::absolute(summary.directory);
+  const Case run_case = comparison_case(options.user_case, options.snapshots_per_decade);
+  const auto case_file = directory / "case.toml";
+  write_case_file(case_file, run_case);
   const int D = run_case.system.dimension;
   AnalysisOptions analysis = options.analysis;
   if (analysis.spectrum.grid == 0) analysis = default_analysis_options(D);
 
   auto stage = [&](const std::string& name, const std::string& result,
-                   std::vector<std::string> extra_overrides, std::vector<std::string> extra_args) {
+                   const std::filesystem::path& stage_case, std::vector<std::string> extra_args) {
     if (options.reuse && std::filesystem::exists(directory / result)) {
       say(fmt::format("{}: reusing {}", name, result));
       return;
     }
     const auto t0 = Clock::now();
-    StageCommand command{name, options.case_file, directory, options.overrides, extra_args};
-    command.overrides.insert(command.overrides.end(), extra_overrides.begin(),
-                             extra_overrides.end());
-    run_stage(command);
+    run_stage({name, stage_case, directory, extra_args});
     say(fmt::format("{}: done in {:.1f} s", name,
                     std::chrono::duration<double>(Clock::now() - t0).count()));
   };
 
   // 1-2. Theory and stability.
-  stage("theory", "theory.h5", {}, {});
+  stage("theory", "theory.h5", case_file, {});
   const auto theory = read_series_group(directory / "theory.h5", "cooling");
-  if (options.run_stability) stage("stability", "stability.h5", {}, {});
+  if (options.run_stability) stage("stability", "stability.h5", case_file, {});
 
   // 3. Particles, with snapshots at tau = 0 and on the analysis clock up to the stop.
-  const double stop_tau = run_case.run.stop_tau.value_or(
-      series(theory, "tau").empty() ? 100.0 : series(theory, "tau").back());
-  std::set<double> snapshot_set(run_case.output.snapshots_tau.begin(),
-                                run_case.output.snapshots_tau.end());
-  for (double tau : LogClock(run_case.output.first_tau, options.snapshots_per_decade).until(stop_tau))
-    snapshot_set.insert(tau);
-  const std::vector<double> snapshot_taus(snapshot_set.begin(), snapshot_set.end());
-  const std::string snapshot_override = "output.snapshots_tau=" + toml_array(snapshot_taus);
-  stage("particles", "particles.h5", {snapshot_override}, {});
+  stage("particles", "particles.h5", case_file, {});
   const double L = run_case.box_side();
   const auto snapshots = read_particle_snapshots(directory / "particles.h5", D, L);
   if (snapshots.empty() || snapshots.front().tau > 0.0)
@@ -131,9 +114,9 @@ CompareSummary run_comparison(const CompareOptions& options) {
                                          "(~{} particles per kernel) of particles.h5 snapshot {}",
                                          sigma, options.smoothing_particles,
                                          snapshots.front().name));
-    stage("hydro", "hydro.h5",
-          {snapshot_override, "hydro.initial=\"file\"",
-           "hydro.initial_file=\"" + initial_file.string() + "\""},
+    const auto hydro_case_file = directory / "hydro_case.toml";
+    write_case_file(hydro_case_file, hydro_case(run_case, initial_file));
+    stage("hydro", "hydro.h5", hydro_case_file,
           options.hydro_petsc_args.empty()
               ? std::vector<std::string>{}
               : [&] {

@@ -18,8 +18,7 @@
 namespace freecool::comparisons {
 
 struct CompareOptions {
-  std::filesystem::path case_file;
-  std::vector<std::string> overrides;  // --set
+  Case user_case;                      // the case file with its --set overrides
   std::filesystem::path out_dir;       // empty: runs/<case stem>/
   bool run_hydro = true;
   bool run_stability = true;

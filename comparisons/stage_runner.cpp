@@ -66,10 +66,6 @@ void run_stage(const StageCommand& command) {
   std::vector<std::string> arguments = {freecool_executable().string(), command.stage,
                                         command.case_file.string(), "--out",
                                         command.out_dir.string()};
-  for (const auto& o : command.overrides) {
-    arguments.push_back("--set");
-    arguments.push_back(o);
-  }
   for (const auto& a : command.extra_args) arguments.push_back(a);
   const int status = run_program(arguments);
   if (status == 0) return;

@@ -13,9 +13,8 @@ namespace freecool::comparisons {
 
 struct StageCommand {
   std::string stage;                   // subcommand name
-  std::filesystem::path case_file;
+  std::filesystem::path case_file;     // the resolved case the stage runs (no --set)
   std::filesystem::path out_dir;
-  std::vector<std::string> overrides;  // KEY=VALUE, passed as --set
   std::vector<std::string> extra_args; // appended after the options
 };
 

@@ -12,23 +12,13 @@
 #include "comparisons/compare.hpp"
 #include "comparisons/comparison_file.hpp"
 #include "core/h5.hpp"
+#include "small_case.hpp"
 
 namespace fs = std::filesystem;
 using namespace freecool;
 using namespace freecool::comparisons;
 
 namespace {
-
-const char* small_case = R"([system]
-dimension = 2
-particles = 400
-packing_fraction = 0.05
-restitution = 0.9
-[potential]
-phi = -1e-3
-[run]
-stop_tau = 2.0
-)";
 
 SampleAnalysis sample(double tau, CoolingState state, double density, double shear) {
   SampleAnalysis s;
@@ -104,7 +94,7 @@ fs::path fresh_directory() {
 
 TEST(ComparisonFile, WritesEveryNameItsReadersUse) {
   const auto directory = fresh_directory();
-  const Case run_case = parse_case(small_case, "small.toml");
+  const Case run_case = parse_case(small_case_text, "small.toml");
   write_comparison_file(directory / "comparison.h5", run_case, synthetic_results());
   h5::InputFile file(directory / "comparison.h5");
 
@@ -149,7 +139,7 @@ TEST(ComparisonFile, WritesEveryNameItsReadersUse) {
 
 TEST(ComparisonFile, ValuesComeBackAsGiven) {
   const auto directory = fresh_directory();
-  const Case run_case = parse_case(small_case, "small.toml");
+  const Case run_case = parse_case(small_case_text, "small.toml");
   write_comparison_file(directory / "comparison.h5", run_case, synthetic_results());
   h5::InputFile file(directory / "comparison.h5");
   EXPECT_EQ(file.read_string_attribute("case"), run_case.text);
@@ -184,7 +174,7 @@ TEST(ComparisonFile, WithoutHydroTheHydroGroupsAreAbsent) {
   results.hydro.clear();
   results.cooling.hydro_tau.clear();
   results.cooling.hydro_q_haff.clear();
-  write_comparison_file(directory / "comparison.h5", parse_case(small_case, "small.toml"), results);
+  write_comparison_file(directory / "comparison.h5", parse_case(small_case_text, "small.toml"), results);
   h5::InputFile file(directory / "comparison.h5");
   EXPECT_FALSE(file.exists("hydro_classification"));
   EXPECT_FALSE(file.exists("structure_factor/hydro"));
@@ -197,7 +187,7 @@ TEST(ComparisonFile, WithoutHydroTheHydroGroupsAreAbsent) {
 // to it): it fails on any name it looks up that the writer left out.
 TEST(ComparisonFile, MakeReportRunsOnTheWrittenFile) {
   const auto directory = fresh_directory();
-  write_comparison_file(directory / "comparison.h5", parse_case(small_case, "small.toml"),
+  write_comparison_file(directory / "comparison.h5", parse_case(small_case_text, "small.toml"),
                         synthetic_results());
   ASSERT_NO_THROW(run_report_script("make_report.py", {directory.string()}));
   EXPECT_TRUE(fs::exists(directory / "report" / "index.html"));

@@ -1,0 +1,50 @@
+// The resolved cases of a comparison (see comparison_case.hpp).
+#include "comparisons/comparison_case.hpp"
+
+#include <fmt/format.h>
+
+#include <set>
+#include <string>
+
+#include "comparisons/case_keys.hpp"
+#include "core/clock.hpp"
+#include "stability/cooling.hpp"
+
+namespace freecool::comparisons {
+
+namespace {
+
+double nine_significant_digits(double value) {
+  return std::stod(fmt::format("{:.9g}", value));
+}
+
+}  // namespace
+
+double analysis_clock_end(const Case& user_case) {
+  if (user_case.run.stop_tau) return *user_case.run.stop_tau;
+  const auto theory = stability::integrate_cooling(user_case);
+  return theory.tau.empty() ? 100.0 : theory.tau.back();
+}
+
+std::vector<double> analysis_snapshot_taus(const Case& user_case, int per_decade, double end_tau) {
+  std::set<double> taus(user_case.output.snapshots_tau.begin(),
+                        user_case.output.snapshots_tau.end());
+  for (double tau : LogClock(user_case.output.first_tau, per_decade).until(end_tau))
+    taus.insert(tau);
+  std::vector<double> rounded;
+  for (double tau : taus) rounded.push_back(nine_significant_digits(tau));
+  return rounded;
+}
+
+Case comparison_case(const Case& user_case, int snapshots_per_decade) {
+  const auto taus =
+      analysis_snapshot_taus(user_case, snapshots_per_decade, analysis_clock_end(user_case));
+  return with_case_keys(user_case, {{"output.snapshots_tau", taus}});
+}
+
+Case hydro_case(const Case& comparison_case, const std::filesystem::path& initial_file) {
+  return with_case_keys(comparison_case, {{"hydro.initial", std::string("file")},
+                                          {"hydro.initial_file", initial_file.string()}});
+}
+
+}  // namespace freecool::comparisons
