@@ -1,5 +1,6 @@
-// The side-by-side case runner (the story is told in compare.hpp): stages as child processes,
-// then the analysis of their result files into comparison.h5 and the HTML report.
+// The side-by-side case runner (the story is told in compare.hpp): one function per stage,
+// the stages as child processes on the resolved case, then the analysis of their result files
+// into comparison.h5 and the HTML report.
 #include "comparisons/compare.hpp"
 
 #include <fmt/core.h>
@@ -8,6 +9,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "comparisons/case_keys.hpp"
@@ -50,145 +52,220 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-}  // namespace
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
 
-CompareSummary run_comparison(const CompareOptions& options) {
-  const auto started = Clock::now();
-  auto say = [&](const std::string& text) {
+// One comparison under way: its options, its folder and the case every stage runs.
+struct Comparison {
+  const CompareOptions& options;
+  std::filesystem::path directory;  // absolute
+  Case run_case;                    // the user's case with the analysis snapshots
+  std::filesystem::path case_file;  // DIR/case.toml, run_case's text
+  AnalysisOptions analysis;
+
+  std::filesystem::path file(const std::string& name) const { return directory / name; }
+  void say(const std::string& text) const {
     if (!options.quiet) fmt::print("compare: {}\n", text);
     std::fflush(stdout);
-  };
+  }
+};
+
+// The run folder: --out, or runs/<case stem>/.
+std::filesystem::path comparison_directory(const CompareOptions& options) {
+  return options.out_dir.empty() ? std::filesystem::path("runs") / options.user_case.name
+                                 : options.out_dir;
+}
+
+// With --reuse, a stage whose result file exists is not run again.
+bool reusable(const Comparison& comparison, const std::string& result) {
+  return comparison.options.reuse && std::filesystem::exists(comparison.file(result));
+}
+
+void run_stage_once(const Comparison& comparison, const std::string& stage,
+                    const std::string& result, const std::filesystem::path& case_file,
+                    const std::vector<std::string>& extra_args = {}) {
+  if (reusable(comparison, result)) {
+    comparison.say(fmt::format("{}: reusing {}", stage, result));
+    return;
+  }
+  const auto start = Clock::now();
+  run_stage({stage, case_file, comparison.directory, extra_args});
+  comparison.say(fmt::format("{}: done in {:.1f} s", stage, seconds_since(start)));
+}
+
+// Checks the case, creates the folder and writes DIR/case.toml.
+Comparison start(const CompareOptions& options) {
   if (!options.user_case.dissipative())
     throw InputError(fmt::format(
         "system.restitution = {}: compare needs a cooling gas (restitution < 1)",
         options.user_case.system.restitution));
-  CompareSummary summary;
-  summary.directory = options.out_dir.empty()
-                          ? std::filesystem::path("runs") / options.user_case.name
-                          : options.out_dir;
-  std::filesystem::create_directories(summary.directory);
-  const auto directory = std::filesystem::absolute(summary.directory);
-  const Case run_case = comparison_case(options.user_case, options.snapshots_per_decade);
-  const auto case_file = directory / "case.toml";
-  write_case_file(case_file, run_case);
-  const int D = run_case.system.dimension;
-  AnalysisOptions analysis = options.analysis;
-  if (analysis.spectrum.grid == 0) analysis = default_analysis_options(D);
+  const auto directory = comparison_directory(options);
+  std::filesystem::create_directories(directory);
+  Comparison comparison{options, std::filesystem::absolute(directory),
+                        comparison_case(options.user_case, options.snapshots_per_decade),
+                        {}, options.analysis};
+  comparison.case_file = comparison.file("case.toml");
+  write_case_file(comparison.case_file, comparison.run_case);
+  if (comparison.analysis.spectrum.grid == 0)
+    comparison.analysis = default_analysis_options(comparison.run_case.system.dimension);
+  return comparison;
+}
 
-  auto stage = [&](const std::string& name, const std::string& result,
-                   const std::filesystem::path& stage_case, std::vector<std::string> extra_args) {
-    if (options.reuse && std::filesystem::exists(directory / result)) {
-      say(fmt::format("{}: reusing {}", name, result));
-      return;
-    }
-    const auto t0 = Clock::now();
-    run_stage({name, stage_case, directory, extra_args});
-    say(fmt::format("{}: done in {:.1f} s", name,
-                    std::chrono::duration<double>(Clock::now() - t0).count()));
-  };
+// 1. The mean-field cooling: theory.h5 /cooling.
+SeriesTable run_theory(const Comparison& comparison) {
+  run_stage_once(comparison, "theory", "theory.h5", comparison.case_file);
+  return read_series_group(comparison.file("theory.h5"), "cooling");
+}
 
-  // 1-2. Theory and stability.
-  stage("theory", "theory.h5", case_file, {});
-  const auto theory = read_series_group(directory / "theory.h5", "cooling");
-  if (options.run_stability) stage("stability", "stability.h5", case_file, {});
+// 2. r_c, k's and lines: stability.h5 (read by the report only).
+void run_stability(const Comparison& comparison) {
+  run_stage_once(comparison, "stability", "stability.h5", comparison.case_file);
+}
 
-  // 3. Particles, with snapshots at tau = 0 and on the analysis clock up to the stop.
-  stage("particles", "particles.h5", case_file, {});
-  const double L = run_case.box_side();
-  const auto snapshots = read_particle_snapshots(directory / "particles.h5", D, L);
-  if (snapshots.empty() || snapshots.front().tau > 0.0)
+// 3. The particles, with snapshots at tau = 0 and on the analysis clock.
+struct ParticleRun {
+  std::vector<Snapshot> snapshots;  // by tau, the first at tau = 0
+  SeriesTable series;               // /timeseries
+};
+ParticleRun run_particles(const Comparison& comparison) {
+  run_stage_once(comparison, "particles", "particles.h5", comparison.case_file);
+  const auto file = comparison.file("particles.h5");
+  ParticleRun run{read_particle_snapshots(file, comparison.run_case.system.dimension,
+                                          comparison.run_case.box_side()),
+                  read_series_group(file, "timeseries")};
+  if (run.snapshots.empty() || run.snapshots.front().tau > 0.0)
     throw std::runtime_error("particles.h5 has no snapshot at tau = 0 to start hydro from");
-  const auto particle_series = read_series_group(directory / "particles.h5", "timeseries");
+  return run;
+}
 
-  // 4-5. Coarse-grain the prepared state and run hydro from it.
-  std::vector<SampleAnalysis> hydro_samples;
-  SeriesTable hydro_series;
-  if (options.run_hydro) {
-    const int cells = run_case.hydro.cells;
-    const double sigma =
-        smoothing_length_for(D, run_case.number_density(), L / cells, options.smoothing_particles);
-    const auto fields = coarse_grain(snapshots.front().configuration, {cells, sigma});
-    const auto initial_file = directory / "hydro_initial.h5";
-    write_hydro_initial_file(initial_file, fields, run_case.text,
-                             fmt::format("cloud-in-cell + Gaussian sigma = {:.4g} d "
-                                         "(~{} particles per kernel) of particles.h5 snapshot {}",
-                                         sigma, options.smoothing_particles,
-                                         snapshots.front().name));
-    const auto hydro_case_file = directory / "hydro_case.toml";
-    write_case_file(hydro_case_file, hydro_case(run_case, initial_file));
-    stage("hydro", "hydro.h5", hydro_case_file,
-          options.hydro_petsc_args.empty()
-              ? std::vector<std::string>{}
-              : [&] {
-                  std::vector<std::string> args{"--"};
-                  args.insert(args.end(), options.hydro_petsc_args.begin(),
-                              options.hydro_petsc_args.end());
-                  return args;
-                }());
-    hydro_series = read_series_group(directory / "hydro.h5", "timeseries");
-    hydro_samples = analyse_hydro_fields(read_hydro_fields(directory / "hydro.h5"), D, cells, L,
-                                         run_case.system.packing_fraction, analysis);
+// 4. The tau = 0 snapshot coarse-grained onto the hydro grid: hydro_initial.h5.
+std::filesystem::path coarse_grain_initial_state(const Comparison& comparison,
+                                                 const Snapshot& initial) {
+  const Case& c = comparison.run_case;
+  const int cells = c.hydro.cells;
+  const double sigma = smoothing_length_for(c.system.dimension, c.number_density(),
+                                            c.box_side() / cells,
+                                            comparison.options.smoothing_particles);
+  const auto fields = coarse_grain(initial.configuration, {cells, sigma});
+  const auto file = comparison.file("hydro_initial.h5");
+  write_hydro_initial_file(file, fields, c.text,
+                           fmt::format("cloud-in-cell + Gaussian sigma = {:.4g} d "
+                                       "(~{} particles per kernel) of particles.h5 snapshot {}",
+                                       sigma, comparison.options.smoothing_particles,
+                                       initial.name));
+  return file;
+}
+
+// 5. Hydro from those fields, on DIR/hydro_case.toml.
+struct HydroRun {
+  std::vector<HydroFieldSample> fields;  // empty without hydro
+  SeriesTable series;                    // /timeseries
+};
+HydroRun run_hydro(const Comparison& comparison, const Snapshot& initial) {
+  const auto initial_file = coarse_grain_initial_state(comparison, initial);
+  const auto case_file = comparison.file("hydro_case.toml");
+  write_case_file(case_file, hydro_case(comparison.run_case, initial_file));
+  std::vector<std::string> petsc;
+  if (!comparison.options.hydro_petsc_args.empty()) {
+    petsc.push_back("--");
+    petsc.insert(petsc.end(), comparison.options.hydro_petsc_args.begin(),
+                 comparison.options.hydro_petsc_args.end());
   }
+  run_stage_once(comparison, "hydro", "hydro.h5", case_file, petsc);
+  return {read_hydro_fields(comparison.file("hydro.h5")),
+          read_series_group(comparison.file("hydro.h5"), "timeseries")};
+}
 
-  // 6. Analysis.
-  const auto t_analysis = Clock::now();
+// 6. Structure factors, states, clusters, the linear prediction, onsets and cooling.
+ComparisonResults analyse(const Comparison& comparison, const SeriesTable& theory,
+                          const ParticleRun& particles, const HydroRun& hydro) {
+  const auto start = Clock::now();
+  const Case& c = comparison.run_case;
+  const auto& analysis = comparison.analysis;
   ComparisonResults results;
   results.analysis = analysis;
-  results.hydro = std::move(hydro_samples);
+  if (!hydro.fields.empty())
+    results.hydro = analyse_hydro_fields(hydro.fields, c.system.dimension, c.hydro.cells,
+                                         c.box_side(), c.system.packing_fraction, analysis);
   results.particles =
-      analyse_particle_snapshots(snapshots, run_case.system.packing_fraction, analysis);
-  const auto& particle_samples = results.particles;
+      analyse_particle_snapshots(particles.snapshots, c.system.packing_fraction, analysis);
   results.prediction =
-      predict_linear_growth(run_case, theory, particle_samples.front(), analysis.criteria);
-  for (const auto& s : particle_samples) {
+      predict_linear_growth(c, theory, results.particles.front(), analysis.criteria);
+  std::vector<CoolingState> states;
+  for (const auto& s : results.particles) states.push_back(s.state);
+  results.dominant = dominant_state(states);
+  const auto& hydro_T = series(hydro.series, "kinetic_temperature").empty()
+                            ? series(hydro.series, "granular_temperature")
+                            : series(hydro.series, "kinetic_temperature");
+  results.cooling = compare_cooling(
+      {series(particles.series, "tau"), series(particles.series, "granular_temperature")},
+      {series(hydro.series, "tau"), hydro_T},
+      {series(theory, "tau"), series(theory, "granular_temperature")},
+      homogeneous_until(results.particles));
+  results.kurtosis = kurtosis_series(particles.series, c);
+  results.onset = onset_times(results.particles, results.hydro, results.prediction,
+                              analysis.criteria);
+  results.analysis_seconds = seconds_since(start);
+  return results;
+}
+
+// 8. report/index.html (report/make_report.py).
+std::filesystem::path write_report(const Comparison& comparison) {
+  run_report_script("make_report.py", {comparison.directory.string()});
+  const auto page = comparison.file("report") / "index.html";
+  comparison.say(fmt::format("report: {}", page.string()));
+  return page;
+}
+
+void print_summary(const ComparisonResults& results, Clock::time_point started) {
+  fmt::print("{:>10} {:>12} {:>6} {:>10} {:>10} {:>10}\n", "tau", "T_g", "state", "S/S_hom",
+             "S_T", "band_aniso");
+  for (const auto& s : results.particles)
+    fmt::print("{:10.4g} {:12.5g} {:>6} {:10.3g} {:10.3g} {:10.3g}\n", s.tau,
+               s.granular_temperature, state_label(s.state), s.measures.density_enhancement,
+               s.measures.shear_enhancement, s.measures.band_anisotropy);
+  const auto& cooling = results.cooling;
+  fmt::print("dominant state: {}; max |T/T_particles - 1| while homogeneous (tau <= {:.3g}): "
+             "hydro {:.3g} (compared to tau {:.3g}), theory {:.3g} (to tau {:.3g}); wall {:.1f} s\n",
+             state_label(results.dominant), cooling.homogeneous_until_tau,
+             cooling.hydro_max_relative_deviation, cooling.hydro_compared_until_tau,
+             cooling.theory_max_relative_deviation, cooling.theory_compared_until_tau,
+             seconds_since(started));
+}
+
+CompareSummary summary_of(const Comparison& comparison, const ComparisonResults& results) {
+  CompareSummary summary;
+  summary.directory = comparison.directory;
+  summary.comparison_file = comparison.file("comparison.h5");
+  for (const auto& s : results.particles) {
     summary.tau.push_back(s.tau);
     summary.states.push_back(s.state);
   }
-  summary.dominant = dominant_state(summary.states);
-  results.dominant = summary.dominant;
-
-  // Cooling: T/T_Haff of all three, and deviations while the particles are homogeneous.
-  const double homogeneous_until_tau = homogeneous_until(particle_samples);
-  const CoolingCurve particle_curve{series(particle_series, "tau"),
-                                    series(particle_series, "granular_temperature")};
-  const CoolingCurve hydro_curve{series(hydro_series, "tau"),
-                                 series(hydro_series, "kinetic_temperature").empty()
-                                     ? series(hydro_series, "granular_temperature")
-                                     : series(hydro_series, "kinetic_temperature")};
-  const CoolingCurve theory_curve{series(theory, "tau"), series(theory, "granular_temperature")};
-  results.cooling = compare_cooling(particle_curve, hydro_curve, theory_curve, homogeneous_until_tau);
+  summary.dominant = results.dominant;
   summary.hydro_temperature_deviation = results.cooling.hydro_max_relative_deviation;
   summary.theory_temperature_deviation = results.cooling.theory_max_relative_deviation;
-  results.kurtosis = kurtosis_series(particle_series, run_case);
-  results.onset = onset_times(particle_samples, results.hydro, results.prediction, analysis.criteria);
-  results.analysis_seconds = std::chrono::duration<double>(Clock::now() - t_analysis).count();
+  return summary;
+}
 
-  const auto result_path = directory / "comparison.h5";
-  write_comparison_file(result_path, run_case, results);
-  summary.comparison_file = result_path;
-  say(fmt::format("analysis: {} particle snapshots, {} hydro samples -> comparison.h5",
-                  particle_samples.size(), results.hydro.size()));
+}  // namespace
 
-  // 7. Report.
-  if (options.write_report) {
-    run_report_script("make_report.py", {directory.string()});
-    summary.report_file = directory / "report" / "index.html";
-    say(fmt::format("report: {}", summary.report_file.string()));
-  }
-  if (!options.quiet) {
-    fmt::print("{:>10} {:>12} {:>6} {:>10} {:>10} {:>10}\n", "tau", "T_g", "state", "S/S_hom",
-               "S_T", "band_aniso");
-    for (const auto& s : particle_samples)
-      fmt::print("{:10.4g} {:12.5g} {:>6} {:10.3g} {:10.3g} {:10.3g}\n", s.tau,
-                 s.granular_temperature, state_label(s.state), s.measures.density_enhancement,
-                 s.measures.shear_enhancement, s.measures.band_anisotropy);
-    fmt::print("dominant state: {}; max |T/T_particles - 1| while homogeneous (tau <= {:.3g}): "
-               "hydro {:.3g} (compared to tau {:.3g}), theory {:.3g} (to tau {:.3g}); wall {:.1f} s\n",
-               state_label(summary.dominant), homogeneous_until_tau,
-               summary.hydro_temperature_deviation, results.cooling.hydro_compared_until_tau,
-               summary.theory_temperature_deviation, results.cooling.theory_compared_until_tau,
-               std::chrono::duration<double>(Clock::now() - started).count());
-  }
+CompareSummary run_comparison(const CompareOptions& options) {
+  const auto started = Clock::now();
+  const Comparison comparison = start(options);
+  const auto theory = run_theory(comparison);
+  if (options.run_stability) run_stability(comparison);
+  const auto particles = run_particles(comparison);
+  const auto hydro =
+      options.run_hydro ? run_hydro(comparison, particles.snapshots.front()) : HydroRun{};
+  const auto results = analyse(comparison, theory, particles, hydro);
+  // 7. comparison.h5.
+  write_comparison_file(comparison.file("comparison.h5"), comparison.run_case, results);
+  comparison.say(fmt::format("analysis: {} particle snapshots, {} hydro samples -> comparison.h5",
+                             results.particles.size(), results.hydro.size()));
+  auto summary = summary_of(comparison, results);
+  if (options.write_report) summary.report_file = write_report(comparison);
+  if (!options.quiet) print_summary(results, started);
   return summary;
 }
 

@@ -1,12 +1,16 @@
-// `freecool compare CASE`: one case run three ways and laid side by side. The story of a run:
+// `freecool compare CASE`: one case run three ways and laid side by side. The case is
+// resolved once (file + --set + the analysis snapshot times, comparison_case.hpp) and written
+// to DIR/case.toml; every stage is `freecool <stage> DIR/case.toml` as a child process. The
+// story of a run:
 //   1. theory     - mean-field cooling (freecool theory -> theory.h5);
-//   2. stability  - r_c, k's and lines (freecool stability -> stability.h5), when built;
+//   2. stability  - r_c, k's and lines (freecool stability -> stability.h5);
 //   3. particles  - the event-driven truth, with snapshots at tau = 0 and on a log clock;
 //   4. coarse-grain the tau = 0 snapshot onto the hydro grid -> hydro_initial.h5;
-//   5. hydro      - started from those fields (hydro.initial = "file");
+//   5. hydro      - started from those fields (DIR/hydro_case.toml: hydro.initial = "file");
 //   6. analysis   - structure factors, clusters, states of particles and hydro, the linear
-//                   prediction, onset times, cooling deviations -> comparison.h5;
-//   7. report     - report/index.html (comparisons/report/make_report.py, figures embedded).
+//                   prediction, onset times, cooling deviations;
+//   7. write      - comparison.h5 (comparison_file.hpp);
+//   8. report     - report/index.html (comparisons/report/make_report.py, figures embedded).
 #pragma once
 
 #include <filesystem>
