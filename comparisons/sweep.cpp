@@ -15,6 +15,7 @@
 #include <set>
 #include <sstream>
 
+#include "comparisons/case_keys.hpp"
 #include "comparisons/classification.hpp"
 #include "comparisons/compare.hpp"
 #include "comparisons/stage_runner.hpp"
@@ -47,6 +48,18 @@ std::vector<double> number_list(const std::filesystem::path& file, const toml::n
 }
 
 std::string number_text(double value) { return fmt::format("{:.9g}", value); }
+
+// The base case with the point's values set; the optional axes only when the sweep has them.
+Case point_case(const Case& base, const SweepPoint& point, const toml::table& root) {
+  std::vector<CaseKey> keys;
+  if (root["dimension"]) keys.push_back({"system.dimension", std::int64_t{point.dimension}});
+  if (root["particles"]) keys.push_back({"system.particles", point.particles});
+  if (root["packing_fraction"]) keys.push_back({"system.packing_fraction", point.packing_fraction});
+  if (root["width"]) keys.push_back({"potential.width", point.width});
+  keys.push_back({"system.restitution", point.restitution});
+  keys.push_back({"potential.phi", point.phi});
+  return with_case_keys(base, keys);
+}
 
 }  // namespace
 
@@ -157,21 +170,31 @@ SweepSpec load_sweep(const std::filesystem::path& file, bool quick) {
             point.restitution = r;
             point.phi = phi;
             point.width = width;
-            point.overrides = common;
-            if (root["dimension"]) point.overrides.push_back("system.dimension=" + std::to_string(point.dimension));
-            if (root["particles"]) point.overrides.push_back("system.particles=" + std::to_string(point.particles));
-            if (root["packing_fraction"]) point.overrides.push_back("system.packing_fraction=" + number_text(packing));
-            if (root["width"]) point.overrides.push_back("potential.width=" + number_text(width));
-            point.overrides.push_back("system.restitution=" + number_text(r));
-            point.overrides.push_back("potential.phi=" + number_text(phi));
             point.name = fmt::format("{:04d}_D{}_N{}_nu{}_w{}_r{}_phi{}", point.index,
                                      point.dimension, point.particles, number_text(packing),
                                      number_text(width), number_text(r), number_text(phi));
-            load_case(spec.base_case, point.overrides);  // every point must be a valid case
+            point.run_case = point_case(base, point, root);  // every point must be a valid case
             spec.points.push_back(std::move(point));
           }
   return spec;
 }
+
+namespace {
+
+// `freecool compare DIR/point.toml` for one point (quiet); returns its exit status.
+int run_point(const SweepSpec& spec, const SweepPoint& point, const std::filesystem::path& dir) {
+  std::filesystem::create_directories(dir);
+  const auto case_file = dir / "point.toml";
+  write_case_file(case_file, point.run_case);
+  std::vector<std::string> arguments = {
+      freecool_executable().string(), "compare", case_file.string(), "--out", dir.string(),
+      "--no-report", "--no-stability", "--reuse",
+      "--snapshots-per-decade", std::to_string(spec.snapshots_per_decade)};
+  if (!spec.hydro) arguments.push_back("--no-hydro");
+  return run_program(arguments, true);
+}
+
+}  // namespace
 
 SweepOutcome run_sweep(const SweepSpec& spec, const std::filesystem::path& out_dir, bool draw) {
   int rank = 0, size = 1;
@@ -199,16 +222,7 @@ SweepOutcome run_sweep(const SweepSpec& spec, const std::filesystem::path& out_d
   for (std::size_t i = std::size_t(rank); i < pending.size(); i += std::size_t(size)) {
     const auto& point = *pending[i];
     const auto started = std::chrono::steady_clock::now();
-    std::vector<std::string> arguments = {
-        freecool_executable().string(), "compare", spec.base_case.string(), "--out",
-        (points_dir / point.name).string(), "--no-report", "--no-stability", "--reuse",
-        "--snapshots-per-decade", std::to_string(spec.snapshots_per_decade)};
-    if (!spec.hydro) arguments.push_back("--no-hydro");
-    for (const auto& o : point.overrides) {
-      arguments.push_back("--set");
-      arguments.push_back(o);
-    }
-    const int status = run_program(arguments, true);
+    const int status = run_point(spec, point, points_dir / point.name);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     if (status == 0) {
@@ -276,7 +290,7 @@ SweepOutcome run_sweep(const SweepSpec& spec, const std::filesystem::path& out_d
   points_group.write("dominant_state", dominant);
 
   // Transition lines (stability/lines.hpp): r-phi for the sweep's r_c, r-Gamma* for each r_c.
-  const Case base = load_case(spec.base_case, spec.points.front().overrides);
+  const Case& base = spec.points.front().run_case;
   double critical = spec.critical_restitution;
   std::string critical_source = "sweep file (diagram.critical_restitution)";
   if (critical <= 0.0) {

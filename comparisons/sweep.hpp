@@ -1,6 +1,7 @@
 // Phase-diagram sweeps (`freecool sweep SWEEP.toml`): a grid over restitution r and step
 // height phi (optionally N, nu, D, well width omega) around a base case; every point is a `freecool compare`
-// run (particles + analysis, hydro optional) in OUT/points/<name>/. Distributed over MPI
+// run (particles + analysis, hydro optional) in OUT/points/<name>/, on the point's case
+// resolved once and written to OUT/points/<name>/point.toml. Distributed over MPI
 // ranks (one point per rank at a time, point i of the unfinished list on rank i mod P),
 // resumable (a point whose comparison.h5 exists is finished: that file is committed
 // atomically, so a killed point is simply run again). Rank 0 collects every point's state
@@ -25,6 +26,8 @@
 #include <string>
 #include <vector>
 
+#include "core/case.hpp"
+
 namespace freecool::comparisons {
 
 struct SweepPoint {
@@ -33,7 +36,7 @@ struct SweepPoint {
   int dimension = 2;
   std::int64_t particles = 0;
   double packing_fraction = 0.0, restitution = 0.0, phi = 0.0, width = 1.5;
-  std::vector<std::string> overrides;  // --set of this point (common ones included)
+  Case run_case;  // the base case with the sweep's `set` and this point's values as keys
 };
 
 struct SweepSpec {
