@@ -1,4 +1,4 @@
-// HDF5 readers for particles.h5, hydro.h5 and theory.h5 (layout in interface.md).
+// HDF5 readers for particles.h5, hydro.h5 and theory.h5 (layout in docs/interface.md).
 #include "comparisons/run_results.hpp"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// Readers for the result files the comparison consumes (names of shared/design/interface.md):
+// Readers for the result files the comparison consumes (names of docs/interface.md):
 // particles.h5 (/timeseries, /snapshots/NNNN/{position, velocity} with attributes time, tau),
 // hydro.h5 (/timeseries, /fields/NNNN/{packing_fraction, velocity, granular_temperature}),
 // theory.h5 (/cooling/...). Missing optional datasets come back empty, never invented.

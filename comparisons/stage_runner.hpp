@@ -1,6 +1,6 @@
 // Runs one freecool stage (`freecool theory|stability|particles|hydro|compare CASE ...`) as a
 // child process of the same executable. The comparison drives the other modules through their
-// command-line contract (shared/design/interface.md), which is stable, and each stage writes
+// command-line contract (docs/interface.md), which is stable, and each stage writes
 // its own result file exactly as when run by hand. MPI/PMIx variables are removed from the
 // child's environment, so a child of an mpirun rank is an independent program, not a rank.
 #pragma once

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Self-contained HTML report of one `freecool compare` run (figures embedded as base64 PNG,
 readable offline). Reads RUN_DIR/{comparison,particles,hydro,theory,stability}.h5 (names of
-shared/design/interface.md) and writes RUN_DIR/report/index.html.
+docs/interface.md) and writes RUN_DIR/report/index.html.
 
 Figures follow the reference paper (Gonzalez, Thornton, Luding): T/T_Haff vs tau, kurtosis vs
 1/Gamma, S(k_min, t) and shear-mode energy (particles vs hydro vs linear theory), cumulative

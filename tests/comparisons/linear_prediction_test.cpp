@@ -47,7 +47,7 @@ double first_shell_transverse(const fc::SampleAnalysis& sample) {
 TEST(LinearPrediction, HardParticlesGrowAsExpOfConstantRateTimesCollisions) {
   const double r = 0.9;
   const auto run_case = paper_case(r, 0.0);
-  // Haff: T = (1 + tau)^-2, C = (2D/(1 - r^2)) ln(1 + tau) (physics.md section 3).
+  // Haff: T = (1 + tau)^-2, C = (2D/(1 - r^2)) ln(1 + tau) (docs/physics.md section 3).
   fc::SeriesTable haff;
   for (double tau : freecool::LogClock(1e-2, 10).until(100.0)) {
     haff["tau"].push_back(tau);
