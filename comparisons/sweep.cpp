@@ -61,27 +61,25 @@ Case point_case(const Case& base, const SweepPoint& point, const toml::table& ro
   return with_case_keys(base, keys);
 }
 
-}  // namespace
+const std::set<std::string> top_keys = {"case",      "restitution",      "phi",
+                                        "particles", "packing_fraction", "dimension",
+                                        "set",       "hydro",            "snapshots_per_decade",
+                                        "width",     "diagram",          "quick"};
 
-SweepSpec load_sweep(const std::filesystem::path& file, bool quick) {
-  SweepSpec spec;
-  spec.sweep_file = file;
+// The sweep file as a table (its text in `text`), keys checked, [quick] applied if asked.
+toml::table read_sweep_table(const std::filesystem::path& file, bool quick, std::string& text) {
   std::ifstream input(file);
   if (!input) throw InputError(fmt::format("{}: cannot open the sweep file", file.string()));
   std::stringstream buffer;
   buffer << input.rdbuf();
-  spec.text = buffer.str();
+  text = buffer.str();
   toml::table root;
   try {
-    root = toml::parse(spec.text, file.string());
+    root = toml::parse(text, file.string());
   } catch (const toml::parse_error& error) {
     bad(file, fmt::format("TOML syntax error at line {}: {}", error.source().begin.line,
                           error.description()));
   }
-  const std::set<std::string> top_keys = {"case",      "restitution",      "phi",
-                                          "particles", "packing_fraction", "dimension",
-                                          "set",       "hydro",            "snapshots_per_decade", "width",
-                                          "diagram",   "quick"};
   for (const auto& [key, value] : root)
     if (!top_keys.count(std::string(key.str())))
       bad(file, fmt::format("unknown key '{}' (allowed: case, restitution, phi, particles, "
@@ -96,18 +94,11 @@ SweepSpec load_sweep(const std::filesystem::path& file, bool quick) {
         root.insert_or_assign(key.str(), value);
       }
   }
-  const auto case_value = root["case"].value<std::string>();
-  if (!case_value) bad(file, "'case' (the base case file) is required, a string");
-  spec.base_case = std::filesystem::path(*case_value).is_absolute()
-                       ? std::filesystem::path(*case_value)
-                       : file.parent_path() / *case_value;
-  if (!root["restitution"]) bad(file, "'restitution' (array of r in (0, 1)) is required");
-  if (!root["phi"]) bad(file, "'phi' (array of step heights) is required");
-  const auto restitutions = number_list(file, *root["restitution"].node(), "restitution");
-  for (double r : restitutions)
-    if (!(r > 0.0 && r < 1.0))
-      bad(file, fmt::format("restitution = {}: each r must be in (0, 1) (a cooling gas)", r));
-  const auto phis = number_list(file, *root["phi"].node(), "phi");
+  return root;
+}
+
+// `set`: the KEY=VALUE overrides of every point.
+std::vector<std::string> common_set(const std::filesystem::path& file, const toml::table& root) {
   std::vector<std::string> common;
   if (const auto* set = root["set"].as_array())
     for (const auto& element : *set) {
@@ -118,6 +109,11 @@ SweepSpec load_sweep(const std::filesystem::path& file, bool quick) {
     }
   else if (root["set"])
     bad(file, "'set' must be an array of \"KEY=VALUE\" strings");
+  return common;
+}
+
+// hydro, snapshots_per_decade and [diagram].
+void read_run_options(const std::filesystem::path& file, const toml::table& root, SweepSpec& spec) {
   if (root["hydro"]) {
     auto h = root["hydro"].value<bool>();
     if (!h) bad(file, "'hydro' must be true or false");
@@ -146,36 +142,64 @@ SweepSpec load_sweep(const std::filesystem::path& file, bool quick) {
       }
     }
   }
-  // Optional axes: default to the base case's value (one entry, no override).
-  const Case base = load_case(spec.base_case, common);
+}
+
+// The grid: D x N x nu x omega x r x phi, r and phi given, the optional axes defaulting to the
+// base case's value (one entry, no key set).
+void add_points(SweepSpec& spec, const toml::table& root, const Case& base,
+                const std::vector<double>& restitutions, const std::vector<double>& phis) {
   auto optional_axis = [&](const char* key, double fallback) {
-    return root[key] ? number_list(file, *root[key].node(), key) : std::vector<double>{fallback};
+    return root[key] ? number_list(spec.sweep_file, *root[key].node(), key)
+                     : std::vector<double>{fallback};
   };
   const auto dimensions = optional_axis("dimension", base.system.dimension);
   const auto particle_counts = optional_axis("particles", double(base.system.particles));
   const auto packings = optional_axis("packing_fraction", base.system.packing_fraction);
   const auto widths = optional_axis("width", base.potential.width);
-
   for (double dimension : dimensions)
     for (double particles : particle_counts)
       for (double packing : packings)
-       for (double width : widths)
-        for (double r : restitutions)
-          for (double phi : phis) {
-            SweepPoint point;
-            point.index = spec.points.size();
-            point.dimension = int(dimension);
-            point.particles = std::int64_t(std::llround(particles));
-            point.packing_fraction = packing;
-            point.restitution = r;
-            point.phi = phi;
-            point.width = width;
-            point.name = fmt::format("{:04d}_D{}_N{}_nu{}_w{}_r{}_phi{}", point.index,
-                                     point.dimension, point.particles, number_text(packing),
-                                     number_text(width), number_text(r), number_text(phi));
-            point.run_case = point_case(base, point, root);  // every point must be a valid case
-            spec.points.push_back(std::move(point));
-          }
+        for (double width : widths)
+          for (double r : restitutions)
+            for (double phi : phis) {
+              SweepPoint point;
+              point.index = spec.points.size();
+              point.dimension = int(dimension);
+              point.particles = std::int64_t(std::llround(particles));
+              point.packing_fraction = packing;
+              point.restitution = r;
+              point.phi = phi;
+              point.width = width;
+              point.name = fmt::format("{:04d}_D{}_N{}_nu{}_w{}_r{}_phi{}", point.index,
+                                       point.dimension, point.particles, number_text(packing),
+                                       number_text(width), number_text(r), number_text(phi));
+              point.run_case = point_case(base, point, root);  // must be a valid case
+              spec.points.push_back(std::move(point));
+            }
+}
+
+}  // namespace
+
+SweepSpec load_sweep(const std::filesystem::path& file, bool quick) {
+  SweepSpec spec;
+  spec.sweep_file = file;
+  const toml::table root = read_sweep_table(file, quick, spec.text);
+  const auto case_value = root["case"].value<std::string>();
+  if (!case_value) bad(file, "'case' (the base case file) is required, a string");
+  spec.base_case = std::filesystem::path(*case_value).is_absolute()
+                       ? std::filesystem::path(*case_value)
+                       : file.parent_path() / *case_value;
+  if (!root["restitution"]) bad(file, "'restitution' (array of r in (0, 1)) is required");
+  if (!root["phi"]) bad(file, "'phi' (array of step heights) is required");
+  const auto restitutions = number_list(file, *root["restitution"].node(), "restitution");
+  for (double r : restitutions)
+    if (!(r > 0.0 && r < 1.0))
+      bad(file, fmt::format("restitution = {}: each r must be in (0, 1) (a cooling gas)", r));
+  const auto phis = number_list(file, *root["phi"].node(), "phi");
+  const auto common = common_set(file, root);
+  read_run_options(file, root, spec);
+  const Case base = load_case(spec.base_case, common);
+  add_points(spec, root, base, restitutions, phis);
   return spec;
 }
 
@@ -194,31 +218,24 @@ int run_point(const SweepSpec& spec, const SweepPoint& point, const std::filesys
   return run_program(arguments, true);
 }
 
-}  // namespace
-
-SweepOutcome run_sweep(const SweepSpec& spec, const std::filesystem::path& out_dir, bool draw) {
-  int rank = 0, size = 1;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  MPI_Comm_size(MPI_COMM_WORLD, &size);
-  const auto points_dir = std::filesystem::absolute(out_dir) / "points";
-  if (rank == 0) std::filesystem::create_directories(points_dir);
-  MPI_Barrier(MPI_COMM_WORLD);
-
-  SweepOutcome outcome;
-  outcome.points = spec.points.size();
-  // Every rank sees the same file system, so every rank derives the same pending list.
+// The points without a comparison.h5. Every rank sees the same file system, so every rank
+// derives the same list.
+std::vector<const SweepPoint*> pending_points(const SweepSpec& spec,
+                                              const std::filesystem::path& points_dir,
+                                              SweepOutcome& outcome) {
   std::vector<const SweepPoint*> pending;
   for (const auto& point : spec.points)
     if (std::filesystem::exists(points_dir / point.name / "comparison.h5"))
       ++outcome.finished_before;
     else
       pending.push_back(&point);
-  MPI_Barrier(MPI_COMM_WORLD);  // nobody starts before everybody has listed
-  if (rank == 0)
-    fmt::print("sweep: {} points, {} finished before, {} to run on {} rank(s)\n",
-               outcome.points, outcome.finished_before, pending.size(), size);
-  std::fflush(stdout);
+  return pending;
+}
 
+// Point i of the pending list on rank i mod size; a failed point leaves failed.txt.
+void run_points_of_rank(const SweepSpec& spec, const std::vector<const SweepPoint*>& pending,
+                        const std::filesystem::path& points_dir, int rank, int size,
+                        SweepOutcome& outcome) {
   for (std::size_t i = std::size_t(rank); i < pending.size(); i += std::size_t(size)) {
     const auto& point = *pending[i];
     const auto started = std::chrono::steady_clock::now();
@@ -236,13 +253,32 @@ SweepOutcome run_sweep(const SweepSpec& spec, const std::filesystem::path& out_d
                status == 0 ? "done" : fmt::format("FAILED (status {})", status), seconds);
     std::fflush(stdout);
   }
-  MPI_Barrier(MPI_COMM_WORLD);
-  if (rank != 0) return outcome;
+}
 
-  // Rank 0: collect the state classes of every point over time.
-  const auto result = std::filesystem::absolute(out_dir) / "sweep.h5";
-  {  // scope: every group handle is closed before the drawing script opens the file
-  auto file = h5::File::create(result, spec.text);
+// One finished point's classification over time -> /points/<name>; returns its dominant state.
+std::string collect_point(h5::Group& points_group, const SweepPoint& point,
+                          const std::filesystem::path& comparison) {
+  h5::InputFile input(comparison);
+  const auto classification = input.open_group("classification");
+  const auto labels = classification.read_strings("state");
+  std::vector<CoolingState> states;
+  for (const auto& l : labels) states.push_back(state_from_label(l));
+  auto g = points_group.create_group(point.name);
+  g.write("tau", classification.read_doubles("tau"));
+  g.write("granular_temperature", classification.read_doubles("granular_temperature"));
+  g.write("state", labels);
+  g.write("density_enhancement", classification.read_doubles("density_enhancement"));
+  g.write("shear_enhancement", classification.read_doubles("shear_enhancement"));
+  g.write("band_fraction", classification.read_doubles("band_fraction"));
+  g.write("band_anisotropy", classification.read_doubles("band_anisotropy"));
+  g.attribute("restitution", point.restitution);
+  g.attribute("phi", point.phi);
+  g.attribute("width", point.width);
+  return state_label(dominant_state(states));
+}
+
+// /points: every point's parameters, whether it finished, and its dominant state.
+void collect_points(h5::File& file, const SweepSpec& spec, const std::filesystem::path& points_dir) {
   std::vector<double> restitution, phi, packing, particles, dimension, width, finished;
   std::vector<std::string> dominant, names;
   auto points_group = file.create_group("points");
@@ -255,29 +291,9 @@ SweepOutcome run_sweep(const SweepSpec& spec, const std::filesystem::path& out_d
     width.push_back(point.width);
     names.push_back(point.name);
     const auto comparison = points_dir / point.name / "comparison.h5";
-    if (!std::filesystem::exists(comparison)) {
-      finished.push_back(0.0);
-      dominant.push_back("none");
-      continue;
-    }
-    finished.push_back(1.0);
-    h5::InputFile input(comparison);
-    const auto classification = input.open_group("classification");
-    const auto labels = classification.read_strings("state");
-    std::vector<CoolingState> states;
-    for (const auto& l : labels) states.push_back(state_from_label(l));
-    dominant.push_back(state_label(dominant_state(states)));
-    auto g = points_group.create_group(point.name);
-    g.write("tau", classification.read_doubles("tau"));
-    g.write("granular_temperature", classification.read_doubles("granular_temperature"));
-    g.write("state", labels);
-    g.write("density_enhancement", classification.read_doubles("density_enhancement"));
-    g.write("shear_enhancement", classification.read_doubles("shear_enhancement"));
-    g.write("band_fraction", classification.read_doubles("band_fraction"));
-    g.write("band_anisotropy", classification.read_doubles("band_anisotropy"));
-    g.attribute("restitution", point.restitution);
-    g.attribute("phi", point.phi);
-    g.attribute("width", point.width);
+    const bool done = std::filesystem::exists(comparison);
+    finished.push_back(done ? 1.0 : 0.0);
+    dominant.push_back(done ? collect_point(points_group, point, comparison) : "none");
   }
   points_group.write("name", names);
   points_group.write("restitution", restitution);
@@ -288,49 +304,85 @@ SweepOutcome run_sweep(const SweepSpec& spec, const std::filesystem::path& out_d
   points_group.write("width", width);
   points_group.write("finished", finished);
   points_group.write("dominant_state", dominant);
+}
 
-  // Transition lines (stability/lines.hpp): r-phi for the sweep's r_c, r-Gamma* for each r_c.
+// The r_c of the r-phi lines: the sweep file's, else the theory's shear r_c at k_min of the
+// base case, else the paper's 0.97; with a sentence saying which.
+std::pair<double, std::string> critical_restitution_of(const SweepSpec& spec) {
+  if (spec.critical_restitution > 0.0)
+    return {spec.critical_restitution, "sweep file (diagram.critical_restitution)"};
   const Case& base = spec.points.front().run_case;
-  double critical = spec.critical_restitution;
-  std::string critical_source = "sweep file (diagram.critical_restitution)";
-  if (critical <= 0.0) {
-    stability::BaseState state;
-    state.dimension = base.system.dimension;
-    state.packing_fraction = base.system.packing_fraction;
-    const double k_min = stability::minimum_wave_number(
-        base.system.dimension, double(base.system.particles), base.system.packing_fraction);
-    try {
-      critical = stability::critical_restitution(stability::Criterion::shear, state, k_min);
-      critical_source = "theory: shear mode at k_min of the base case (stability/linear.hpp)";
-    } catch (const std::exception& error) {
-      critical = 0.97;
-      critical_source = std::string("the paper's 0.97 (theory failed: ") + error.what() + ")";
-    }
+  stability::BaseState state;
+  state.dimension = base.system.dimension;
+  state.packing_fraction = base.system.packing_fraction;
+  const double k_min = stability::minimum_wave_number(
+      base.system.dimension, double(base.system.particles), base.system.packing_fraction);
+  try {
+    return {stability::critical_restitution(stability::Criterion::shear, state, k_min),
+            "theory: shear mode at k_min of the base case (stability/linear.hpp)"};
+  } catch (const std::exception& error) {
+    return {0.97, std::string("the paper's 0.97 (theory failed: ") + error.what() + ")"};
   }
+}
+
+void write_line(h5::Group group, double rc, const std::vector<double>& temperatures) {
+  for (auto sign : {stability::PotentialSign::shoulder, stability::PotentialSign::well}) {
+    const auto line = stability::paper_line(sign, rc, 200);
+    auto g = group.create_group(stability::to_string(sign));
+    g.write("restitution", line.restitution);
+    g.write("gamma_star", line.gamma_star);
+    g.write("phi", stability::swept_phi(line, temperatures), temperatures.size(),
+            line.restitution.size());
+  }
+  group.attribute("critical_restitution", rc);
+}
+
+// Transition lines (stability/lines.hpp): r-phi for the sweep's r_c, r-Gamma* for each r_c.
+void write_lines(h5::File& file, const SweepSpec& spec) {
+  const auto [critical, critical_source] = critical_restitution_of(spec);
   auto lines = file.create_group("lines");
-  auto write_line = [&](h5::Group group, double rc) {
-    for (auto sign : {stability::PotentialSign::shoulder, stability::PotentialSign::well}) {
-      const auto line = stability::paper_line(sign, rc, 200);
-      auto g = group.create_group(stability::to_string(sign));
-      g.write("restitution", line.restitution);
-      g.write("gamma_star", line.gamma_star);
-      g.write("phi", stability::swept_phi(line, spec.temperatures), spec.temperatures.size(),
-              line.restitution.size());
-    }
-    group.attribute("critical_restitution", rc);
-  };
   auto r_phi = lines.create_group("r_phi");
-  write_line(lines.open_group("r_phi"), critical);
+  write_line(lines.open_group("r_phi"), critical, spec.temperatures);
   r_phi.attribute("critical_restitution_source", critical_source);
   lines.write("temperatures", spec.temperatures);
   for (std::size_t i = 0; i < spec.gamma_critical_restitutions.size(); ++i)
     write_line(lines.create_group(fmt::format("r_gamma/{:02d}", i)),
-               spec.gamma_critical_restitutions[i]);
-  file.attribute("ranks", size);
-  file.commit();
+               spec.gamma_critical_restitutions[i], spec.temperatures);
+}
+
+}  // namespace
+
+SweepOutcome run_sweep(const SweepSpec& spec, const std::filesystem::path& out_dir, bool draw) {
+  int rank = 0, size = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  const auto points_dir = std::filesystem::absolute(out_dir) / "points";
+  if (rank == 0) std::filesystem::create_directories(points_dir);
+  MPI_Barrier(MPI_COMM_WORLD);
+
+  SweepOutcome outcome;
+  outcome.points = spec.points.size();
+  const auto pending = pending_points(spec, points_dir, outcome);
+  MPI_Barrier(MPI_COMM_WORLD);  // nobody starts before everybody has listed
+  if (rank == 0)
+    fmt::print("sweep: {} points, {} finished before, {} to run on {} rank(s)\n",
+               outcome.points, outcome.finished_before, pending.size(), size);
+  std::fflush(stdout);
+  run_points_of_rank(spec, pending, points_dir, rank, size, outcome);
+  MPI_Barrier(MPI_COMM_WORLD);
+  if (rank != 0) return outcome;
+
+  // Rank 0: collect, write the lines, draw (every handle closed before the script opens it).
+  outcome.result_file = std::filesystem::absolute(out_dir) / "sweep.h5";
+  {
+    auto file = h5::File::create(outcome.result_file, spec.text);
+    collect_points(file, spec, points_dir);
+    write_lines(file, spec);
+    file.attribute("ranks", size);
+    file.commit();
   }
-  outcome.result_file = result;
-  fmt::print("sweep: collected {} points into {}\n", spec.points.size(), result.string());
+  fmt::print("sweep: collected {} points into {}\n", spec.points.size(),
+             outcome.result_file.string());
   std::fflush(stdout);
   if (draw) run_report_script("phase_diagram.py", {std::filesystem::absolute(out_dir).string()});
   return outcome;
