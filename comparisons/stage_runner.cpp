@@ -66,10 +66,6 @@ void run_stage(const StageCommand& command) {
   std::vector<std::string> arguments = {freecool_executable().string(), command.stage,
                                         command.case_file.string(), "--out",
                                         command.out_dir.string()};
-  for (const auto& o : command.overrides) {
-    arguments.push_back("--set");
-    arguments.push_back(o);
-  }
   for (const auto& a : command.extra_args) arguments.push_back(a);
   const int status = run_program(arguments);
   if (status == 0) return;
@@ -77,10 +73,6 @@ void run_stage(const StageCommand& command) {
     throw InputError("freecool " + command.stage + " rejected the case (see its message above)");
   throw std::runtime_error("freecool " + command.stage + " failed with exit status " +
                            std::to_string(status));
-}
-
-bool stage_available(const std::string& stage) {
-  return run_program({freecool_executable().string(), stage, "--help"}, true) == 0;
 }
 
 }  // namespace freecool::comparisons
