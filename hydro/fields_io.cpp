@@ -1,4 +1,5 @@
-// hydro.h5 groups and the XDMF sidecar (interface.md "hydro.h5"); see fields_io.hpp.
+// hydro.h5 groups, the fields file of hydro.initial_file, and the XDMF sidecar (interface.md
+// "hydro.h5"); see fields_io.hpp.
 #include "hydro/fields_io.hpp"
 
 #include <fmt/format.h>
@@ -119,6 +120,19 @@ std::vector<Snapshot> read_snapshots(const h5::Group& fields_group, int dimensio
     snapshots.push_back(std::move(snapshot));
   }
   return snapshots;
+}
+
+Fields read_fields(const std::filesystem::path& file, int dimension, std::array<int, 3> cells) {
+  if (!std::filesystem::exists(file))
+    throw InputError(fmt::format("hydro.initial_file = \"{}\": no such file", file.string()));
+  try {
+    h5::InputFile input(file);
+    return read_fields_group(input, dimension, cells,
+                             fmt::format("hydro.initial_file \"{}\"", file.string()));
+  } catch (const h5::Error& error) {
+    throw InputError(fmt::format("hydro.initial_file = \"{}\": cannot be read as HDF5 ({})",
+                                 file.string(), error.what()));
+  }
 }
 
 std::string xdmf_text(const std::string& h5_name, const std::vector<Snapshot>& snapshots,

@@ -164,19 +164,6 @@ int world_size() {
   return size;
 }
 
-Fields read_fields(const std::filesystem::path& file, int dimension, std::array<int, 3> cells) {
-  if (!std::filesystem::exists(file))
-    throw InputError(fmt::format("hydro.initial_file = \"{}\": no such file", file.string()));
-  try {
-    h5::InputFile input(file);
-    return read_fields_group(input, dimension, cells,
-                             fmt::format("hydro.initial_file \"{}\"", file.string()));
-  } catch (const h5::Error& error) {
-    throw InputError(fmt::format("hydro.initial_file = \"{}\": cannot be read as HDF5 ({})",
-                                 file.string(), error.what()));
-  }
-}
-
 // ---------------------------------------------------------------------------------------
 // The solver
 
@@ -687,11 +674,8 @@ Solver::Inspection Solver::inspect(Vec U, bool rhs_domain_error, Vec previous) {
   const std::size_t count = std::size_t(xm_[0]) * xm_[1] * xm_[2];
   double local[6] = {0, 0, 0, 0, 0, rhs_domain_error ? 1.0 : 0.0};
   double local_rate = 0.0;
-  double inverse_h = 0.0, inverse_h2 = 0.0;
-  for (int a = 0; a < dimension_; ++a) {
-    inverse_h += 1.0 / cell_size_[a];
-    inverse_h2 += 1.0 / (cell_size_[a] * cell_size_[a]);
-  }
+  double inverse_h2 = 0.0;
+  for (int a = 0; a < dimension_; ++a) inverse_h2 += 1.0 / (cell_size_[a] * cell_size_[a]);
   for (std::size_t c = 0; c < count; ++c) {
     CellState cell;
     if (!gas_.primitive(&u[c * dof_], cell)) {
@@ -720,7 +704,6 @@ Solver::Inspection Solver::inspect(Vec U, bool rhs_domain_error, Vec previous) {
     local[1] += cell.n * cell.T;
     local[2] += cell.n;
   }
-  (void)inverse_h;
   check(VecRestoreArrayRead(U, &u), "VecRestoreArrayRead");
   if (previous) check(VecRestoreArrayRead(previous, &old), "VecRestoreArrayRead");
   if (rank_ == 0 && run_case_.run.checkpoint_wall_seconds > 0.0 && options_.write_files) {
@@ -1205,38 +1188,6 @@ Summary run_hydro(const Case& run_case, const RunOptions& options) {
   OptionsScope scope(options.petsc_args);
   Solver solver(run_case, options);
   return solver.run();
-}
-
-// ---------------------------------------------------------------------------------------
-// Option parsing of equations.hpp
-
-Limiter parse_limiter(const std::string& text) {
-  if (text == "minmod") return Limiter::minmod;
-  if (text == "mc") return Limiter::monotonized_central;
-  if (text == "vanleer") return Limiter::van_leer;
-  if (text == "none") return Limiter::unlimited;
-  throw std::invalid_argument(fmt::format(
-      "-hydro_limiter {}: allowed minmod, mc (default), vanleer, none", text));
-}
-
-RiemannSolver parse_riemann_solver(const std::string& text) {
-  if (text == "hll") return RiemannSolver::hll;
-  if (text == "rusanov") return RiemannSolver::rusanov;
-  throw std::invalid_argument(
-      fmt::format("-hydro_riemann {}: allowed hll (default), rusanov", text));
-}
-
-std::string to_string(Limiter limiter) {
-  switch (limiter) {
-    case Limiter::minmod: return "minmod";
-    case Limiter::monotonized_central: return "mc";
-    case Limiter::van_leer: return "vanleer";
-    default: return "none";
-  }
-}
-
-std::string to_string(RiemannSolver solver) {
-  return solver == RiemannSolver::hll ? "hll" : "rusanov";
 }
 
 }  // namespace freecool::hydro
