@@ -25,6 +25,7 @@
 #include "core/transport.hpp"
 #include "hydro/equations.hpp"
 #include "hydro/fields_io.hpp"
+#include "hydro/petsc_support.hpp"
 
 namespace freecool::hydro {
 
@@ -32,64 +33,6 @@ namespace freecool::hydro {
 // Small helpers
 
 namespace {
-
-void check(PetscErrorCode code, const char* what) {
-  if (code == 0) return;
-  const char* text = nullptr;
-  PetscErrorMessage(code, &text, nullptr);
-  throw std::runtime_error(fmt::format("PETSc: {} failed: {}", what, text ? text : "error"));
-}
-
-void finalize_petsc_at_exit() {
-  PetscBool finalized = PETSC_FALSE;
-  PetscFinalized(&finalized);
-  if (!finalized) PetscFinalize();
-}
-
-// Every run gets its own options database made from its petsc_args (so two runs in one
-// process, e.g. in tests, do not see each other's options).
-std::string validated_petsc_arguments(const std::vector<std::string>& args) {
-  std::string joined;
-  for (const auto& arg : args) {
-    if (arg.find_first_of("\"'") != std::string::npos)
-      throw InputError(fmt::format("PETSc option '{}': quotes are not supported", arg));
-    joined += arg + " ";
-  }
-  if (!args.empty() && (args.front().empty() || args.front()[0] != '-'))
-    throw InputError(fmt::format("PETSc options after '--' must start with an option name "
-                                 "such as -ts_type; got '{}'", args.front()));
-  return joined;
-}
-
-class OptionsScope {
- public:
-  explicit OptionsScope(const std::vector<std::string>& args) {
-    const std::string joined = validated_petsc_arguments(args);
-    check(PetscOptionsCreate(&options_), "PetscOptionsCreate");
-    if (PetscOptionsInsertString(options_, joined.c_str()) != 0) {
-      PetscOptionsDestroy(&options_);
-      throw InputError(fmt::format("PETSc options '{}' could not be parsed", joined));
-    }
-    check(PetscOptionsPush(options_), "PetscOptionsPush");
-  }
-  ~OptionsScope() {
-    PetscOptionsPop();
-    PetscOptionsDestroy(&options_);
-  }
-  OptionsScope(const OptionsScope&) = delete;
-  OptionsScope& operator=(const OptionsScope&) = delete;
-
- private:
-  PetscOptions options_ = nullptr;
-};
-
-std::string option_string(const char* name, const char* fallback) {
-  char buffer[256];
-  PetscBool set = PETSC_FALSE;
-  check(PetscOptionsGetString(nullptr, nullptr, name, buffer, sizeof buffer, &set),
-        "PetscOptionsGetString");
-  return set ? std::string(buffer) : std::string(fallback);
-}
 
 // splitmix64: the counter-based generator of the random initial phases, so every cell's
 // value depends on (seed, mode, field) only, never on the MPI decomposition.
@@ -128,41 +71,6 @@ struct Target {
 };
 
 }  // namespace
-
-void ensure_petsc_initialized(const std::vector<std::string>& petsc_args) {
-  PetscBool initialized = PETSC_FALSE;
-  PetscInitialized(&initialized);
-  if (initialized) return;
-  validated_petsc_arguments(petsc_args);
-  // PETSc's own signal handler would hide the sanitizers' reports and our exceptions.
-  check(PetscOptionsSetValue(nullptr, "-no_signal_handler", nullptr), "PetscOptionsSetValue");
-  // The global database gets the arguments too, for what PETSc reads at PetscInitialize and
-  // PetscFinalize (-log_view, -malloc_debug, ...).
-  static std::vector<std::string> storage;
-  static std::vector<char*> argv;
-  storage.assign(1, "freecool");
-  storage.insert(storage.end(), petsc_args.begin(), petsc_args.end());
-  for (auto& arg : storage) argv.push_back(arg.data());
-  argv.push_back(nullptr);
-  int argc = int(storage.size());
-  char** argv_pointer = argv.data();
-  check(PetscInitialize(&argc, &argv_pointer, nullptr, nullptr), "PetscInitialize");
-  std::atexit(finalize_petsc_at_exit);
-}
-
-int world_rank() {
-  ensure_petsc_initialized();
-  int rank = 0;
-  MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
-  return rank;
-}
-
-int world_size() {
-  ensure_petsc_initialized();
-  int size = 1;
-  MPI_Comm_size(PETSC_COMM_WORLD, &size);
-  return size;
-}
 
 // ---------------------------------------------------------------------------------------
 // The solver
