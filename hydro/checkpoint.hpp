@@ -1,0 +1,59 @@
+// The checkpoint of a hydro run, DIR/hydro.checkpoint.h5: the case text, the state in natural
+// order, the run's progress as named scalars, the time series and snapshots so far; and the
+// check that a checkpoint belongs to the same physics as the case that resumes it.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/case.hpp"
+#include "hydro/fields_io.hpp"
+#include "hydro/solver.hpp"
+
+namespace freecool::hydro {
+
+// The scalars of a checkpoint, each an attribute of the same name in the file.
+struct CheckpointScalars {
+  double time = 0.0;
+  std::int64_t steps = 0;
+  std::int64_t rejected_steps = 0;
+  double energy_dissipated = 0.0;
+  double sink_total = 0.0;
+  double collisions_per_particle = 0.0;
+  std::int64_t next_target = 0;  // index into the clock of the run that wrote it
+  std::int64_t snapshot_counter = 0;
+  double wall_seconds = 0.0;
+};
+
+struct Checkpoint {
+  CheckpointScalars scalars;
+  std::vector<double> state;  // all cells' conserved dofs, natural order
+  Timeseries series;
+  std::vector<Snapshot> snapshots;
+};
+
+std::filesystem::path checkpoint_path(const std::filesystem::path& out_dir);
+
+// True if two cases describe the same hydro run up to run.* and output.* keys.
+bool same_physics(const Case& a, const Case& b);
+
+// Serial (rank 0). Writes the file under a temporary name and commits it.
+void write_checkpoint(const std::filesystem::path& path, const std::string& case_text,
+                      std::array<int, 3> cells, const CheckpointScalars& scalars,
+                      const std::vector<double>& state, const Timeseries& series,
+                      const std::vector<Snapshot>& snapshots);
+
+// Serial (rank 0). Reads a checkpoint for `run_case` on a grid of `cells`; throws InputError
+// if the file is missing or unreadable, or belongs to other physics or another grid.
+Checkpoint read_checkpoint(const std::filesystem::path& path, const Case& run_case,
+                           std::array<int, 3> cells);
+
+// Collective: rank 0 reads the checkpoint; the scalars and the time series reach every rank,
+// the state and the snapshots stay on rank 0. Throws InputError on every rank if rank 0 fails.
+Checkpoint load_checkpoint(const std::filesystem::path& path, const Case& run_case,
+                           std::array<int, 3> cells);
+
+}  // namespace freecool::hydro

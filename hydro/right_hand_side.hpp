@@ -1,0 +1,61 @@
+// The finite-volume right-hand side dU/dt = -div F(U) - I of physics.md section 5: limited
+// MUSCL reconstruction of (n, u, T) to every face, the approximate Riemann flux of the Euler
+// part, second-order central viscous and heat fluxes, and the sink I cell by cell.
+#pragma once
+
+#include <petscts.h>
+
+#include <cstdint>
+#include <vector>
+
+#include "hydro/equations.hpp"
+#include "hydro/grid.hpp"
+
+namespace freecool::hydro {
+
+// The reconstruction and Riemann solver, from the PETSc options -hydro_limiter (default mc)
+// and -hydro_riemann (default hll) of the current options database.
+struct FluxScheme {
+  Limiter limiter = Limiter::monotonized_central;
+  RiemannSolver riemann = RiemannSolver::hll;
+};
+// Throws InputError for an unknown name.
+FluxScheme flux_scheme_from_options();
+
+class RightHandSide {
+ public:
+  RightHandSide(const Grid& grid, const GranularGas& gas, FluxScheme scheme);
+  ~RightHandSide();
+  RightHandSide(const RightHandSide&) = delete;
+  RightHandSide& operator=(const RightHandSide&) = delete;
+
+  // F = dU/dt for the global vector U (collective: fills the ghost cells). A cell that is no
+  // admissible state (in a stage, or a ghost) sets domain_error() and is replaced by a
+  // harmless state, so that nothing produces NaN; the caller retries the step.
+  void evaluate(Vec U, Vec F);
+  // The TS right-hand side function; context is the RightHandSide.
+  static PetscErrorCode callback(TS ts, PetscReal t, Vec U, Vec F, void* context);
+
+  bool domain_error() const { return domain_error_; }
+  void clear_domain_error() { domain_error_ = false; }
+  std::int64_t evaluations() const { return evaluations_; }
+  const FluxScheme& scheme() const { return scheme_; }
+
+ private:
+  // Primitive states and coefficients of every ghosted cell from the local vector.
+  void fill_cell_states();
+  // The flux along a through the face between ghosted cells L and R (= L + stride along a).
+  void face_flux(int a, std::size_t L, std::size_t R, double inverse_h, double* flux) const;
+  // Adds the divergence of the fluxes along a to the owned cells of f.
+  void add_flux_divergence(int a, PetscScalar* f) const;
+
+  const Grid& grid_;
+  const GranularGas& gas_;
+  FluxScheme scheme_;
+  Vec U_local_ = nullptr;
+  std::vector<CellState> cells_;  // ghosted primitive states
+  bool domain_error_ = false;
+  std::int64_t evaluations_ = 0;
+};
+
+}  // namespace freecool::hydro

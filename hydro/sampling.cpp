@@ -1,0 +1,115 @@
+// Sampling of a hydro state (see sampling.hpp); the names of the time series are those of
+// hydro.h5 /timeseries (interface.md).
+#include "hydro/sampling.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "hydro/petsc_support.hpp"
+
+namespace freecool::hydro {
+
+Fields fields_from_natural(const Grid& grid, const GranularGas& gas,
+                           const std::vector<double>& natural) {
+  const int dimension = grid.dimension(), dof = grid.dof();
+  Fields f;
+  f.cells = grid.cells();
+  f.dimension = dimension;
+  const std::size_t count = natural.size() / dof;
+  f.packing_fraction.resize(count);
+  f.velocity.resize(count * dimension);
+  f.granular_temperature.resize(count);
+  for (std::size_t c = 0; c < count; ++c) {
+    CellState cell;
+    gas.primitive(&natural[c * dof], cell);
+    f.packing_fraction[c] = cell.n * gas.particle_volume();
+    for (int a = 0; a < dimension; ++a) f.velocity[c * dimension + a] = cell.u[a];
+    f.granular_temperature[c] = cell.T;
+  }
+  return f;
+}
+
+void Sampler::record(Vec U, double time, double tau, double energy_dissipated, bool snapshot) {
+  const int dimension = grid_.dimension(), dof = grid_.dof();
+  const int* xs = grid_.owned_begin();
+  const int* xm = grid_.owned_size();
+  const PetscScalar* u;
+  check(VecGetArrayRead(U, &u), "VecGetArrayRead");
+  const std::size_t count = grid_.owned_count();
+  const double V = gas_.particle_volume();
+  const double k_min = 2.0 * std::numbers::pi / grid_.box_side();
+  // Sums: n, n u (3), E, n T, n|u|^2/2, nu, u_y cos, u_y sin, nu cos, nu sin.
+  double local[13] = {}, total[13];
+  double local_min[2] = {std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
+  double local_max = 0.0;
+  std::size_t c = 0;
+  for (int k = xs[2]; k < xs[2] + xm[2]; ++k)
+    for (int j = xs[1]; j < xs[1] + xm[1]; ++j)
+      for (int i = xs[0]; i < xs[0] + xm[0]; ++i, ++c) {
+        CellState cell;
+        gas_.primitive(&u[c * dof], cell);
+        const double nu = cell.n * V;
+        const double x = (i + 0.5) * grid_.cell_size()[0];
+        const double cs = std::cos(k_min * x), sn = std::sin(k_min * x);
+        local[0] += cell.n;
+        double u2 = 0.0;
+        for (int a = 0; a < dimension; ++a) {
+          local[1 + a] += u[c * dof + 1 + a];
+          u2 += cell.u[a] * cell.u[a];
+        }
+        local[4] += u[c * dof + dof - 1];
+        local[5] += cell.n * cell.T;
+        local[6] += 0.5 * cell.n * u2;
+        local[7] += nu;
+        local[8] += cell.u[1] * cs;
+        local[9] += cell.u[1] * sn;
+        local[10] += nu * cs;
+        local[11] += nu * sn;
+        local_min[0] = std::min(local_min[0], nu);
+        local_min[1] = std::min(local_min[1], cell.T);
+        local_max = std::max(local_max, nu);
+      }
+  MPI_Allreduce(local, total, 13, MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD);
+  double global_min[2], global_max;
+  MPI_Allreduce(local_min, global_min, 2, MPI_DOUBLE, MPI_MIN, PETSC_COMM_WORLD);
+  MPI_Allreduce(&local_max, &global_max, 1, MPI_DOUBLE, MPI_MAX, PETSC_COMM_WORLD);
+  const double cells = grid_.total_cells();
+  const double mean_nu = total[7] / cells;
+  // Second pass for the variance (no cancellation at small amplitude).
+  double local_variance = 0.0, variance = 0.0;
+  for (std::size_t q = 0; q < count; ++q) {
+    const double d = u[q * dof] * V - mean_nu;
+    local_variance += d * d;
+  }
+  MPI_Allreduce(&local_variance, &variance, 1, MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD);
+  check(VecRestoreArrayRead(U, &u), "VecRestoreArrayRead");
+
+  const double dV = grid_.cell_volume();
+  auto& s = series;
+  s.time.push_back(time);
+  s.tau.push_back(tau);
+  s.granular_temperature.push_back(total[5] / total[0]);
+  s.density_variance.push_back(variance / cells);
+  s.flow_kinetic_energy.push_back(total[6] / total[0]);
+  s.shear_mode_amplitude.push_back(std::hypot(total[8], total[9]) / cells);
+  s.density_mode_amplitude.push_back(std::hypot(total[10], total[11]) / cells);
+  s.particles.push_back(total[0] * dV);
+  for (int a = 0; a < 3; ++a) s.momentum.push_back(a < dimension ? total[1 + a] * dV : 0.0);
+  s.total_energy.push_back(total[4] * dV);
+  s.energy_dissipated.push_back(energy_dissipated);
+  s.kinetic_temperature.push_back(2.0 / dimension * total[4] / total[0]);
+  s.min_packing_fraction.push_back(global_min[0]);
+  s.max_packing_fraction.push_back(global_max);
+  s.min_temperature.push_back(global_min[1]);
+
+  if (snapshot) {
+    const auto natural = grid_.gather_natural(U);
+    if (grid_.rank() == 0)
+      snapshots.push_back({snapshot_counter, time, tau, fields_from_natural(grid_, gas_, natural)});
+    ++snapshot_counter;
+  }
+}
+
+}  // namespace freecool::hydro
