@@ -122,6 +122,7 @@ TEST(HydroCheckpoint, SamePhysicsIgnoresRunAndOutputKeysOnly) {
     EXPECT_TRUE(same_physics(base, testing::make_case({key}))) << key;
   for (const std::string key :
        {"system.dimension=3", "system.particles=6000", "system.packing_fraction=0.06",
+        "hydro.mode=density", "hydro.initial_file=\"fields.h5\"",
         "system.restitution=0.8", "potential.phi=0.01", "potential.width=1.2",
         "preparation.seed=9", "hydro.cells=16", "hydro.initial=random",
         "hydro.perturbation=0.01", "hydro.cfl=0.3", "hydro.transport=garzo-dufty"})
