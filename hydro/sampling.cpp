@@ -31,17 +31,26 @@ Fields fields_from_natural(const Grid& grid, const GranularGas& gas,
   return f;
 }
 
-void Sampler::record(Vec U, double time, double tau, double energy_dissipated, bool snapshot) {
-  const int dimension = grid_.dimension(), dof = grid_.dof();
-  const int* xs = grid_.owned_begin();
-  const int* xm = grid_.owned_size();
+namespace {
+
+// Global sums over the cells of one state: n, n u (3), E, n T, n|u|^2/2, nu, u_y cos(k_min x),
+// u_y sin, nu cos, nu sin (13 slots), the extrema of nu and T, and sum (nu - mean nu)^2.
+struct StateSums {
+  double total[13];
+  double min_nu, min_T, max_nu;
+  double nu_square_deviation;
+};
+
+StateSums sum_over_cells(const Grid& grid, const GranularGas& gas, Vec U) {
+  const int dimension = grid.dimension(), dof = grid.dof();
+  const int* xs = grid.owned_begin();
+  const int* xm = grid.owned_size();
   const PetscScalar* u;
   check(VecGetArrayRead(U, &u), "VecGetArrayRead");
-  const std::size_t count = grid_.owned_count();
-  const double V = gas_.particle_volume();
-  const double k_min = 2.0 * std::numbers::pi / grid_.box_side();
-  // Sums: n, n u (3), E, n T, n|u|^2/2, nu, u_y cos, u_y sin, nu cos, nu sin.
-  double local[13] = {}, total[13];
+  const std::size_t count = grid.owned_count();
+  const double V = gas.particle_volume();
+  const double k_min = 2.0 * std::numbers::pi / grid.box_side();
+  double local[13] = {};
   double local_min[2] = {std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
   double local_max = 0.0;
   std::size_t c = 0;
@@ -49,9 +58,9 @@ void Sampler::record(Vec U, double time, double tau, double energy_dissipated, b
     for (int j = xs[1]; j < xs[1] + xm[1]; ++j)
       for (int i = xs[0]; i < xs[0] + xm[0]; ++i, ++c) {
         CellState cell;
-        gas_.primitive(&u[c * dof], cell);
+        gas.primitive(&u[c * dof], cell);
         const double nu = cell.n * V;
-        const double x = (i + 0.5) * grid_.cell_size()[0];
+        const double x = (i + 0.5) * grid.cell_size()[0];
         const double cs = std::cos(k_min * x), sn = std::sin(k_min * x);
         local[0] += cell.n;
         double u2 = 0.0;
@@ -71,27 +80,39 @@ void Sampler::record(Vec U, double time, double tau, double energy_dissipated, b
         local_min[1] = std::min(local_min[1], cell.T);
         local_max = std::max(local_max, nu);
       }
-  MPI_Allreduce(local, total, 13, MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD);
-  double global_min[2], global_max;
+  StateSums sums;
+  MPI_Allreduce(local, sums.total, 13, MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD);
+  double global_min[2];
   MPI_Allreduce(local_min, global_min, 2, MPI_DOUBLE, MPI_MIN, PETSC_COMM_WORLD);
-  MPI_Allreduce(&local_max, &global_max, 1, MPI_DOUBLE, MPI_MAX, PETSC_COMM_WORLD);
-  const double cells = grid_.total_cells();
-  const double mean_nu = total[7] / cells;
+  MPI_Allreduce(&local_max, &sums.max_nu, 1, MPI_DOUBLE, MPI_MAX, PETSC_COMM_WORLD);
+  sums.min_nu = global_min[0];
+  sums.min_T = global_min[1];
+  const double mean_nu = sums.total[7] / grid.total_cells();
   // Second pass for the variance (no cancellation at small amplitude).
-  double local_variance = 0.0, variance = 0.0;
+  double local_variance = 0.0;
   for (std::size_t q = 0; q < count; ++q) {
     const double d = u[q * dof] * V - mean_nu;
     local_variance += d * d;
   }
-  MPI_Allreduce(&local_variance, &variance, 1, MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD);
+  MPI_Allreduce(&local_variance, &sums.nu_square_deviation, 1, MPI_DOUBLE, MPI_SUM,
+                PETSC_COMM_WORLD);
   check(VecRestoreArrayRead(U, &u), "VecRestoreArrayRead");
+  return sums;
+}
 
+}  // namespace
+
+void Sampler::record(Vec U, double time, double tau, double energy_dissipated, bool snapshot) {
+  const StateSums sums = sum_over_cells(grid_, gas_, U);
+  const double* total = sums.total;
+  const int dimension = grid_.dimension();
+  const double cells = grid_.total_cells();
   const double dV = grid_.cell_volume();
   auto& s = series;
   s.time.push_back(time);
   s.tau.push_back(tau);
   s.granular_temperature.push_back(total[5] / total[0]);
-  s.density_variance.push_back(variance / cells);
+  s.density_variance.push_back(sums.nu_square_deviation / cells);
   s.flow_kinetic_energy.push_back(total[6] / total[0]);
   s.shear_mode_amplitude.push_back(std::hypot(total[8], total[9]) / cells);
   s.density_mode_amplitude.push_back(std::hypot(total[10], total[11]) / cells);
@@ -100,10 +121,9 @@ void Sampler::record(Vec U, double time, double tau, double energy_dissipated, b
   s.total_energy.push_back(total[4] * dV);
   s.energy_dissipated.push_back(energy_dissipated);
   s.kinetic_temperature.push_back(2.0 / dimension * total[4] / total[0]);
-  s.min_packing_fraction.push_back(global_min[0]);
-  s.max_packing_fraction.push_back(global_max);
-  s.min_temperature.push_back(global_min[1]);
-
+  s.min_packing_fraction.push_back(sums.min_nu);
+  s.max_packing_fraction.push_back(sums.max_nu);
+  s.min_temperature.push_back(sums.min_T);
   if (snapshot) {
     const auto natural = grid_.gather_natural(U);
     if (grid_.rank() == 0)
