@@ -121,13 +121,7 @@ Checkpoint load_checkpoint(const std::filesystem::path& path, const Case& run_ca
   if (!ok) throw InputError(rank == 0 ? message : "--resume failed on rank 0");
   static_assert(std::is_trivially_copyable_v<CheckpointScalars>);
   MPI_Bcast(&checkpoint.scalars, int(sizeof checkpoint.scalars), MPI_BYTE, 0, PETSC_COMM_WORLD);
-  auto& s = checkpoint.series;
-  for (auto* v : {&s.time, &s.tau, &s.granular_temperature, &s.density_variance,
-                  &s.flow_kinetic_energy, &s.shear_mode_amplitude, &s.density_mode_amplitude,
-                  &s.particles, &s.momentum, &s.total_energy, &s.energy_dissipated,
-                  &s.kinetic_temperature, &s.min_packing_fraction, &s.max_packing_fraction,
-                  &s.min_temperature})
-    broadcast(*v);
+  for (const auto& column : timeseries_columns) broadcast(checkpoint.series.*column.values);
   return checkpoint;
 }
 

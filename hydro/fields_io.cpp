@@ -18,41 +18,36 @@ std::size_t cell_count(std::array<int, 3> cells) {
 
 }  // namespace
 
+const std::array<TimeseriesColumn, 15> timeseries_columns{{
+    {"time", &Timeseries::time, 1},
+    {"tau", &Timeseries::tau, 1},
+    {"granular_temperature", &Timeseries::granular_temperature, 1},
+    {"density_variance", &Timeseries::density_variance, 1},
+    {"flow_kinetic_energy", &Timeseries::flow_kinetic_energy, 1},
+    {"shear_mode_amplitude", &Timeseries::shear_mode_amplitude, 1},
+    {"density_mode_amplitude", &Timeseries::density_mode_amplitude, 1},
+    {"particles", &Timeseries::particles, 1},
+    {"momentum", &Timeseries::momentum, 3},
+    {"total_energy", &Timeseries::total_energy, 1},
+    {"energy_dissipated", &Timeseries::energy_dissipated, 1},
+    {"kinetic_temperature", &Timeseries::kinetic_temperature, 1},
+    {"min_packing_fraction", &Timeseries::min_packing_fraction, 1},
+    {"max_packing_fraction", &Timeseries::max_packing_fraction, 1},
+    {"min_temperature", &Timeseries::min_temperature, 1},
+}};
+
 void write_timeseries(h5::Group& group, const Timeseries& s) {
-  group.write("time", s.time);
-  group.write("tau", s.tau);
-  group.write("granular_temperature", s.granular_temperature);
-  group.write("density_variance", s.density_variance);
-  group.write("flow_kinetic_energy", s.flow_kinetic_energy);
-  group.write("shear_mode_amplitude", s.shear_mode_amplitude);
-  group.write("density_mode_amplitude", s.density_mode_amplitude);
-  group.write("particles", s.particles);
-  group.write("momentum", s.momentum, s.size(), 3);
-  group.write("total_energy", s.total_energy);
-  group.write("energy_dissipated", s.energy_dissipated);
-  group.write("kinetic_temperature", s.kinetic_temperature);
-  group.write("min_packing_fraction", s.min_packing_fraction);
-  group.write("max_packing_fraction", s.max_packing_fraction);
-  group.write("min_temperature", s.min_temperature);
+  for (const auto& column : timeseries_columns) {
+    if (column.width == 1)
+      group.write(column.name, s.*column.values);
+    else
+      group.write(column.name, s.*column.values, s.size(), column.width);
+  }
 }
 
 Timeseries read_timeseries(const h5::Group& group) {
   Timeseries s;
-  s.time = group.read_doubles("time");
-  s.tau = group.read_doubles("tau");
-  s.granular_temperature = group.read_doubles("granular_temperature");
-  s.density_variance = group.read_doubles("density_variance");
-  s.flow_kinetic_energy = group.read_doubles("flow_kinetic_energy");
-  s.shear_mode_amplitude = group.read_doubles("shear_mode_amplitude");
-  s.density_mode_amplitude = group.read_doubles("density_mode_amplitude");
-  s.particles = group.read_doubles("particles");
-  s.momentum = group.read_doubles("momentum");
-  s.total_energy = group.read_doubles("total_energy");
-  s.energy_dissipated = group.read_doubles("energy_dissipated");
-  s.kinetic_temperature = group.read_doubles("kinetic_temperature");
-  s.min_packing_fraction = group.read_doubles("min_packing_fraction");
-  s.max_packing_fraction = group.read_doubles("max_packing_fraction");
-  s.min_temperature = group.read_doubles("min_temperature");
+  for (const auto& column : timeseries_columns) s.*column.values = group.read_doubles(column.name);
   return s;
 }
 

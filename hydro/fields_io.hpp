@@ -1,9 +1,9 @@
-// Reading and writing the hydro's fields and time series (interface.md, hydro.h5):
-// /timeseries/*, /fields/NNNN/{packing_fraction, velocity, granular_temperature} in natural
-// (x-fastest) order, the XDMF sidecar that lets ParaView open the field series, and the
-// HDF5 groups shared by the result file and the checkpoint. Serial: called on rank 0 only.
+// The hydro.h5 groups shared by the results and the checkpoint (interface.md): the /timeseries
+// columns (one table to write, read and broadcast them), /fields/NNNN in natural (x-fastest)
+// order, the fields file of hydro.initial_file, and the XDMF sidecar. Serial HDF5 (rank 0).
 #pragma once
 
+#include <array>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -18,6 +18,14 @@ struct Snapshot {
   double time = 0.0, tau = 0.0;
   Fields fields;
 };
+
+// The columns of /timeseries in file order: name, member of Timeseries, values per row.
+struct TimeseriesColumn {
+  const char* name;
+  std::vector<double> Timeseries::*values;
+  std::size_t width;
+};
+extern const std::array<TimeseriesColumn, 15> timeseries_columns;
 
 void write_timeseries(h5::Group& group, const Timeseries& series);
 Timeseries read_timeseries(const h5::Group& group);

@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <memory>
 #include <stdexcept>
 
 #include "core/progress.hpp"
@@ -79,6 +78,8 @@ class Solver {
   std::string progress_text() const;
   double wall_seconds() const { return wall_before_ + seconds_since(start_); }
 
+  // Construction follows this order: the input checks (transport, cells, scheme options) come
+  // before any PETSc object is created.
   const Case& run_case_;
   RunOptions options_;
   GranularGas gas_;

@@ -26,16 +26,12 @@ fs::path scratch_file(const std::string& name) {
   return directory / name;
 }
 
+// Two rows with a distinct value in every slot of every column.
 Timeseries two_rows() {
   Timeseries s;
   double value = 0.5;
-  for (auto* column : {&s.time, &s.tau, &s.granular_temperature, &s.density_variance,
-                       &s.flow_kinetic_energy, &s.shear_mode_amplitude,
-                       &s.density_mode_amplitude, &s.particles, &s.total_energy,
-                       &s.energy_dissipated, &s.kinetic_temperature, &s.min_packing_fraction,
-                       &s.max_packing_fraction, &s.min_temperature})
-    for (int row = 0; row < 2; ++row) column->push_back(value += 0.25);
-  for (int i = 0; i < 6; ++i) s.momentum.push_back(-1.0 - i);
+  for (const auto& column : timeseries_columns)
+    for (std::size_t i = 0; i < 2 * column.width; ++i) (s.*column.values).push_back(value += 0.25);
   return s;
 }
 
@@ -86,10 +82,8 @@ TEST(HydroCheckpoint, EveryNamedFieldRoundTrips) {
   EXPECT_EQ(s.snapshot_counter, 4);
   EXPECT_EQ(s.wall_seconds, 9.75);
   EXPECT_EQ(read.state, state);
-  EXPECT_EQ(read.series.time, series.time);
-  EXPECT_EQ(read.series.min_temperature, series.min_temperature);
-  EXPECT_EQ(read.series.momentum, series.momentum);
-  EXPECT_EQ(read.series.energy_dissipated, series.energy_dissipated);
+  for (const auto& column : timeseries_columns)
+    EXPECT_EQ(read.series.*column.values, series.*column.values) << column.name;
   ASSERT_EQ(read.snapshots.size(), 1u);
   EXPECT_EQ(read.snapshots[0].index, 3);
   EXPECT_EQ(read.snapshots[0].time, 1.5);
