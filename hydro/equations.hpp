@@ -66,7 +66,6 @@ class GranularGas {
 
   int dimension() const { return dimension_; }
   double particle_volume() const { return particle_volume_; }
-  double restitution() const { return restitution_; }
 
   // True if (n, T) is a state the constitutive relations accept.
   bool admissible(double n, double T) const {

@@ -39,7 +39,6 @@ class RightHandSide {
   bool domain_error() const { return domain_error_; }
   void clear_domain_error() { domain_error_ = false; }
   std::int64_t evaluations() const { return evaluations_; }
-  const FluxScheme& scheme() const { return scheme_; }
 
  private:
   // Primitive states and coefficients of every ghosted cell from the local vector.
