@@ -4,11 +4,14 @@
 // restart the same evolution; hydro.h5 carries the interface.md names.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "core/h5.hpp"
 
@@ -18,10 +21,23 @@ namespace fs = std::filesystem;
 
 const std::string executable = FREECOOL_EXECUTABLE;
 
+// The scratch directories of this process, removed when it exits.
+struct ScratchDirectories {
+  std::vector<fs::path> paths;
+  ~ScratchDirectories() {
+    std::error_code ignored;
+    for (const auto& path : paths) fs::remove_all(path, ignored);
+  }
+};
+ScratchDirectories scratch_directories;
+
+// A fresh directory of this process (runs of the suite from other build trees may share /tmp).
 fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("freecool_hydro_command_" + name);
+  const fs::path dir = fs::temp_directory_path() /
+                       ("freecool_hydro_command_" + name + "_" + std::to_string(getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
+  scratch_directories.paths.push_back(dir);
   return dir;
 }
 
