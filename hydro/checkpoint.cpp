@@ -8,25 +8,13 @@
 
 #include <type_traits>
 
+#include "core/case_identity.hpp"
 #include "core/h5.hpp"
 
 namespace freecool::hydro {
 
 std::filesystem::path checkpoint_path(const std::filesystem::path& out_dir) {
   return out_dir / "hydro.checkpoint.h5";
-}
-
-bool same_physics(const Case& a, const Case& b) {
-  const auto& s = a.system;
-  const auto& t = b.system;
-  const auto& h = a.hydro;
-  const auto& g = b.hydro;
-  return s.dimension == t.dimension && s.particles == t.particles &&
-         s.packing_fraction == t.packing_fraction && s.restitution == t.restitution &&
-         a.potential.phi == b.potential.phi && a.potential.width == b.potential.width &&
-         a.preparation.seed == b.preparation.seed && h.cells == g.cells &&
-         h.initial == g.initial && h.perturbation == g.perturbation && h.mode == g.mode &&
-         h.initial_file == g.initial_file && h.transport == g.transport && h.cfl == g.cfl;
 }
 
 void write_checkpoint(const std::filesystem::path& path, const std::string& case_text,
@@ -61,10 +49,8 @@ Checkpoint read_checkpoint(const std::filesystem::path& path, const Case& run_ca
   try {
     h5::InputFile file(path);
     const Case saved = parse_case(file.read_string_attribute("case"), path.string());
-    if (!same_physics(saved, run_case))
-      throw InputError(fmt::format("--resume: checkpoint {} belongs to a different case "
-                                   "(a [system], [potential], [hydro] key or the seed "
-                                   "differs)", path.string()));
+    require_same_physics(saved, run_case, ResultKind::hydro, "--resume",
+                         fmt::format("checkpoint {}", path.string()));
     const auto saved_cells = file.read_doubles_attribute("cells");
     if (saved_cells.size() != 3 || int(saved_cells[0]) != cells[0] ||
         int(saved_cells[1]) != cells[1] || int(saved_cells[2]) != cells[2])

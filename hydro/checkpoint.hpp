@@ -1,6 +1,6 @@
 // The checkpoint of a hydro run, DIR/hydro.checkpoint.h5: the case text, the state in natural
 // order, the run's progress as named scalars, the time series and snapshots so far; and the
-// check that a checkpoint belongs to the same physics as the case that resumes it.
+// check (core/case_identity.hpp) that it belongs to the physics of the case that resumes it.
 #pragma once
 
 #include <array>
@@ -36,9 +36,6 @@ struct Checkpoint {
 };
 
 std::filesystem::path checkpoint_path(const std::filesystem::path& out_dir);
-
-// True if two cases describe the same hydro run up to run.* and output.* keys.
-bool same_physics(const Case& a, const Case& b);
 
 // Serial (rank 0). Writes the file under a temporary name and commits it.
 void write_checkpoint(const std::filesystem::path& path, const std::string& case_text,

@@ -2,7 +2,8 @@
 //  - every named scalar, the state, the time series and the snapshots come back as written
 //    (each scalar a distinct value, so a dropped or swapped attribute fails);
 //  - reading refuses a missing file, a checkpoint of other physics and one of another grid;
-//  - same_physics ignores run.* and output.* keys and sees each physics key.
+//  - the hydro's physics keys (core/case_identity.hpp) ignore run.* and output.* keys and
+//    see each physics key.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -11,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "core/case_identity.hpp"
 #include "hydro/checkpoint.hpp"
 #include "hydro_test_support.hpp"
 
@@ -113,14 +115,16 @@ TEST(HydroCheckpoint, SamePhysicsIgnoresRunAndOutputKeysOnly) {
   for (const std::string key : {"run.stop_tau=5", "run.stop_wall_seconds=10",
                                 "run.checkpoint_wall_seconds=3", "output.samples_per_decade=4",
                                 "output.first_tau=0.1"})
-    EXPECT_TRUE(same_physics(base, testing::make_case({key}))) << key;
+    EXPECT_TRUE(physics_differences(base, testing::make_case({key}), ResultKind::hydro).empty())
+        << key;
   for (const std::string key :
        {"system.dimension=3", "system.particles=6000", "system.packing_fraction=0.06",
         "hydro.mode=density", "hydro.initial_file=\"fields.h5\"",
         "system.restitution=0.8", "potential.phi=0.01", "potential.width=1.2",
         "preparation.seed=9", "hydro.cells=16", "hydro.initial=random",
         "hydro.perturbation=0.01", "hydro.cfl=0.3", "hydro.transport=garzo-dufty"})
-    EXPECT_FALSE(same_physics(base, testing::make_case({key}))) << key;
+    EXPECT_FALSE(physics_differences(base, testing::make_case({key}), ResultKind::hydro).empty())
+        << key;
 }
 
 }  // namespace
