@@ -35,7 +35,7 @@ void write_checkpoint(const std::filesystem::path& path, const std::string& case
   file.attribute("cells", std::vector<double>{double(cells[0]), double(cells[1]),
                                               double(cells[2])});
   auto series_group = file.create_group("timeseries");
-  write_timeseries(series_group, series);
+  timeseries_fields().write(series_group, series);
   auto fields_group = file.create_group("fields");
   write_snapshots(fields_group, snapshots);
   file.commit();
@@ -57,7 +57,7 @@ Checkpoint read_checkpoint(const std::filesystem::path& path, const Case& run_ca
       throw InputError(fmt::format("--resume: checkpoint {} has another grid", path.string()));
     Checkpoint checkpoint;
     checkpoint.state = file.read_doubles("state");
-    checkpoint.series = read_timeseries(file.open_group("timeseries"));
+    checkpoint.series = timeseries_fields().read(file.open_group("timeseries"));
     checkpoint.snapshots =
         read_snapshots(file.open_group("fields"), run_case.system.dimension, cells);
     auto& s = checkpoint.scalars;
@@ -76,17 +76,6 @@ Checkpoint read_checkpoint(const std::filesystem::path& path, const Case& run_ca
                                  error.what()));
   }
 }
-
-namespace {
-
-void broadcast(std::vector<double>& values) {
-  long size = long(values.size());
-  MPI_Bcast(&size, 1, MPI_LONG, 0, PETSC_COMM_WORLD);
-  values.resize(std::size_t(size));
-  if (size > 0) MPI_Bcast(values.data(), int(size), MPI_DOUBLE, 0, PETSC_COMM_WORLD);
-}
-
-}  // namespace
 
 Checkpoint load_checkpoint(const std::filesystem::path& path, const Case& run_case,
                            std::array<int, 3> cells) {
@@ -107,7 +96,7 @@ Checkpoint load_checkpoint(const std::filesystem::path& path, const Case& run_ca
   if (!ok) throw InputError(rank == 0 ? message : "--resume failed on rank 0");
   static_assert(std::is_trivially_copyable_v<CheckpointScalars>);
   MPI_Bcast(&checkpoint.scalars, int(sizeof checkpoint.scalars), MPI_BYTE, 0, PETSC_COMM_WORLD);
-  for (const auto& column : timeseries_columns) broadcast(checkpoint.series.*column.values);
+  timeseries_fields().broadcast(checkpoint.series, PETSC_COMM_WORLD, 0);
   return checkpoint;
 }
 

@@ -7,6 +7,8 @@
 #include <cmath>
 
 #include "core/case.hpp"
+#include "core/snapshots.hpp"
+#include "core/xdmf.hpp"
 #include "hydro/equations.hpp"
 
 namespace freecool::hydro {
@@ -18,37 +20,32 @@ std::size_t cell_count(std::array<int, 3> cells) {
 
 }  // namespace
 
-const std::array<TimeseriesColumn, 15> timeseries_columns{{
-    {"time", &Timeseries::time, 1},
-    {"tau", &Timeseries::tau, 1},
-    {"granular_temperature", &Timeseries::granular_temperature, 1},
-    {"density_variance", &Timeseries::density_variance, 1},
-    {"flow_kinetic_energy", &Timeseries::flow_kinetic_energy, 1},
-    {"shear_mode_amplitude", &Timeseries::shear_mode_amplitude, 1},
-    {"density_mode_amplitude", &Timeseries::density_mode_amplitude, 1},
-    {"particles", &Timeseries::particles, 1},
-    {"momentum", &Timeseries::momentum, 3},
-    {"total_energy", &Timeseries::total_energy, 1},
-    {"energy_dissipated", &Timeseries::energy_dissipated, 1},
-    {"kinetic_temperature", &Timeseries::kinetic_temperature, 1},
-    {"min_packing_fraction", &Timeseries::min_packing_fraction, 1},
-    {"max_packing_fraction", &Timeseries::max_packing_fraction, 1},
-    {"min_temperature", &Timeseries::min_temperature, 1},
-}};
-
-void write_timeseries(h5::Group& group, const Timeseries& s) {
-  for (const auto& column : timeseries_columns) {
-    if (column.width == 1)
-      group.write(column.name, s.*column.values);
-    else
-      group.write(column.name, s.*column.values, s.size(), column.width);
-  }
-}
-
-Timeseries read_timeseries(const h5::Group& group) {
-  Timeseries s;
-  for (const auto& column : timeseries_columns) s.*column.values = group.read_doubles(column.name);
-  return s;
+const output::TimeSeries<Timeseries>& timeseries_fields() {
+  static const output::TimeSeries<Timeseries> fields = {
+      {"time", &Timeseries::time},
+      {"tau", &Timeseries::tau},
+      {"granular_temperature", &Timeseries::granular_temperature,
+       "mass-weighted mean thermal temperature sum(n T)/sum(n)"},
+      {"density_variance", &Timeseries::density_variance,
+       "variance over cells of the packing fraction"},
+      {"flow_kinetic_energy", &Timeseries::flow_kinetic_energy,
+       "sum(n |u|^2/2)/sum(n), per particle, units of T0"},
+      {"shear_mode_amplitude", &Timeseries::shear_mode_amplitude,
+       "|(1/N_cells) sum u_y exp(-i k_min x)|; a wave A cos(k_min x) gives A/2"},
+      {"density_mode_amplitude", &Timeseries::density_mode_amplitude,
+       "|(1/N_cells) sum nu exp(-i k_min x)|; a wave A cos(k_min x) gives A/2"},
+      {"particles", &Timeseries::particles},
+      {"momentum", &Timeseries::momentum, {}, 3},
+      {"total_energy", &Timeseries::total_energy},
+      {"energy_dissipated", &Timeseries::energy_dissipated,
+       "trapezoid integral over steps of sum(I dV) dt"},
+      {"kinetic_temperature", &Timeseries::kinetic_temperature,
+       "(2/D) total kinetic energy per particle (thermal + flow)"},
+      {"min_packing_fraction", &Timeseries::min_packing_fraction},
+      {"max_packing_fraction", &Timeseries::max_packing_fraction},
+      {"min_temperature", &Timeseries::min_temperature},
+  };
+  return fields;
 }
 
 void write_fields(h5::Group& group, const Fields& f) {
@@ -133,59 +130,14 @@ Fields read_fields(const std::filesystem::path& file, int dimension, std::array<
 std::string xdmf_text(const std::string& h5_name, const std::vector<Snapshot>& snapshots,
                       int dimension, std::array<int, 3> cells, std::array<double, 3> cell_size,
                       bool time_is_tau) {
-  // XDMF lists dimensions slowest first (z, y, x); the topology counts nodes.
-  const std::size_t n = cell_count(cells);
-  std::string cell_dims, node_dims, origin, spacing;
-  if (dimension == 2) {
-    cell_dims = fmt::format("{} {}", cells[1], cells[0]);
-    node_dims = fmt::format("{} {}", cells[1] + 1, cells[0] + 1);
-    origin = "0 0";
-    spacing = fmt::format("{:.17g} {:.17g}", cell_size[1], cell_size[0]);
-  } else {
-    cell_dims = fmt::format("{} {} {}", cells[2], cells[1], cells[0]);
-    node_dims = fmt::format("{} {} {}", cells[2] + 1, cells[1] + 1, cells[0] + 1);
-    origin = "0 0 0";
-    spacing = fmt::format("{:.17g} {:.17g} {:.17g}", cell_size[2], cell_size[1], cell_size[0]);
-  }
-  const char* topology = dimension == 2 ? "2DCoRectMesh" : "3DCoRectMesh";
-  const char* geometry = dimension == 2 ? "ORIGIN_DXDY" : "ORIGIN_DXDYDZ";
-  std::string text =
-      "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
-      "<Xdmf Version=\"2.0\">\n <Domain>\n"
-      "  <Grid Name=\"hydro\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  std::vector<xdmf::Element> grids;
   for (const auto& s : snapshots) {
-    const std::string path = fmt::format("{}:/fields/{:04d}", h5_name, s.index);
-    text += fmt::format("   <Grid Name=\"{:04d}\" GridType=\"Uniform\">\n", s.index);
-    text += fmt::format("    <Time Value=\"{:.17g}\"/>\n", time_is_tau ? s.tau : s.time);
-    text += fmt::format("    <Topology TopologyType=\"{}\" Dimensions=\"{}\"/>\n", topology,
-                        node_dims);
-    text += fmt::format(
-        "    <Geometry GeometryType=\"{}\">\n"
-        "     <DataItem Dimensions=\"{}\" NumberType=\"Float\" Precision=\"8\" "
-        "Format=\"XML\">{}</DataItem>\n"
-        "     <DataItem Dimensions=\"{}\" NumberType=\"Float\" Precision=\"8\" "
-        "Format=\"XML\">{}</DataItem>\n    </Geometry>\n",
-        geometry, dimension, origin, dimension, spacing);
-    for (const char* name : {"packing_fraction", "granular_temperature"})
-      text += fmt::format(
-          "    <Attribute Name=\"{0}\" AttributeType=\"Scalar\" Center=\"Cell\">\n"
-          "     <DataItem Dimensions=\"{1}\" NumberType=\"Float\" Precision=\"8\" "
-          "Format=\"HDF\">{2}/{0}</DataItem>\n    </Attribute>\n",
-          name, cell_dims, path);
-    // Velocity components as scalars: hyperslabs (start, stride, count) of the [N x D] set.
-    const char* component_names[] = {"velocity_x", "velocity_y", "velocity_z"};
-    for (int a = 0; a < dimension; ++a)
-      text += fmt::format(
-          "    <Attribute Name=\"{0}\" AttributeType=\"Scalar\" Center=\"Cell\">\n"
-          "     <DataItem ItemType=\"HyperSlab\" Dimensions=\"{1}\" Type=\"HyperSlab\">\n"
-          "      <DataItem Dimensions=\"3 2\" Format=\"XML\">0 {2} 1 1 {3} 1</DataItem>\n"
-          "      <DataItem Dimensions=\"{3} {4}\" NumberType=\"Float\" Precision=\"8\" "
-          "Format=\"HDF\">{5}/velocity</DataItem>\n     </DataItem>\n    </Attribute>\n",
-          component_names[a], cell_dims, a, n, dimension, path);
-    text += "   </Grid>\n";
+    const auto name = output::snapshot_name(std::size_t(s.index));
+    grids.push_back(xdmf::mesh_grid(name, time_is_tau ? s.tau : s.time,
+                                    h5_name + ":/fields/" + name, dimension, cells, cell_size,
+                                    {"packing_fraction", "granular_temperature"}));
   }
-  text += "  </Grid>\n </Domain>\n</Xdmf>\n";
-  return text;
+  return xdmf::document("hydro", std::move(grids));
 }
 
 }  // namespace freecool::hydro

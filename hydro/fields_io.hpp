@@ -1,6 +1,7 @@
 // The hydro.h5 groups shared by the results and the checkpoint (interface.md): the /timeseries
-// columns (one table to write, read and broadcast them), /fields/NNNN in natural (x-fastest)
-// order, the fields file of hydro.initial_file, and the XDMF sidecar. Serial HDF5 (rank 0).
+// fields (one core/time_series.hpp definition writes, reads and broadcasts them), /fields/NNNN
+// in natural (x-fastest) order, the fields file of hydro.initial_file, and the XDMF sidecar
+// (core/xdmf.hpp). Serial HDF5 (rank 0).
 #pragma once
 
 #include <array>
@@ -9,6 +10,7 @@
 #include <vector>
 
 #include "core/h5.hpp"
+#include "core/time_series.hpp"
 #include "hydro/solver.hpp"
 
 namespace freecool::hydro {
@@ -19,16 +21,9 @@ struct Snapshot {
   Fields fields;
 };
 
-// The columns of /timeseries in file order: name, member of Timeseries, values per row.
-struct TimeseriesColumn {
-  const char* name;
-  std::vector<double> Timeseries::*values;
-  std::size_t width;
-};
-extern const std::array<TimeseriesColumn, 15> timeseries_columns;
-
-void write_timeseries(h5::Group& group, const Timeseries& series);
-Timeseries read_timeseries(const h5::Group& group);
+// The datasets of /timeseries in file order: names, [rows] or [rows x 3] (momentum), and the
+// descriptions of the derived quantities.
+const output::TimeSeries<Timeseries>& timeseries_fields();
 
 void write_fields(h5::Group& group, const Fields& fields);
 // Reads packing_fraction [N], velocity [N x D] (or N*D flat), granular_temperature [N];
@@ -41,7 +36,7 @@ void write_snapshots(h5::Group& fields_group, const std::vector<Snapshot>& snaps
 std::vector<Snapshot> read_snapshots(const h5::Group& fields_group, int dimension,
                                      std::array<int, 3> cells);
 
-// XDMF 2 file describing the snapshots in `h5_name` (relative path) on a CoRectMesh of
+// XDMF file describing the snapshots in `h5_name` (relative path) on a CoRectMesh of
 // cells x cell_size; cell-centred attributes; time = tau (or t for an elastic run).
 std::string xdmf_text(const std::string& h5_name, const std::vector<Snapshot>& snapshots,
                       int dimension, std::array<int, 3> cells, std::array<double, 3> cell_size,

@@ -7,19 +7,6 @@ namespace freecool::hydro {
 
 namespace {
 
-void describe_timeseries(h5::Group& series) {
-  series.attribute("granular_temperature",
-                   "mass-weighted mean thermal temperature sum(n T)/sum(n)");
-  series.attribute("density_variance", "variance over cells of the packing fraction");
-  series.attribute("flow_kinetic_energy", "sum(n |u|^2/2)/sum(n), per particle, units of T0");
-  series.attribute("shear_mode_amplitude",
-                   "|(1/N_cells) sum u_y exp(-i k_min x)|; a wave A cos(k_min x) gives A/2");
-  series.attribute("density_mode_amplitude",
-                   "|(1/N_cells) sum nu exp(-i k_min x)|; a wave A cos(k_min x) gives A/2");
-  series.attribute("energy_dissipated", "trapezoid integral over steps of sum(I dV) dt");
-  series.attribute("kinetic_temperature", "(2/D) total kinetic energy per particle (thermal + flow)");
-}
-
 void describe_grid(h5::Group& fields, const Grid& grid) {
   const auto& cells = grid.cells();
   const auto& cell_size = grid.cell_size();
@@ -51,8 +38,7 @@ void write_results(const std::filesystem::path& out_dir, const Case& run_case, c
                    const SolverReport& report) {
   auto file = h5::File::create(out_dir / "hydro.h5", run_case.text);
   auto series_group = file.create_group("timeseries");
-  write_timeseries(series_group, series);
-  describe_timeseries(series_group);
+  timeseries_fields().write(series_group, series);
   auto fields = file.create_group("fields");
   write_snapshots(fields, snapshots);
   describe_grid(fields, grid);

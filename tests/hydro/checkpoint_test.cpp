@@ -32,8 +32,10 @@ fs::path scratch_file(const std::string& name) {
 Timeseries two_rows() {
   Timeseries s;
   double value = 0.5;
-  for (const auto& column : timeseries_columns)
-    for (std::size_t i = 0; i < 2 * column.width; ++i) (s.*column.values).push_back(value += 0.25);
+  for (const auto& field : timeseries_fields().fields()) {
+    auto& values = s.*std::get<std::vector<double> Timeseries::*>(field.column);
+    for (std::size_t i = 0; i < 2 * field.width; ++i) values.push_back(value += 0.25);
+  }
   return s;
 }
 
@@ -84,8 +86,10 @@ TEST(HydroCheckpoint, EveryNamedFieldRoundTrips) {
   EXPECT_EQ(s.snapshot_counter, 4);
   EXPECT_EQ(s.wall_seconds, 9.75);
   EXPECT_EQ(read.state, state);
-  for (const auto& column : timeseries_columns)
-    EXPECT_EQ(read.series.*column.values, series.*column.values) << column.name;
+  for (const auto& field : timeseries_fields().fields()) {
+    const auto member = std::get<std::vector<double> Timeseries::*>(field.column);
+    EXPECT_EQ(read.series.*member, series.*member) << field.name;
+  }
   ASSERT_EQ(read.snapshots.size(), 1u);
   EXPECT_EQ(read.snapshots[0].index, 3);
   EXPECT_EQ(read.snapshots[0].time, 1.5);
