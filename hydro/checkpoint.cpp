@@ -19,8 +19,7 @@ std::filesystem::path checkpoint_path(const std::filesystem::path& out_dir) {
 
 void write_checkpoint(const std::filesystem::path& path, const std::string& case_text,
                       std::array<int, 3> cells, const CheckpointScalars& scalars,
-                      const std::vector<double>& state, const Timeseries& series,
-                      const std::vector<Snapshot>& snapshots) {
+                      const std::vector<double>& state) {
   auto file = h5::File::create(path, case_text);
   file.write("state", state);
   file.attribute("time", scalars.time);
@@ -31,13 +30,10 @@ void write_checkpoint(const std::filesystem::path& path, const std::string& case
   file.attribute("collisions_per_particle", scalars.collisions_per_particle);
   file.attribute("next_target", scalars.next_target);
   file.attribute("snapshot_counter", scalars.snapshot_counter);
+  file.attribute("samples", scalars.samples);
   file.attribute("wall_seconds", scalars.wall_seconds);
   file.attribute("cells", std::vector<double>{double(cells[0]), double(cells[1]),
                                               double(cells[2])});
-  auto series_group = file.create_group("timeseries");
-  timeseries_fields().write(series_group, series);
-  auto fields_group = file.create_group("fields");
-  write_snapshots(fields_group, snapshots);
   file.commit();
 }
 
@@ -57,9 +53,6 @@ Checkpoint read_checkpoint(const std::filesystem::path& path, const Case& run_ca
       throw InputError(fmt::format("--resume: checkpoint {} has another grid", path.string()));
     Checkpoint checkpoint;
     checkpoint.state = file.read_doubles("state");
-    checkpoint.series = timeseries_fields().read(file.open_group("timeseries"));
-    checkpoint.snapshots =
-        read_snapshots(file.open_group("fields"), run_case.system.dimension, cells);
     auto& s = checkpoint.scalars;
     s.time = file.read_double_attribute("time");
     s.steps = file.read_integer_attribute("steps");
@@ -69,6 +62,7 @@ Checkpoint read_checkpoint(const std::filesystem::path& path, const Case& run_ca
     s.collisions_per_particle = file.read_double_attribute("collisions_per_particle");
     s.next_target = file.read_integer_attribute("next_target");
     s.snapshot_counter = file.read_integer_attribute("snapshot_counter");
+    s.samples = file.read_integer_attribute("samples");
     s.wall_seconds = file.read_double_attribute("wall_seconds");
     return checkpoint;
   } catch (const h5::Error& error) {
@@ -96,7 +90,6 @@ Checkpoint load_checkpoint(const std::filesystem::path& path, const Case& run_ca
   if (!ok) throw InputError(rank == 0 ? message : "--resume failed on rank 0");
   static_assert(std::is_trivially_copyable_v<CheckpointScalars>);
   MPI_Bcast(&checkpoint.scalars, int(sizeof checkpoint.scalars), MPI_BYTE, 0, PETSC_COMM_WORLD);
-  timeseries_fields().broadcast(checkpoint.series, PETSC_COMM_WORLD, 0);
   return checkpoint;
 }
 

@@ -1,5 +1,6 @@
 // The checkpoint of a hydro run, DIR/hydro.checkpoint.h5: the case text, the state in natural
-// order, the run's progress as named scalars, the time series and snapshots so far; and the
+// order, the run's progress as named scalars (with the number of samples and snapshots that
+// DIR/hydro.h5(.partial) holds: the results themselves are in that file); and the
 // check (core/case_identity.hpp) that it belongs to the physics of the case that resumes it.
 #pragma once
 
@@ -24,15 +25,14 @@ struct CheckpointScalars {
   double sink_total = 0.0;
   double collisions_per_particle = 0.0;
   std::int64_t next_target = 0;  // index into the clock of the run that wrote it
-  std::int64_t snapshot_counter = 0;
+  std::int64_t snapshot_counter = 0;  // snapshots taken, /fields/0000 .. in the result file
+  std::int64_t samples = 0;           // rows of /timeseries in the result file
   double wall_seconds = 0.0;
 };
 
 struct Checkpoint {
   CheckpointScalars scalars;
   std::vector<double> state;  // all cells' conserved dofs, natural order
-  Timeseries series;
-  std::vector<Snapshot> snapshots;
 };
 
 std::filesystem::path checkpoint_path(const std::filesystem::path& out_dir);
@@ -40,16 +40,15 @@ std::filesystem::path checkpoint_path(const std::filesystem::path& out_dir);
 // Serial (rank 0). Writes the file under a temporary name and commits it.
 void write_checkpoint(const std::filesystem::path& path, const std::string& case_text,
                       std::array<int, 3> cells, const CheckpointScalars& scalars,
-                      const std::vector<double>& state, const Timeseries& series,
-                      const std::vector<Snapshot>& snapshots);
+                      const std::vector<double>& state);
 
 // Serial (rank 0). Reads a checkpoint for `run_case` on a grid of `cells`; throws InputError
 // if the file is missing or unreadable, or belongs to other physics or another grid.
 Checkpoint read_checkpoint(const std::filesystem::path& path, const Case& run_case,
                            std::array<int, 3> cells);
 
-// Collective: rank 0 reads the checkpoint; the scalars and the time series reach every rank,
-// the state and the snapshots stay on rank 0. Throws InputError on every rank if rank 0 fails.
+// Collective: rank 0 reads the checkpoint; the scalars reach every rank, the state stays on
+// rank 0. Throws InputError on every rank if rank 0 fails.
 Checkpoint load_checkpoint(const std::filesystem::path& path, const Case& run_case,
                            std::array<int, 3> cells);
 

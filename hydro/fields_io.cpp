@@ -90,30 +90,6 @@ Fields read_fields_group(const h5::Group& group, int dimension, std::array<int, 
   return f;
 }
 
-void write_snapshots(h5::Group& fields_group, const std::vector<Snapshot>& snapshots) {
-  for (const auto& snapshot : snapshots) {
-    auto group = fields_group.create_group(fmt::format("{:04d}", snapshot.index));
-    write_fields(group, snapshot.fields);
-    group.attribute("time", snapshot.time);
-    group.attribute("tau", snapshot.tau);
-  }
-}
-
-std::vector<Snapshot> read_snapshots(const h5::Group& fields_group, int dimension,
-                                     std::array<int, 3> cells) {
-  std::vector<Snapshot> snapshots;
-  for (const auto& name : fields_group.children()) {
-    const auto group = fields_group.open_group(name);
-    Snapshot snapshot;
-    snapshot.index = std::stoi(name);
-    snapshot.time = group.read_double_attribute("time");
-    snapshot.tau = group.read_double_attribute("tau");
-    snapshot.fields = read_fields_group(group, dimension, cells, "checkpoint /fields/" + name);
-    snapshots.push_back(std::move(snapshot));
-  }
-  return snapshots;
-}
-
 Fields read_fields(const std::filesystem::path& file, int dimension, std::array<int, 3> cells) {
   if (!std::filesystem::exists(file))
     throw InputError(fmt::format("hydro.initial_file = \"{}\": no such file", file.string()));

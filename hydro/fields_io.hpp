@@ -32,9 +32,6 @@ void write_fields(h5::Group& group, const Fields& fields);
 Fields read_fields_group(const h5::Group& group, int dimension, std::array<int, 3> cells,
                          const std::string& where);
 
-void write_snapshots(h5::Group& fields_group, const std::vector<Snapshot>& snapshots);
-std::vector<Snapshot> read_snapshots(const h5::Group& fields_group, int dimension,
-                                     std::array<int, 3> cells);
 
 // XDMF file describing the snapshots in `h5_name` (relative path) on a CoRectMesh of
 // cells x cell_size; cell-centred attributes; time = tau (or t for an elastic run).

@@ -1,11 +1,18 @@
 // The result files of a hydro run (see results.hpp).
 #include "hydro/results.hpp"
 
+#include <petscsys.h>
+
+#include <fmt/format.h>
+
 #include "core/h5.hpp"
+#include "core/snapshots.hpp"
 
 namespace freecool::hydro {
 
 namespace {
+
+const std::string fields_group = "fields";
 
 void describe_grid(h5::Group& fields, const Grid& grid) {
   const auto& cells = grid.cells();
@@ -33,25 +40,103 @@ void write_solver(h5::Group& solver, const Case& run_case, const SolverReport& r
 
 }  // namespace
 
-void write_results(const std::filesystem::path& out_dir, const Case& run_case, const Grid& grid,
-                   const Timeseries& series, const std::vector<Snapshot>& snapshots,
-                   const SolverReport& report) {
-  auto file = h5::File::create(out_dir / "hydro.h5", run_case.text);
-  auto series_group = file.create_group("timeseries");
-  timeseries_fields().write(series_group, series);
-  auto fields = file.create_group("fields");
-  write_snapshots(fields, snapshots);
+ResultFile::ResultFile(const std::filesystem::path& out_dir, const Case& run_case, h5::File file)
+    : out_dir_(out_dir), case_(&run_case) {
+  file_.emplace(std::move(file));
+}
+
+ResultFile ResultFile::create(const std::filesystem::path& out_dir, const Case& run_case) {
+  ResultFile result(out_dir, run_case,
+                    h5::File::create(out_dir / "hydro.h5", run_case.text, h5::File::Partial::keep));
+  auto series = result.file_->create_group("timeseries");
+  result.series_ = output::SeriesAppender<Timeseries>::create(series, timeseries_fields());
+  result.file_->create_group(fields_group);
+  result.file_->flush();
+  return result;
+}
+
+ResultFile ResultFile::reopen(const std::filesystem::path& out_dir, const Case& run_case,
+                              std::size_t samples, std::size_t snapshots) {
+  const auto path = out_dir / "hydro.h5";
+  try {
+    ResultFile result(out_dir, run_case, h5::File::reopen(path, run_case.text));
+    h5::File& file = *result.file_;
+    // Checked before anything is cut: a refused resume leaves the file as it was.
+    output::require_snapshots(file, fields_group, snapshots);
+    auto series = file.open_group("timeseries");
+    result.series_ = output::SeriesAppender<Timeseries>::reopen(series, timeseries_fields(), samples);
+    output::keep_snapshots(file, fields_group, snapshots);
+    for (const char* group : {"solver", "performance"})
+      if (file.exists(group)) file.remove(group);
+    if (!file.exists(fields_group)) file.create_group(fields_group);
+    const auto fields = file.open_group(fields_group);
+    for (std::size_t k = 0; k < snapshots; ++k) {
+      const auto group = fields.open_group(output::snapshot_name(k));
+      result.snapshot_times_.push_back({int(k), group.read_double_attribute("time"),
+                                        group.read_double_attribute("tau"), {}});
+    }
+    file.flush();
+    return result;
+  } catch (const h5::Error& error) {
+    throw InputError(fmt::format("--resume: the result file {}(.partial) does not hold what the "
+                                 "checkpoint recorded ({} samples, {} snapshots): {}",
+                                 path.string(), samples, snapshots, error.what()));
+  }
+}
+
+Timeseries ResultFile::read_series() const {
+  return timeseries_fields().read(file_->open_group("timeseries"));
+}
+
+void ResultFile::append(const Timeseries& series) {
+  series_.append(series);
+  file_->flush();
+}
+
+void ResultFile::add_snapshot(const Snapshot& snapshot) {
+  auto group = output::create_snapshot(*file_, fields_group, std::size_t(snapshot.index),
+                                       snapshot.time, snapshot.tau);
+  write_fields(group, snapshot.fields);
+  file_->flush();
+  snapshot_times_.push_back({snapshot.index, snapshot.time, snapshot.tau, {}});
+}
+
+void ResultFile::finish(const Grid& grid, const SolverReport& report) {
+  auto fields = file_->open_group(fields_group);
   describe_grid(fields, grid);
-  auto solver = file.create_group("solver");
-  write_solver(solver, run_case, report);
-  auto performance = file.create_group("performance");
+  auto solver = file_->create_group("solver");
+  write_solver(solver, *case_, report);
+  auto performance = file_->create_group("performance");
   performance.attribute("wall_seconds", report.wall_seconds);
   performance.attribute("cell_updates_per_second",
                         grid.total_cells() * double(report.steps) / report.wall_seconds);
-  file.commit();
-  h5::write_file_atomically(out_dir / "hydro.xdmf",
-                            xdmf_text("hydro.h5", snapshots, grid.dimension(), grid.cells(),
-                                      grid.cell_size(), run_case.dissipative()));
+  file_->commit();
+  h5::write_file_atomically(out_dir_ / "hydro.xdmf",
+                            xdmf_text("hydro.h5", snapshot_times_, grid.dimension(), grid.cells(),
+                                      grid.cell_size(), case_->dissipative()));
+}
+
+std::optional<ResultFile> reopen_results(const std::filesystem::path& out_dir,
+                                         const Case& run_case, std::size_t samples,
+                                         std::size_t snapshots, Timeseries& series) {
+  int rank = 0;
+  MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
+  std::optional<ResultFile> result;
+  int ok = 1;
+  std::string message;
+  if (rank == 0) {
+    try {
+      result.emplace(ResultFile::reopen(out_dir, run_case, samples, snapshots));
+      series = result->read_series();
+    } catch (const InputError& error) {
+      ok = 0;
+      message = error.what();
+    }
+  }
+  MPI_Bcast(&ok, 1, MPI_INT, 0, PETSC_COMM_WORLD);
+  if (!ok) throw InputError(rank == 0 ? message : "--resume failed on rank 0");
+  timeseries_fields().broadcast(series, PETSC_COMM_WORLD, 0);
+  return result;
 }
 
 }  // namespace freecool::hydro

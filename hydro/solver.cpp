@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
 #include <stdexcept>
 
 #include "core/progress.hpp"
@@ -74,7 +75,7 @@ class Solver {
   bool checkpoint_wanted() const;
   void write_checkpoint();
   void resume();
-  void write_results(const std::string& stop_reason) const;
+  void write_results(const std::string& stop_reason);
   std::string progress_text() const;
   double wall_seconds() const { return wall_before_ + seconds_since(start_); }
 
@@ -90,6 +91,7 @@ class Solver {
   RightHandSide rhs_;
   Stepper stepper_;
   Sampler sampler_;
+  std::optional<ResultFile> results_;  // rank 0, with write_files
   std::vector<Target> targets_;
   std::size_t next_target_ = 0;
   double wall_before_ = 0.0;  // wall seconds of earlier (checkpointed) parts of the run
@@ -114,6 +116,10 @@ void Solver::record_sample(bool snapshot) {
   const double time = stepper_.state().time;
   sampler_.record(stepper_.solution(), time, tau_of(run_case_, time),
                   stepper_.state().energy_dissipated, snapshot && options_.write_files);
+  if (!results_) return;
+  results_->append(sampler_.series);
+  for (const Snapshot& taken : sampler_.snapshots) results_->add_snapshot(taken);
+  sampler_.snapshots.clear();  // in the file now
 }
 
 bool Solver::checkpoint_wanted() const {
@@ -135,18 +141,20 @@ void Solver::write_checkpoint() {
   scalars.collisions_per_particle = s.collisions;
   scalars.next_target = std::int64_t(next_target_);
   scalars.snapshot_counter = sampler_.snapshot_counter;
+  scalars.samples = std::int64_t(sampler_.series.size());
   scalars.wall_seconds = wall_before_ + std::chrono::duration<double>(last_checkpoint_ - start_).count();
   hydro::write_checkpoint(checkpoint_path(options_.out_dir), run_case_.text, grid_.cells(),
-                          scalars, natural, sampler_.series, sampler_.snapshots);
+                          scalars, natural);
 }
 
 void Solver::resume() {
   Checkpoint checkpoint = load_checkpoint(checkpoint_path(options_.out_dir), run_case_,
                                           grid_.cells());
-  sampler_.series = std::move(checkpoint.series);
-  sampler_.snapshots = std::move(checkpoint.snapshots);
-  grid_.scatter_natural(checkpoint.state, stepper_.solution());
   const CheckpointScalars& scalars = checkpoint.scalars;
+  if (auto results = reopen_results(options_.out_dir, run_case_, std::size_t(scalars.samples),
+                                   std::size_t(scalars.snapshot_counter), sampler_.series))
+    results_.emplace(std::move(*results));
+  grid_.scatter_natural(checkpoint.state, stepper_.solution());
   StepState& s = stepper_.state();
   s.time = scalars.time;
   s.steps = scalars.steps;
@@ -164,10 +172,13 @@ void Solver::resume() {
 
 void Solver::start() {
   start_ = last_checkpoint_ = Clock::now();
-  if (options_.resume)
+  if (options_.resume) {
     resume();
-  else
+  } else {
     set_initial_state(run_case_, options_, grid_, gas_, stepper_.solution());
+    if (rank_ == 0 && options_.write_files)
+      results_.emplace(ResultFile::create(options_.out_dir, run_case_));
+  }
   const Inspection first = stepper_.inspect(stepper_.solution(), false, nullptr, false);
   if (!first.admissible)
     throw InputError("hydro: the initial state has a non-positive density or temperature "
@@ -242,8 +253,8 @@ std::string Solver::progress_text() const {
                      grid_.total_cells() * s.steps / std::max(wall, 1e-9), wall);
 }
 
-void Solver::write_results(const std::string& stop_reason) const {
-  if (rank_ != 0 || !options_.write_files) return;
+void Solver::write_results(const std::string& stop_reason) {
+  if (!results_) return;
   const StepState& s = stepper_.state();
   SolverReport report;
   report.ts_type = stepper_.ts_type();
@@ -255,8 +266,8 @@ void Solver::write_results(const std::string& stop_reason) const {
   report.mpi_ranks = ranks_;
   report.stop_reason = stop_reason;
   report.wall_seconds = wall_seconds();
-  hydro::write_results(options_.out_dir, run_case_, grid_, sampler_.series, sampler_.snapshots,
-                       report);
+  results_->finish(grid_, report);
+  results_.reset();
 }
 
 void Solver::finish(const std::string& stop_reason) {
