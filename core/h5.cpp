@@ -358,13 +358,12 @@ std::vector<std::string> Group::children() const {
 }
 
 // ---------------------------------------------------------------- File
+File::File(const std::filesystem::path& path, Partial partial)
+    : final_path_(path), partial_path_(path.string() + ".partial"), partial_(partial) {}
+
 File File::create(const std::filesystem::path& path, const std::string& case_text,
                   Partial partial) {
-  File file;
-  file.final_path_ = path;
-  file.partial_path_ = path;
-  file.partial_path_ += ".partial";
-  file.partial_ = partial;
+  File file(path, partial);
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
   file.handle_ = Handle(check(
       H5Fcreate(file.partial_path_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT),
@@ -377,11 +376,7 @@ File File::create(const std::filesystem::path& path, const std::string& case_tex
 
 File File::reopen(const std::filesystem::path& path, const std::string& case_text,
                   Partial partial) {
-  File file;
-  file.final_path_ = path;
-  file.partial_path_ = path;
-  file.partial_path_ += ".partial";
-  file.partial_ = partial;
+  File file(path, partial);
   if (!std::filesystem::exists(file.partial_path_)) {
     if (!std::filesystem::exists(path))
       throw Error(fmt::format("HDF5: neither {} nor {} exists", file.partial_path_.string(),

@@ -135,7 +135,7 @@ class File : public Group {
   const std::filesystem::path& path() const { return final_path_; }
 
  private:
-  File() = default;
+  File(const std::filesystem::path& path, Partial partial);
   std::filesystem::path final_path_, partial_path_;
   bool committed_ = false;
   Partial partial_ = Partial::remove;
