@@ -4,22 +4,17 @@
 // serialisation. Physics: physics.md section 1.
 #include "particles/engine.hpp"
 
+#include "particles/layout_policy.hpp"
+#include "particles/pair_events_vector.hpp"
+
 #include <fmt/core.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <immintrin.h>
 #include <stdexcept>
 
 namespace freecool::particles {
-
-void BinaryReader::take(void* out, std::size_t size) {
-  if (size > bytes_.size() - offset_) throw std::runtime_error("checkpoint: truncated or corrupt");
-  if (size == 0) return;  // an empty vector may have no storage at all
-  std::memcpy(out, bytes_.data() + offset_, size);
-  offset_ += size;
-}
 
 std::string InvariantReport::describe() const {
   return fmt::format("{} overlapping pairs, {} pairs on the wrong side of their step, {} list or "
@@ -30,18 +25,6 @@ std::string InvariantReport::describe() const {
 namespace {
 // Rescale internal velocities when the internal temperature leaves [1e-2, 1e2].
 constexpr double rescale_below = 1e-2, rescale_above = 1e2;
-// Neighbour-list scans request their candidates' records first from this many particles on.
-constexpr std::int64_t list_prefetch_threshold = 16384;
-// Candidates per block of the vector filter of neighbour-list scans.
-constexpr int filter_lanes = 8;
-static_assert(filter_lanes >= 1 && filter_lanes < 32);  // a lane mask in one unsigned
-// Cell coordinates are 16-bit (the 3D schedule fits one cache line): at most this many cells
-// per side (a larger box gets larger cells).
-constexpr int max_cells_per_side = 32767;
-// Systems this large are renumbered along the cells at every maintenance (memory locality).
-constexpr std::int64_t reorder_threshold = 16384;
-// A 4-ary heap: half the depth of a binary one, its four children in one cache line.
-constexpr std::size_t heap_arity = 4;
 // Squared-distance margin beyond which a pair's explicit step state must be "outside".
 constexpr double state_lookup_margin = 1e-6;
 // Bounces closer to the tangent than this angle (radians) are reflected at this angle, so that
@@ -52,90 +35,6 @@ constexpr double grazing_bounce_floor2 = grazing_bounce_floor * grazing_bounce_f
 // carried it a hair beyond skin/2.
 constexpr double list_range_margin = 1e-9;
 
-// Square roots of a GCC vector of doubles, in the widest instructions the build has (each
-// lane correctly rounded, as std::sqrt).
-template <class V>
-inline void vector_sqrt(V& x) {  // in place: a 64-byte vector passed by value changes the ABI
-  static_assert(sizeof(V) % 16 == 0);
-#if defined(__AVX512F__)
-  if constexpr (sizeof(V) % 64 == 0) {
-    __m512d part[sizeof(V) / 64];
-    std::memcpy(part, &x, sizeof(V));
-    // (The masked form: GCC 12 warns about the unmasked one's undefined pass-through.)
-    for (auto& v : part) v = _mm512_mask_sqrt_pd(v, __mmask8(0xff), v);
-    std::memcpy(&x, part, sizeof(V));
-    return;
-  }
-#endif
-#if defined(__AVX__)
-  if constexpr (sizeof(V) % 32 == 0) {
-    __m256d part[sizeof(V) / 32];
-    std::memcpy(part, &x, sizeof(V));
-    for (auto& v : part) v = _mm256_sqrt_pd(v);
-    std::memcpy(&x, part, sizeof(V));
-    return;
-  }
-#endif
-  __m128d part[sizeof(V) / 16];
-  std::memcpy(part, &x, sizeof(V));
-  for (auto& v : part) v = _mm_sqrt_pd(v);
-  std::memcpy(&x, part, sizeof(V));
-}
-
-// Bit l set for each lane l of a vector compare's result (lanes of 64 bits, all ones or all
-// zeros) in one or two instructions: GCC 12 turns a lane-by-lane loop into an extraction and a
-// shift per lane.
-template <class M>
-inline unsigned lane_bits(const M& m) {
-  static_assert(sizeof(M) % 16 == 0 && sizeof(M) <= 64);
-  unsigned bits = 0;
-#if defined(__AVX512F__)
-  if constexpr (sizeof(M) == 64) {
-    __m512i v;
-    std::memcpy(&v, &m, sizeof v);
-    return unsigned(_mm512_test_epi64_mask(v, v));
-  }
-#endif
-#if defined(__AVX__)
-  if constexpr (sizeof(M) % 32 == 0) {
-    __m256d part[sizeof(M) / 32];
-    std::memcpy(part, &m, sizeof(M));
-    for (std::size_t k = 0; k < sizeof(M) / 32; ++k)
-      bits |= unsigned(_mm256_movemask_pd(part[k])) << (4 * k);
-    return bits;
-  }
-#endif
-  __m128d part[sizeof(M) / 16];
-  std::memcpy(part, &m, sizeof(M));
-  for (std::size_t k = 0; k < sizeof(M) / 16; ++k)
-    bits |= unsigned(_mm_movemask_pd(part[k])) << (2 * k);
-  return bits;
-}
-
-// The automatic neighbour-list skin (0: cells only) for a packing fraction: lists pay off once
-// a scan of the 3^D cells holds several times more candidates than the range sphere
-// (measured with bench_particles, see particles/README.md).
-double automatic_skin(int dimension, double packing_fraction) {
-  if (dimension == 3) return packing_fraction < 0.25 ? 0.0 : (packing_fraction < 0.4 ? 0.8 : 0.6);
-  return packing_fraction < 0.55 ? 0.0 : 0.8;
-}
-// Automatic layout in runs that cluster: cells -> lists when the searches meet on average more
-// candidates than this many times what a full search of the homogeneous gas would (the paper's
-// 2D gas: ~2.2, its clusters ~20), lists -> cells when there are more list updates than this
-// per pair event (particles flying through a dilute gas).
-constexpr double cluster_candidates_per_scan = 3.5;  // x the homogeneous full-scan count
-constexpr double gas_updates_per_pair_event = 3.0;
-constexpr double cluster_skin = 0.4;
-// Above this many particles the data no longer fit in the caches, and the engine fetches the
-// records of the coming events ahead of time (measured with bench_particles d).
-constexpr std::int64_t prefetch_threshold = 65536;
-// Large N: insertions more than this many buckets ahead (twice the prefetch window) are
-// deferred to a log of this size.
-constexpr std::int64_t defer_distance = 16;
-constexpr std::size_t pending_capacity = 128;
-// QueueLinks::slot of a particle not in a bucket list: in the current bucket's heap, in the
-// overflow list, or in the log of deferred insertions.
-constexpr std::int32_t slot_heap = -1, slot_overflow = -2, slot_deferred = -3;
 // The 3^D block of cells around a cell in a fixed order: entry k = a0 + 3 a1 + 9 a2 is the
 // cell at offset a_d - 1 along axis d (scan_cells' bit layout, for_each_neighbour_cell's order).
 constexpr std::array<std::array<std::uint8_t, 3>, 27> cell_places = [] {
@@ -273,12 +172,17 @@ template <int D>
 void Engine<D>::build_cells() {
   const auto& P = parameters_;
   if (!(box_side_ > 0.0)) throw std::invalid_argument("Engine: box side must be positive");
-  has_step_ = P.phi != 0.0;
+  set_interaction();
   if (has_step_ && !(P.width > 1.0)) throw std::invalid_argument("Engine: step width must be > 1");
-  width2_ = P.width * P.width;
-  const double range = has_step_ ? P.width : 1.0;
-  range2_ = range * range;
   set_layout(P.neighbour_skin < 0.0 ? automatic_skin(D, packing_fraction()) : P.neighbour_skin);
+}
+
+template <int D>
+void Engine<D>::set_interaction() {
+  has_step_ = parameters_.phi != 0.0;
+  width2_ = parameters_.width * parameters_.width;
+  const double range = has_step_ ? parameters_.width : 1.0;
+  range2_ = range * range;
 }
 
 template <int D>
@@ -514,275 +418,18 @@ void Engine<D>::handle_list_update(std::int32_t i) {
   schedule_[i].pair_time = never;
   predict_crossing(i);
   scan_list(i);
-  queue_update(i);
-}
-
-// ---- event queue -----------------------------------------------------------------------------
-
-template <int D>
-std::int64_t Engine<D>::bucket_of(double time) const {
-  const double b = std::floor(time * inverse_bucket_width_);
-  if (!(b < 4e18)) return std::numeric_limits<std::int64_t>::max();  // never (or far away)
-  return std::int64_t(b);
+  queue_.update(*this, i);
 }
 
 template <int D>
-void Engine<D>::list_push(std::int32_t& head, std::int32_t i, std::int32_t slot) {
-  QueueLinks& own = links(i);
-  own.previous = -1;
-  own.next = head;
-  // The old head (if any) points back to i; for an empty list the store goes to a spare link
-  // instead. The address is chosen by integer masks, not a branch (whether the bucket is empty
-  // is unpredictable), and nothing is loaded (the old head's line may be far).
-  const auto empty = std::uintptr_t(std::intptr_t(head >> 31));  // all ones if empty, else 0
-  const auto old_head = reinterpret_cast<std::uintptr_t>(&links(head & ~std::int32_t(empty)));
-  const auto spare = reinterpret_cast<std::uintptr_t>(&spare_links_);
-  reinterpret_cast<QueueLinks*>((old_head & ~empty) | (spare & empty))->previous = i;
-  head = i;
-  own.slot = slot;
-}
-
-template <int D>
-void Engine<D>::list_remove(std::int32_t& head, std::int32_t i) {
-  const std::int32_t previous = links(i).previous, next = links(i).next;
-  if (previous >= 0)
-    links(previous).next = next;
-  else
-    head = next;
-  if (next >= 0) links(next).previous = previous;
-}
-
-template <int D>
-void Engine<D>::heap_push(std::int32_t i, double time) {
-  heap_.push_back({time, i});
-  links(i).slot = slot_heap;
-  heap_sift_up(heap_.size() - 1);
-}
-
-template <int D>
-void Engine<D>::heap_remove(std::int32_t i) {
-  const std::size_t k = std::size_t(links(i).next);  // its place in the heap
-  const HeapEntry last = heap_.back();
-  heap_.pop_back();
-  if (k >= heap_.size()) return;
-  const double old = heap_[k].time;
-  heap_[k] = last;
-  links(last.particle).next = std::int32_t(k);
-  if (last.time < old)
-    heap_sift_up(k);
-  else
-    heap_sift_down(k);
-}
-
-template <int D>
-void Engine<D>::heap_sift_up(std::size_t k) {
-  const HeapEntry entry = heap_[k];
-  while (k > 0) {
-    const std::size_t parent = (k - 1) / heap_arity;
-    if (!(entry.time < heap_[parent].time)) break;
-    heap_[k] = heap_[parent];
-    links(heap_[k].particle).next = std::int32_t(k);
-    k = parent;
+void Engine<D>::entering_heap(std::int32_t j) const {
+  if (!prefetch_ahead_) {
+    // These are the next few events: request their records (and lists) now, while the events
+    // before them run (small N, where no lanes run ahead).
+    __builtin_prefetch(&schedule_[j]);
+    __builtin_prefetch(&particles_[j]);
+    if (lists_) prefetch_list(j);
   }
-  heap_[k] = entry;
-  links(entry.particle).next = std::int32_t(k);
-}
-
-template <int D>
-void Engine<D>::heap_sift_down(std::size_t k) {
-  const HeapEntry entry = heap_[k];
-  const std::size_t n = heap_.size();
-  while (true) {
-    const std::size_t first = heap_arity * k + 1;
-    if (first >= n) break;
-    std::size_t child;
-    if (first + heap_arity <= n) {
-      // Branch-free minimum of four (the comparisons are unpredictable).
-      const HeapEntry* c = heap_.data() + first;
-      const std::size_t a = first + (c[1].time < c[0].time);
-      const std::size_t b = first + 2 + (c[3].time < c[2].time);
-      child = heap_[b].time < heap_[a].time ? b : a;
-    } else {
-      child = first;
-      for (std::size_t c = first + 1; c < n; ++c)
-        if (heap_[c].time < heap_[child].time) child = c;
-    }
-    if (!(heap_[child].time < entry.time)) break;
-    heap_[k] = heap_[child];
-    links(heap_[k].particle).next = std::int32_t(k);
-    k = child;
-  }
-  heap_[k] = entry;
-  links(entry.particle).next = std::int32_t(k);
-}
-
-template <int D>
-void Engine<D>::queue_insert(std::int32_t i) {
-  const double time = event_time(i);
-  queue_insert(i, time, bucket_of(time));
-}
-
-template <int D>
-void Engine<D>::queue_insert(std::int32_t i, double time, std::int64_t b) {
-  if (b <= base_bucket_)
-    heap_push(i, time);
-  else if (b - base_bucket_ > bucket_mask_)
-    list_push(overflow_head_, i, slot_overflow);
-  else if (!prefetch_ahead_ || b - base_bucket_ <= defer_distance)
-    list_push(bucket_head_[b & bucket_mask_], i, std::int32_t(b & bucket_mask_));
-  else {
-    links(i).slot = slot_deferred;
-    links(i).next = std::int32_t(pending_.size());
-    pending_.push_back({b, i, 0});
-    pending_first_bucket_ = std::min(pending_first_bucket_, b);
-    if (pending_.size() == pending_capacity) flush_pending();
-  }
-}
-
-template <int D>
-void Engine<D>::flush_pending() {
-  // Software-pipelined: the bucket head of entry k + far and the node of the head of entry
-  // k + near are requested while entry k is linked.
-  constexpr std::size_t far = 16, near = 8;
-  const PendingInsert* e = pending_.data();
-  const std::size_t n = pending_.size();
-  auto head = [&](std::size_t k) -> std::int32_t& {
-    return bucket_head_[e[k].bucket & bucket_mask_];
-  };
-  auto request_head_node = [&](std::size_t k) {
-    const std::int32_t h = head(k);
-    if (h >= 0) __builtin_prefetch(&links(h), 1);
-  };
-  for (std::size_t k = 0; k < std::min(n, far); ++k) __builtin_prefetch(&head(k), 1);
-  for (std::size_t k = 0; k < std::min(n, near); ++k) request_head_node(k);
-  for (std::size_t k = 0; k < n; ++k) {
-    if (k + far < n) __builtin_prefetch(&head(k + far), 1);
-    if (k + near < n) request_head_node(k + near);
-    const std::int32_t i = e[k].particle;
-    // Entries whose particle has been removed or re-queued since are void.
-    if (links(i).slot != slot_deferred || links(i).next != std::int32_t(k)) continue;
-    list_push(head(k), i, std::int32_t(e[k].bucket & bucket_mask_));
-  }
-  pending_.clear();
-  pending_first_bucket_ = std::numeric_limits<std::int64_t>::max();
-}
-
-template <int D>
-void Engine<D>::queue_remove(std::int32_t i) {
-  const std::int32_t slot = links(i).slot;
-  if (slot == slot_heap)
-    heap_remove(i);
-  else if (slot == slot_deferred)
-    links(i).next = -1;  // its log entry is void
-  else if (slot == slot_overflow)
-    list_remove(overflow_head_, i);
-  else
-    list_remove(bucket_head_[slot], i);
-}
-
-template <int D>
-void Engine<D>::queue_update(std::int32_t i) {
-  const double time = event_time(i);
-  const std::int64_t b = bucket_of(time);
-  if (links(i).slot == slot_heap && b <= base_bucket_) {
-    const std::size_t k = std::size_t(links(i).next);
-    const double old = heap_[k].time;
-    heap_[k].time = time;
-    if (time < old)
-      heap_sift_up(k);
-    else
-      heap_sift_down(k);
-  } else {
-    queue_remove(i);
-    queue_insert(i, time, b);
-  }
-  if (heap_.empty()) queue_refill();
-}
-
-template <int D>
-void Engine<D>::redistribute_overflow() {
-  std::int32_t j = overflow_head_;
-  while (j >= 0) {
-    const std::int32_t next = links(j).next;
-    if (bucket_of(event_time(j)) - base_bucket_ <= bucket_mask_) {
-      list_remove(overflow_head_, j);
-      queue_insert(j);
-    }
-    j = next;
-  }
-}
-
-template <int D>
-void Engine<D>::queue_refill() {
-  std::int64_t empty_buckets = 0;
-  while (heap_.empty()) {
-    if (empty_buckets > bucket_mask_) {
-      // A whole year of empty buckets: jump to the earliest waiting event.
-      flush_pending();
-      std::int64_t earliest = std::numeric_limits<std::int64_t>::max();
-      for (std::int32_t j = overflow_head_; j >= 0; j = links(j).next)
-        earliest = std::min(earliest, bucket_of(event_time(j)));
-      if (earliest == std::numeric_limits<std::int64_t>::max()) return;  // nothing will happen
-      base_bucket_ = earliest;
-      redistribute_overflow();
-      empty_buckets = 0;
-      continue;
-    }
-    ++base_bucket_;
-    ++empty_buckets;
-    if (base_bucket_ + std::int64_t(prefetch_lanes) >= pending_first_bucket_) flush_pending();
-    if ((base_bucket_ & bucket_mask_) == 0) redistribute_overflow();
-    std::int32_t& head = bucket_head_[base_bucket_ & bucket_mask_];
-    for (std::int32_t j = head; j >= 0;) {
-      if (!prefetch_ahead_) {
-        // These are the next few events: request their records (and lists) now, while the
-        // events before them run (small N, where no lanes run ahead: 3D nu = 0.5 / 0.3, N =
-        // 32000, +6% / +4%; 2D N = 1e4 +3.6%; medians of 12 alternating segment pairs).
-        __builtin_prefetch(&schedule_[j]);
-        __builtin_prefetch(&particles_[j]);
-        if (lists_) prefetch_list(j);
-      }
-      const std::int32_t next = links(j).next;
-      heap_push(j, event_time(j));
-      j = next;
-    }
-    head = -1;
-  }
-}
-
-template <int D>
-void Engine<D>::queue_build() {
-  // Bucket width: three times the mean delay of the predicted events over N, so that about
-  // three events fall in each bucket near the front (fewer empty buckets to step over, a heap
-  // still tiny; measured with bench_particles, 1x to 6x differ by a few per cent); 2N buckets
-  // span about six mean delays.
-  double delay_sum = 0.0;
-  std::int64_t finite = 0;
-  for (std::int32_t i = 0; i < count_; ++i) {
-    const double t = event_time(i);
-    if (t < never) {
-      delay_sum += t - now_;
-      ++finite;
-    }
-  }
-  const double mean_delay = finite > 0 ? delay_sum / double(finite) : 0.0;
-  bucket_width_ = mean_delay > 0.0 ? 3.0 * mean_delay / double(finite) : 1.0;
-  inverse_bucket_width_ = 1.0 / bucket_width_;
-  std::int64_t buckets = 16;
-  while (buckets < 2 * count_) buckets *= 2;
-  bucket_mask_ = buckets - 1;
-  reserve_on_huge_pages(bucket_head_, std::size_t(buckets));
-  bucket_head_.assign(std::size_t(buckets), -1);
-  for (std::int32_t i = 0; i < count_; ++i) links(i) = {-1, -1, slot_overflow};
-  heap_.clear();
-  heap_.reserve(64);
-  overflow_head_ = -1;
-  pending_.clear();
-  pending_.reserve(pending_capacity);
-  pending_first_bucket_ = std::numeric_limits<std::int64_t>::max();
-  base_bucket_ = bucket_of(now_);
-  for (std::int32_t i = 0; i < count_; ++i) queue_insert(i);
-  queue_refill();
 }
 
 // ---- prediction ------------------------------------------------------------------------------
@@ -920,16 +567,16 @@ void Engine<D>::scan_list(std::int32_t i) {
   // (the paper's case (a), N = 6400, in its clusters: +4% without them).
   if (count_ >= list_prefetch_threshold)
     for (int k = 0; k < n; ++k) __builtin_prefetch(&particles_[list[k]]);
-  // Each candidate's relative state, `filter_lanes` candidates at a time in vector form, with
+  // Each candidate's relative state, `pair_lanes` candidates at a time in vector form, with
   // the minimum image handle_pair_event will use (same expressions, same rounding). Then a
   // filter: the test of may_beat (the early rejection), with the pair state of each (a compare
   // against the particle's partners) and the bound at the start of the block, which is only
   // later than the bound each candidate meets in may_beat. The candidates it passes are
   // offered in list order, so the result is exactly that of offering every candidate; the
   // others cost no unpredictable branch.
-  constexpr int lanes = filter_lanes;
-  using vd = double __attribute__((vector_size(8 * lanes)));
-  using vm = long long __attribute__((vector_size(8 * lanes)));
+  constexpr int lanes = pair_lanes;
+  using vd = LaneDoubles;
+  using vm = LaneMask;
   const double half = 0.5 * box_side_;
   const double boundary2 = has_step_ ? width2_ : 1.0;
   const double near2 = width2_ * (1.0 + state_lookup_margin);
@@ -979,40 +626,10 @@ void Engine<D>::scan_list(std::int32_t i) {
     unsigned bits = lane_bits(pass);
     bits &= (1u << std::min(lanes, n - k)) - 1u;
     if (bits == 0) continue;
-    // The predictions of the whole block in vector form: predict_pair's expressions, lane by
-    // lane the branch each lane would take, one square root and one division per lane (in
-    // clusters ~92% of the candidates that pass become the new best, so nearly every one is
-    // predicted). The one branch left to predict_pair itself: a separating pair that round-off
-    // put a hair past the rim.
-    const vm approaching = approach < 0.0;
-    const vm moving = speed2 > 0.0;
-    const vd gap_core = r2 - 1.0;
-    const vd disc_core = approach * approach - speed2 * gap_core;
-    const vm core = moving & (has_step_ ? near_inside : ~vm{}) & approaching & (disc_core > 0.0);
-    vd argument = disc_core, numerator = gap_core;
-    vm outward{}, inward{}, scalar{};
-    if (has_step_) {
-      const vd room = width2_ - r2;
-      const vd disc_out = approach * approach + speed2 * room;
-      const vd gap_step = r2 - width2_;
-      const vd disc_in = approach * approach - speed2 * gap_step;
-      outward = moving & near_inside & ~core;
-      inward = moving & ~near_inside & approaching & (disc_in > 0.0);
-      scalar = outward & ~approaching & (room <= 0.0);
-      argument = core ? disc_core : (outward ? (disc_out > 0.0 ? disc_out : zero) : disc_in);
-      numerator = core ? gap_core : (outward ? (approaching ? zero : room) : gap_step);
-    }
-    argument = argument > 0.0 ? argument : zero;
-    vd root = argument;
-    vector_sqrt(root);
-    // core / inward: gap / (-b + root); outward, b >= 0: room / (b + root); outward, b < 0:
-    // (-b + root) / v^2.
-    const vd forward = -approach + root;
-    numerator = outward & approaching ? forward : numerator;
-    const vd denominator =
-        outward ? (approaching ? speed2 : approach + root) : forward;
-    vd delay = numerator / denominator;
-    delay = (core | inward) & (numerator <= 0.0) ? zero : delay;
+    // The predictions of the whole block in vector form (in clusters ~92% of the candidates
+    // that pass become the new best, so nearly every one is predicted).
+    const LanePredictions predicted =
+        predict_pair_lanes(r2, approach, speed2, near_inside, has_step_, width2_);
     // The bound and the best event so far stay in registers through the block (accepting an
     // event makes its time the bound: search_bound is min(pair_time, next update)); the
     // schedule is written once, at the end of the block.
@@ -1021,15 +638,10 @@ void Engine<D>::scan_list(std::int32_t i) {
       bits &= bits - 1u;
       const bool inside = (near_inside[l] & 1) != 0;
       if (!may_beat(best.bound, r2[l], approach[l], speed2[l], inside)) continue;
-      PairPrediction next;
-      if (scalar[l] & 1) {
-        next = predict_pair(r2[l], approach[l], speed2[l], inside, has_step_, width2_);
-      } else if ((core[l] | outward[l] | inward[l]) & 1) {
-        next.delay = delay[l];
-        next.kind = (core[l] & 1) ? PairEventKind::core
-                                  : ((outward[l] & 1) ? PairEventKind::step_outward
-                                                      : PairEventKind::step_inward);
-      }
+      const PairPrediction next =
+          (predicted.scalar[l] & 1)
+              ? predict_pair(r2[l], approach[l], speed2[l], inside, has_step_, width2_)
+              : predicted.lane(l);
       if (next.kind == PairEventKind::none) continue;
       const double time = now_ + next.delay;
       if (time < best.bound) best = {time, j[l], next.kind};
@@ -1184,7 +796,7 @@ void Engine<D>::rebuild_all_events() {
     predict_crossing(i);  // first: in list mode it bounds the search
     scan_neighbours(i, true, 0, 0);
   }
-  queue_build();
+  queue_.build(*this, std::int32_t(count_), now_, prefetch_ahead_);
 }
 
 // ---- event processing -----------------------------------------------------------------------
@@ -1203,7 +815,7 @@ void Engine<D>::handle_pair_event(std::int32_t i) {
     advance_particle(p);
     ps.pair_time = never;
     scan_neighbours(i, true, 0, 0);
-    queue_update(i);
+    queue_.update(*this, i);
     return;
   }
   advance_particle(p);
@@ -1266,7 +878,7 @@ void Engine<D>::handle_pair_event(std::int32_t i) {
     ++counts_.grazing;
     ps.pair_time = never;
     scan_neighbours(i, true, 0, 0);
-    queue_update(i);
+    queue_.update(*this, i);
     return;
   }
   // Kinetic part of the pressure up to now, with the velocities before the event.
@@ -1327,8 +939,8 @@ void Engine<D>::handle_pair_event(std::int32_t i) {
   predict_crossing(i);  // first: in list mode it bounds the search
   predict_crossing(j);
   scan_pair(i, j);
-  queue_update(i);
-  queue_update(j);
+  queue_.update(*this, i);
+  queue_.update(*this, j);
 }
 
 template <int D>
@@ -1356,7 +968,7 @@ void Engine<D>::handle_cell_crossing(std::int32_t i) {
   // crossings are unchanged.
   s.axis_time[axis] = now_ + cell_side_ / std::abs(p.velocity[axis]);
   select_cell_crossing(i);
-  queue_update(i);
+  queue_.update(*this, i);
 }
 
 template <int D>
@@ -1368,10 +980,11 @@ void Engine<D>::process_next() {
     // the first loads of their searches are their neighbour lists (they miss the L2 cache in
     // dense systems): requested one event ahead (3D nu = 0.5, N = 32000: about +4%, median of
     // 14 paired runs).
-    const std::size_t last = std::min<std::size_t>(heap_.size(), 1 + heap_arity);
-    for (std::size_t k = 1; k < last; ++k) prefetch_list(heap_[k].particle);
+    const auto& heap = queue_.heap();
+    const std::size_t last = std::min<std::size_t>(heap.size(), 1 + queue_.heap_arity);
+    for (std::size_t k = 1; k < last; ++k) prefetch_list(heap[k].particle);
   }
-  const std::int32_t i = heap_[0].particle;
+  const std::int32_t i = queue_.top();
   const Schedule& s = schedule_[i];
   if (s.pair_time <= s.cross_time())
     handle_pair_event(i);
@@ -1406,28 +1019,28 @@ void Engine<D>::prefetch_advance() {
   // neighbours' records) of the node reached at the visit before, whose schedule (list) has
   // arrived by now. Hints only, never results: a lane whose node has left its bucket starts
   // the bucket again, and a rebuilt queue (new bucket numbers) resets the lanes.
-  static_assert(defer_distance > std::int64_t(prefetch_lanes));
-  constexpr std::int64_t lanes = prefetch_lanes;
+    constexpr std::int64_t lanes = prefetch_lanes;
   const std::size_t k = next_lane_;
   next_lane_ = next_lane_ + 1 == prefetch_lanes ? 0 : next_lane_ + 1;
   PrefetchLane& lane = lanes_[k];
-  if (lane.bucket <= base_bucket_ || lane.bucket > base_bucket_ + lanes) {
+  const std::int64_t base_bucket = queue_.base_bucket();
+  if (lane.bucket <= base_bucket || lane.bucket > base_bucket + lanes) {
     // Its bucket has been reached (or the queue was rebuilt): the lane's next bucket in the
     // window (base, base + lanes], the one congruent to k.
-    const std::int64_t first = base_bucket_ + 1;
+    const std::int64_t first = base_bucket + 1;
     lane.bucket = first + ((std::int64_t(k) - first) % lanes + lanes) % lanes;
     lane.node = -1;
     lane.head_requested = true;
-    __builtin_prefetch(&bucket_head_[lane.bucket & bucket_mask_]);
+    __builtin_prefetch(&queue_.head(lane.bucket));
     return;
   }
-  const std::int32_t slot = std::int32_t(lane.bucket & bucket_mask_);
+  const std::int32_t slot = queue_.slot_of(lane.bucket);
   std::int32_t j;
   if (lane.head_requested) {
-    j = bucket_head_[slot];
+    j = queue_.head(lane.bucket);
     lane.head_requested = false;
   } else if (lane.node >= 0) {
-    j = links(lane.node).slot == slot ? links(lane.node).next : bucket_head_[slot];
+    j = links(lane.node).slot == slot ? links(lane.node).next : queue_.head(lane.bucket);
   } else {
     j = -1;  // walked to the end
   }
@@ -1604,7 +1217,7 @@ void Engine<D>::maintenance() {
   if (rebuild)
     rebuild_all_events();
   else
-    queue_build();  // the times moved: new bucket indices
+    queue_.build(*this, std::int32_t(count_), now_, prefetch_ahead_);  // new bucket indices
 }
 
 template <int D>
@@ -1645,7 +1258,7 @@ AdvanceResult Engine<D>::advance(const AdvanceLimits& limits) {
   const double temperature_factor = 1.0 / (D * double(count_));
   for (std::int64_t pops = 0; pops < limits.max_queue_pops; ++pops) {
     const double limit = (limits.true_time - time_offset_) * velocity_scale_;
-    const double next = heap_.empty() ? never : heap_[0].time;
+    const double next = queue_.top_time();
     if (next > limit || next == never) return AdvanceResult::time_reached;
     process_next();
     if (counts_.core >= limits.core_collisions) return AdvanceResult::collisions_reached;
@@ -1697,7 +1310,7 @@ double Engine<D>::current_time() const {
 
 template <int D>
 double Engine<D>::next_event_time() const {
-  return time_offset_ + (heap_.empty() ? never : heap_[0].time) / velocity_scale_;
+  return time_offset_ + queue_.top_time() / velocity_scale_;
 }
 
 template <int D>
@@ -1870,155 +1483,19 @@ InvariantReport Engine<D>::check_invariants(double tolerance) const {
         ++report.inconsistent_lists;
     if (bit(0) != bit(n) || bit(n + 1) != bit(1)) ++report.inconsistent_lists;
   }
-  // The event queue: each heap entry carries its particle's event time and knows its place, and
-  // a particle in a bucket's list is in the bucket of its event time, ahead of the current one
-  // and within a year (queue_refill moves a bucket into the heap on that promise).
-  for (std::size_t k = 0; k < heap_.size(); ++k) {
-    const std::int32_t j = heap_[k].particle;
-    if (j < 0 || j >= count_ || links(j).slot != slot_heap || links(j).next != std::int32_t(k) ||
-        !(heap_[k].time == event_time(j)))
-      ++report.inconsistent_lists;
-  }
-  for (std::int32_t i = 0; i < count_; ++i) {
-    const std::int32_t slot = links(i).slot;
-    if (slot < 0) continue;  // heap, overflow, log
-    const std::int64_t b = bucket_of(event_time(i));
-    if (b <= base_bucket_ || b - base_bucket_ > bucket_mask_ || (b & bucket_mask_) != slot)
-      ++report.inconsistent_lists;
-  }
+  report.inconsistent_lists += queue_.inconsistencies(*this, std::int32_t(count_));
   return report;
 }
 
 template <int D>
 std::size_t Engine<D>::bytes() const {
   return particles_.capacity() * sizeof(Particle) + schedule_.capacity() * sizeof(Schedule) +
-         heap_.capacity() * sizeof(HeapEntry) +
+         queue_.bytes() +
          original_id_.capacity() * sizeof(std::int32_t) +
-         last_core_.capacity() * sizeof(double) + bucket_head_.capacity() * sizeof(std::int32_t) +
+         last_core_.capacity() * sizeof(double) +
          cell_head_.capacity() * sizeof(std::int32_t) + partners_.bytes() + neighbours_.bytes() +
          anchor_.capacity() * sizeof(std::array<double, D>) + occupied_.capacity() +
          list_mark_.capacity() + fresh_list_.capacity() * sizeof(std::int32_t) + sizeof(*this);
-}
-
-// ---- checkpoints -----------------------------------------------------------------------------
-
-template <int D>
-void Engine<D>::save(BinaryWriter& w) const {
-  w.put(std::uint32_t(0x46434537));  // "FCE7" (FCE6 had separate 3D queue nodes, FCE5 2D ones)
-  w.put(std::int32_t(D));
-  w.put(count_);
-  w.put(parameters_);
-  w.put(box_side_);
-  w.put(cell_side_);
-  w.put(cells_per_side_);
-  w.put_vector(particles_);
-  w.put_vector(schedule_);  // with the queue links
-  w.put_vector(last_core_);  // 3D (2D: in the schedules)
-  w.put_vector(original_id_);
-  w.put_vector(heap_);
-  w.put_vector(bucket_head_);
-  w.put(overflow_head_);
-  w.put_vector(pending_);
-  w.put(base_bucket_);
-  w.put(bucket_mask_);
-  w.put(bucket_width_);
-  w.put(inverse_bucket_width_);
-  w.put_vector(cell_head_);
-  partners_.save(w);
-  w.put(inside_pairs_);
-  w.put(lists_);
-  w.put(skin_);
-  neighbours_.save(w);
-  w.put_vector(anchor_);
-  w.put(now_);
-  w.put(velocity_scale_);
-  w.put(time_offset_);
-  w.put(internal_phi_);
-  w.put(internal_tc_);
-  w.put(internal_sum_v2_);
-  w.put(pops_since_maintenance_);
-  w.put(counts_at_maintenance_);
-  w.put(maintenance_interval_);
-  w.put(window_start_);
-  w.put(window_kinetic_);
-  w.put(window_virial_);
-  w.put(window_last_time_);
-  w.put(dissipated_);
-  w.put(counts_);
-}
-
-template <int D>
-Engine<D>::Engine(const EngineParameters& parameters, BinaryReader& r) : parameters_(parameters) {
-  const auto magic = r.get<std::uint32_t>();
-  if (magic >= 0x46434531 && magic <= 0x46434536)
-    throw std::runtime_error(fmt::format(
-        "checkpoint: written by an older freecool (engine format FCE{}); it cannot be resumed "
-        "by this version, start the run again", magic - 0x46434530));
-  if (magic != 0x46434537 || r.get<std::int32_t>() != D)
-    throw std::runtime_error("checkpoint: not an engine state of this dimension");
-  count_ = r.get<std::int64_t>();
-  prefetch_ahead_ = count_ > prefetch_threshold;
-  const auto saved = r.get<EngineParameters>();
-  // Stop-related keys may change on resume; the physics may not (checked by the caller too).
-  parameters_.cell_side = saved.cell_side;
-  parameters_.neighbour_skin = saved.neighbour_skin;
-  box_side_ = r.get<double>();
-  cell_side_ = r.get<double>();
-  cells_per_side_ = r.get<int>();
-  has_step_ = parameters_.phi != 0.0;
-  width2_ = parameters_.width * parameters_.width;
-  const double range = has_step_ ? parameters_.width : 1.0;
-  range2_ = range * range;
-  particles_ = r.get_vector<Particle>();
-  schedule_ = r.get_vector<Schedule>();
-  last_core_ = r.get_vector<double>();
-  original_id_ = r.get_vector<std::int32_t>();
-  heap_ = r.get_vector<HeapEntry>();
-  bucket_head_ = r.get_vector<std::int32_t>();
-  overflow_head_ = r.get<std::int32_t>();
-  pending_ = r.get_vector<PendingInsert>();
-  pending_.reserve(pending_capacity);
-  pending_first_bucket_ = std::numeric_limits<std::int64_t>::max();  // derived
-  for (const PendingInsert& e : pending_)
-    pending_first_bucket_ = std::min(pending_first_bucket_, e.bucket);
-  base_bucket_ = r.get<std::int64_t>();
-  bucket_mask_ = r.get<std::int64_t>();
-  bucket_width_ = r.get<double>();
-  inverse_bucket_width_ = r.get<double>();
-  cell_head_ = r.get_vector<std::int32_t>();
-  size_occupancy();  // derived: a cell is occupied when one of its particles says it is in it
-  for (const Schedule& s : schedule_) set_occupied(s.cell, true);
-  partners_.load(r, "partners inside the step");
-  inside_pairs_ = r.get<std::int64_t>();
-  lists_ = r.get<bool>();
-  skin_ = r.get<double>();
-  set_list_geometry();
-  neighbours_.load(r, "neighbours");
-  list_mark_.assign(lists_ ? count_ : 0, 0);
-  anchor_ = r.get_vector<std::array<double, D>>();
-  now_ = r.get<double>();
-  velocity_scale_ = r.get<double>();
-  time_offset_ = r.get<double>();
-  internal_phi_ = r.get<double>();
-  internal_tc_ = r.get<double>();
-  internal_sum_v2_ = r.get<double>();
-  pops_since_maintenance_ = r.get<std::int64_t>();
-  counts_at_maintenance_ = r.get<EventCounts>();
-  maintenance_interval_ = r.get<std::int64_t>();
-  window_start_ = r.get<double>();
-  window_kinetic_ = r.get<double>();
-  window_virial_ = r.get<double>();
-  window_last_time_ = r.get<double>();
-  dissipated_ = r.get<double>();
-  counts_ = r.get<EventCounts>();
-  if (std::int64_t(particles_.size()) != count_ || std::int64_t(schedule_.size()) != count_ ||
-      std::int64_t(last_core_.size()) != (D == 3 ? count_ : 0))
-    throw std::runtime_error("checkpoint: inconsistent engine state");
-  // The randomly accessed arrays on huge pages, as in a run started afresh.
-  move_to_huge_pages(particles_);
-  move_to_huge_pages(schedule_);
-  move_to_huge_pages(bucket_head_);
-  move_to_huge_pages(cell_head_);
 }
 
 template class Engine<2>;

@@ -19,30 +19,28 @@
 #include <type_traits>
 #include <vector>
 
+#include "particles/binary_io.hpp"
+#include "particles/calendar_queue.hpp"
 #include "particles/pair_events.hpp"
 #include "particles/pair_lists.hpp"
 
 namespace freecool::particles {
 
-class BinaryWriter;
-class BinaryReader;
-
-// Layout choices that change speed, not physics (0 / negative: automatic).
+// Layout choices that change speed, not physics.
 struct EngineTuning {
-  double cell_side = 0.0;
+  double cell_side = 0.0;  // requested cell side (0: automatic); never below the range
+  // Neighbour lists (Verlet lists with a skin, for dense systems and clusters): < 0 automatic
+  // (by density), 0 off (cells only), > 0 on with this skin (diameters).
   double neighbour_skin = -1.0;
 };
 
-struct EngineParameters {
+// The physics of a run, and its layout choices.
+struct EngineParameters : EngineTuning {
   double box_side = 0.0;    // L
   double restitution = 1.0; // r of core collisions (normal component)
   double phi = 0.0;         // step height in units of T0 (< 0 well, > 0 shoulder, 0 hard)
   double width = 1.5;       // omega, step radius in diameters (> 1)
   double tc = 0.0;          // TC-model time in true time units (0 disables)
-  double cell_side = 0.0;   // requested cell side (0: automatic); never below the range
-  // Neighbour lists (Verlet lists with a skin, for dense systems and clusters): < 0 automatic
-  // (by density), 0 off (cells only), > 0 on with this skin (diameters).
-  double neighbour_skin = -1.0;
 };
 
 // Events processed, by kind. `events()` counts the ones that happened physically plus cell
@@ -152,12 +150,6 @@ class Engine {
     std::uint32_t counter;          // changes whenever this particle's velocity changes
     std::int32_t next_in_cell;
   };
-  // A particle's place in the event queue: its bucket-list links and slot (bucket, or -1 heap,
-  // -2 overflow, -3 deferred); in the heap `next` is its place in heap_, deferred its place in
-  // pending_ (it is in no list then).
-  struct QueueLinks {
-    std::int32_t next, previous, slot;
-  };
   struct NoTime {};
   struct alignas(64) Schedule {  // exactly one cache line, 2D and 3D
     double pair_time;       // predicted pair event (internal time), `never` if none
@@ -182,12 +174,11 @@ class Engine {
     double cross_time() const { return axis_time[cross_axis]; }
   };
   static_assert(sizeof(Schedule) == 64);
-  struct HeapEntry {
-    double time;
-    std::int32_t particle;
-  };
-
   void build_cells();
+  void set_interaction();  // has_step_, width2_, range2_ from the parameters
+  // The checkpoint's table of fields (engine_checkpoint.cpp), for save (Self const) and load.
+  template <class Self, class Io>
+  static void checkpoint_fields(Self& engine, Io& io);
   void set_layout(double skin);  // cells only (skin 0) or neighbour lists; allocates the cells
   double packing_fraction() const;
   // Automatic layout: switch between cells and lists when the run clusters or dilutes.
@@ -269,25 +260,12 @@ class Engine {
   void set_occupied(const std::int16_t* cell, bool occupied);
   void size_occupancy();  // occupancy bits for the cell grid, all clear
 
-  // Event queue over particles, keyed by min(pair_time, cross_time): a calendar queue
-  // (Paul, J. Comput. Phys. 221, 615 (2007); as in Smallenburg's EDMD): buckets of width
-  // bucket_width_ hold unsorted lists; the current bucket is a small 4-ary heap; events beyond
-  // one "year" of buckets wait in an overflow list. O(1) per event, cache-friendly at large N.
-  void queue_build();
-  void queue_update(std::int32_t i);
-  void queue_insert(std::int32_t i);
-  void queue_insert(std::int32_t i, double time, std::int64_t bucket);  // bucket_of(time)
-  void queue_remove(std::int32_t i);
-  void queue_refill();
-  void redistribute_overflow();
-  std::int64_t bucket_of(double time) const;
-  void list_push(std::int32_t& head, std::int32_t i, std::int32_t slot);
-  void list_remove(std::int32_t& head, std::int32_t i);
-  void flush_pending();  // links the deferred insertions into their buckets
-  void heap_push(std::int32_t i, double time);
-  void heap_remove(std::int32_t i);
-  void heap_sift_up(std::size_t k);
-  void heap_sift_down(std::size_t k);
+  // The queue's host interface (calendar_queue.hpp): the queue links in the schedules, the
+  // event time min(pair_time, cross_time), and a hint for the particles of the next events.
+  friend class CalendarQueue<Engine>;
+  QueueLinks& links(std::int32_t i) { return schedule_[i].links; }
+  const QueueLinks& links(std::int32_t i) const { return schedule_[i].links; }
+  void entering_heap(std::int32_t i) const;
   double event_time(std::int32_t i) const {
     const Schedule& s = schedule_[i];
     const double cross = s.cross_time();
@@ -314,24 +292,7 @@ class Engine {
     if constexpr (D == 2) return schedule_[i].last_core_time; else return last_core_[i];
   }
   std::vector<std::int32_t> original_id_;  // input index of each (renumbered) particle
-  std::vector<HeapEntry> heap_;               // the current bucket, as a heap
-  QueueLinks& links(std::int32_t i) { return schedule_[i].links; }
-  QueueLinks spare_links_{};  // where list_push's back link goes when the list was empty
-  const QueueLinks& links(std::int32_t i) const { return schedule_[i].links; }
-  std::vector<std::int32_t> bucket_head_;      // first particle of each bucket's list
-  std::int32_t overflow_head_ = -1;
-  // Large N: insertions into buckets far ahead wait in this log (slot -3, next = place in the
-  // log) and are linked in batches, so that the cache misses on their bucket heads
-  // overlap instead of each stalling its event. Flushed before the queue comes near the
-  // earliest of them.
-  struct PendingInsert {
-    std::int64_t bucket;
-    std::int32_t particle;
-    std::int32_t padding;  // zero: the checkpoint's bytes are all defined
-  };
-  std::vector<PendingInsert> pending_;
-  // The earliest bucket in pending_ (voided entries included; derived, kept up to date).
-  std::int64_t pending_first_bucket_ = std::numeric_limits<std::int64_t>::max();
+  CalendarQueue<Engine> queue_;
   // Prefetching ahead of the queue (large N; hints only, not checkpointed).
   bool prefetch_ahead_ = false;
   // One lane per bucket of the lookahead window (lane k: the buckets = k modulo the lane
@@ -342,12 +303,9 @@ class Engine {
     std::int32_t node = -1;
     bool head_requested = false;
   };
-  static constexpr std::size_t prefetch_lanes = 8;  // the window: 8 buckets, about 24 events
+  static constexpr std::size_t prefetch_lanes = queue_lookahead;  // about 24 events
   PrefetchLane lanes_[prefetch_lanes];
   std::size_t next_lane_ = 0;
-  std::int64_t base_bucket_ = 0;               // absolute index of the current bucket
-  std::int64_t bucket_mask_ = 0;               // bucket count - 1 (a power of two)
-  double bucket_width_ = 1.0, inverse_bucket_width_ = 1.0;
   std::vector<std::int32_t> cell_head_;
   // One bit per cell, "holds a particle", in rows along x padded by the periodic neighbour at
   // each end (bit x + 1 is cell x; bit 0 mirrors cell n - 1, bit n + 1 cell 0): a scan reads the
@@ -386,60 +344,6 @@ class Engine {
 
   double dissipated_ = 0.0;  // true units, cumulative
   EventCounts counts_;
-};
-
-// Minimal binary serialisation for checkpoints (native byte order, checked by a header).
-class BinaryWriter {
- public:
-  template <class T>
-  void put(const T& value) {
-    bytes_.append(reinterpret_cast<const char*>(&value), sizeof(T));
-  }
-  template <class T>
-  void put_vector(const std::vector<T>& values) {
-    put(std::uint64_t(values.size()));
-    bytes_.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T));
-  }
-  void put_string(const std::string& text) {
-    put(std::uint64_t(text.size()));
-    bytes_.append(text);
-  }
-  const std::string& bytes() const { return bytes_; }
-
- private:
-  std::string bytes_;
-};
-
-class BinaryReader {
- public:
-  explicit BinaryReader(std::string bytes) : bytes_(std::move(bytes)) {}
-  template <class T>
-  T get() {
-    T value;
-    take(&value, sizeof(T));
-    return value;
-  }
-  template <class T>
-  std::vector<T> get_vector() {
-    const auto size = get<std::uint64_t>();
-    if (size > (bytes_.size() - offset_) / (sizeof(T) > 0 ? sizeof(T) : 1))
-      throw std::runtime_error("checkpoint: truncated or corrupt");
-    std::vector<T> values(size);
-    take(values.data(), size * sizeof(T));
-    return values;
-  }
-  std::string get_string() {
-    const auto size = get<std::uint64_t>();
-    if (size > bytes_.size() - offset_) throw std::runtime_error("checkpoint: truncated or corrupt");
-    std::string text = bytes_.substr(offset_, size);
-    offset_ += size;
-    return text;
-  }
-
- private:
-  void take(void* out, std::size_t size);
-  std::string bytes_;
-  std::size_t offset_ = 0;
 };
 
 }  // namespace freecool::particles

@@ -1,10 +1,7 @@
 // Per-particle lists of partners kept symmetric (j in i's list exactly when i is in j's), in
 // fixed-capacity slots that double when one fills: the engine's explicit step state (the
-// partners inside each particle's step) and its neighbour lists. Plus the huge-page hint the
-// engine's large, randomly accessed arrays use.
+// partners inside each particle's step) and its neighbour lists.
 #pragma once
-
-#include <sys/mman.h>
 
 #include <algorithm>
 #include <cstddef>
@@ -14,33 +11,9 @@
 #include <string>
 #include <vector>
 
+#include "particles/huge_pages.hpp"
+
 namespace freecool::particles {
-
-// Large arrays are accessed at random (queue buckets, cell heads, partners): ask for
-// transparent huge pages so that TLB misses do not dominate at N ~ 1e6. Must be called on
-// freshly reserved, untouched memory. A no-op for small arrays.
-template <class V>
-void reserve_on_huge_pages(V& values, std::size_t count) {
-  if (values.capacity() >= count) return;
-  values = V();
-  values.reserve(count);
-  const std::size_t bytes = count * sizeof(typename V::value_type);
-  constexpr std::uintptr_t huge = std::uintptr_t(2) << 20;
-  if (bytes < 2 * huge) return;
-  const auto first = (reinterpret_cast<std::uintptr_t>(values.data()) + huge - 1) & ~(huge - 1);
-  const auto last = (reinterpret_cast<std::uintptr_t>(values.data()) + bytes) & ~(huge - 1);
-  if (last > first) madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
-}
-
-// The same for an array that already holds its values (one read from a checkpoint): they are
-// copied into fresh memory with the hint.
-template <class V>
-void move_to_huge_pages(V& values) {
-  V fresh;
-  reserve_on_huge_pages(fresh, values.size());
-  fresh.assign(values.begin(), values.end());
-  values.swap(fresh);
-}
 
 // `Count` bounds the length of one list (its maximum is the largest capacity allowed).
 template <class Count>

@@ -5,3 +5,6 @@ freecool_test(particles_equilibrium_test SOURCES equilibrium_test.cpp LIBS freec
 freecool_test(particles_cooling_test SOURCES cooling_test.cpp LIBS freecool_particles freecool_stability)
 freecool_test(particles_run_test SOURCES run_test.cpp LIBS freecool_particles)
 freecool_test(particles_neighbour_lists_test SOURCES neighbour_lists_test.cpp LIBS freecool_particles)
+freecool_test(particles_pair_events_vector_test SOURCES pair_events_vector_test.cpp LIBS freecool_particles)
+# The vector and scalar predictions must round alike (as in the engine).
+target_compile_options(particles_pair_events_vector_test PRIVATE -ffp-contract=off)
