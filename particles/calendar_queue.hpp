@@ -107,6 +107,10 @@ class CalendarQueue {
   void remove(Host& host, std::int32_t i);
   void refill(Host& host);
   void redistribute_overflow(Host& host);
+  bool buckets_hold_particles() const {
+    return std::any_of(bucket_head_.begin(), bucket_head_.end(),
+                       [](std::int32_t head) { return head >= 0; });
+  }
   void list_push(Host& host, std::int32_t& head, std::int32_t i, std::int32_t slot);
   void list_remove(Host& host, std::int32_t& head, std::int32_t i);
   void flush_pending(Host& host);
@@ -329,8 +333,14 @@ void CalendarQueue<Host>::refill(Host& host) {
   std::int64_t empty_buckets = 0;
   while (heap_.empty()) {
     if (empty_buckets > bucket_mask_) {
-      // A whole year of empty buckets: jump to the earliest waiting event.
+      // A whole year of empty buckets: jump to the earliest waiting event, unless the flush or
+      // the redistribution at the year's start has linked particles into buckets ahead (within
+      // the year: stepping on reaches them).
       flush_pending(host);
+      if (buckets_hold_particles()) {
+        empty_buckets = 0;
+        continue;
+      }
       std::int64_t earliest = std::numeric_limits<std::int64_t>::max();
       for (std::int32_t j = overflow_head_; j >= 0; j = host.links(j).next)
         earliest = std::min(earliest, bucket_of(host.event_time(j)));

@@ -8,3 +8,4 @@ freecool_test(particles_neighbour_lists_test SOURCES neighbour_lists_test.cpp LI
 freecool_test(particles_pair_events_vector_test SOURCES pair_events_vector_test.cpp LIBS freecool_particles)
 # The vector and scalar predictions must round alike (as in the engine).
 target_compile_options(particles_pair_events_vector_test PRIVATE -ffp-contract=off)
+freecool_test(particles_calendar_queue_test SOURCES calendar_queue_test.cpp LIBS freecool_particles)
