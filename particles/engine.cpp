@@ -35,69 +35,7 @@ constexpr double grazing_bounce_floor2 = grazing_bounce_floor * grazing_bounce_f
 // carried it a hair beyond skin/2.
 constexpr double list_range_margin = 1e-9;
 
-// The 3^D block of cells around a cell in a fixed order: entry k = a0 + 3 a1 + 9 a2 is the
-// cell at offset a_d - 1 along axis d (scan_cells' bit layout, for_each_neighbour_cell's order).
-constexpr std::array<std::array<std::uint8_t, 3>, 27> cell_places = [] {
-  std::array<std::array<std::uint8_t, 3>, 27> places{};
-  for (int k = 0; k < 27; ++k)
-    places[k] = {std::uint8_t(k % 3), std::uint8_t(k / 3 % 3), std::uint8_t(k / 9)};
-  return places;
-}();
-
-// The cells of a slab in scan_cells' layout (cell_places): those whose a_axis is 1 + side.
-template <int D>
-constexpr std::uint32_t slab_bits(int axis, int side) {
-  std::uint32_t mask = 0;
-  for (int k = 0; k < (D == 2 ? 9 : 27); ++k)
-    if (cell_places[k][axis] == 1 + side) mask |= 1u << k;
-  return mask;
-}
-
-// Cell coordinate c + side (side = +-1) on a periodic axis of n cells, by integer masks (the
-// direction is unpredictable).
-inline int step_cell(int c, int side, int n) {
-  c += side;
-  c += n & -int(c < 0);
-  return c & -int(c != n);
-}
 }  // namespace
-
-// Calls visit(cell index, periodic shift[D]) for the 3^D cells around `cell` (itself included);
-// the shift is what must be subtracted from a position in that cell to bring it next to `cell`
-// across the periodic boundary.
-template <int D>
-template <class Visit>
-void Engine<D>::for_each_neighbour_cell(const std::int16_t* cell, Visit&& visit) const {
-  const int n = cells_per_side_;
-  std::int32_t coord[D][3];
-  double shift[D][3];
-  block_of(cell, coord, shift);
-  for (int k = 0; k < (D == 2 ? 9 : 27); ++k) {
-    const std::uint8_t* a = cell_places[k].data();
-    std::int32_t index = coord[D - 1][a[D - 1]];
-    for (int d = D - 2; d >= 0; --d) index = index * n + coord[d][a[d]];
-    double s[D];
-    for (int d = 0; d < D; ++d) s[d] = shift[d][a[d]];
-    visit(index, static_cast<const double*>(s));
-  }
-}
-
-template <int D>
-void Engine<D>::block_of(const std::int16_t* cell, std::int32_t (&coord)[D][3],
-                         double (&shift)[D][3]) const {
-  // By arithmetic rather than branches: whether a cell is at the box's edge is unpredictable.
-  const int n = cells_per_side_;
-  for (int d = 0; d < D; ++d) {
-    const std::int32_t c = cell[d];
-    const std::int32_t low = -std::int32_t(c == 0), high = -std::int32_t(c == n - 1);  // 0 or -1
-    coord[d][0] = c - 1 + (n & low);
-    coord[d][1] = c;
-    coord[d][2] = (c + 1) & ~high;
-    shift[d][0] = double(low) * box_side_;
-    shift[d][1] = 0.0;
-    shift[d][2] = double(-high) * box_side_;
-  }
-}
 
 template <int D>
 Engine<D>::Engine(const EngineParameters& parameters, std::span<const double> positions,
@@ -126,7 +64,7 @@ Engine<D>::Engine(const EngineParameters& parameters, std::span<const double> po
       if (x >= box_side_) x = 0.0;
       p.position[d] = x;
       p.velocity[d] = velocities[i * D + d];
-      s.cell[d] = std::int16_t(std::min(int(x / cell_side_), cells_per_side_ - 1));
+      s.cell[d] = std::int16_t(std::min(int(x / grid_.cell_side()), grid_.cells_per_side() - 1));
     }
     p.time = 0.0;
     s.pair_time = never;
@@ -147,8 +85,8 @@ Engine<D>::Engine(const EngineParameters& parameters, std::span<const double> po
     for (std::int32_t i = 0; i < count_; ++i) {
       const Particle& p = particles_[i];
       // Neighbour cells (all 3^D), pairs j > i.
-      for_each_neighbour_cell(schedule_[i].cell, [&](std::int32_t cell, const double* shift) {
-        for (std::int32_t j = cell_head_[cell]; j >= 0; j = particles_[j].next_in_cell) {
+      grid_.for_each_neighbour_cell(schedule_[i].cell, [&](std::int32_t cell, const double* shift) {
+        for (std::int32_t j = grid_.head(cell); j >= 0; j = particles_[j].next_in_cell) {
           if (j <= i) continue;
           double r2 = 0.0;
           for (int d = 0; d < D; ++d) {
@@ -223,68 +161,29 @@ void Engine<D>::set_layout(double skin) {
     const double side_for_occupancy = std::pow(occupancy / density, 1.0 / D);
     side = std::max(range, std::min(side_for_occupancy, box_side_ / 3.0));
   }
-  cells_per_side_ = int(std::min(std::floor(box_side_ / side), double(max_cells_per_side)));
-  if (cells_per_side_ < 3)
+  int cells_per_side = int(std::min(std::floor(box_side_ / side), double(max_cells_per_side)));
+  if (cells_per_side < 3)
     throw std::invalid_argument(fmt::format(
         "Engine: the box side {:.6g} must be at least 3 interaction ranges ({:.6g})", box_side_,
         range));
   // Keep the cell grid within a few cells per particle (memory).
-  while (std::pow(double(cells_per_side_), D) > 8.0 * double(count_) + 64.0 && cells_per_side_ > 3)
-    --cells_per_side_;
-  cell_side_ = box_side_ / cells_per_side_;
-  std::size_t cells = 1;
-  for (int d = 0; d < D; ++d) cells *= std::size_t(cells_per_side_);
-  reserve_on_huge_pages(cell_head_, cells);
-  cell_head_.assign(cells, -1);
-  size_occupancy();
-}
-
-template <int D>
-void Engine<D>::size_occupancy() {
-  occupied_stride_ = std::size_t(cells_per_side_ + 2 + 7) / 8 + 8;
-  occupied_.assign(cell_head_.size() / std::size_t(cells_per_side_) * occupied_stride_, 0);
-}
-
-template <int D>
-void Engine<D>::set_occupied(const std::int16_t* cell, bool occupied) {
-  std::size_t row = 0;
-  for (int d = D - 1; d >= 1; --d) row = row * std::size_t(cells_per_side_) + std::size_t(cell[d]);
-  std::uint8_t* bits = occupied_.data() + row * occupied_stride_;
-  auto put = [&](int bit) {
-    const std::uint8_t mask = std::uint8_t(1u << (bit & 7));
-    bits[bit >> 3] = occupied ? std::uint8_t(bits[bit >> 3] | mask) : std::uint8_t(bits[bit >> 3] & ~mask);
-  };
-  put(cell[0] + 1);
-  if (cell[0] == cells_per_side_ - 1) put(0);
-  if (cell[0] == 0) put(cells_per_side_ + 1);
-}
-
-template <int D>
-void Engine<D>::clear_cells() {
-  std::fill(cell_head_.begin(), cell_head_.end(), -1);
-  std::fill(occupied_.begin(), occupied_.end(), std::uint8_t(0));
-}
-
-
-template <int D>
-std::int32_t Engine<D>::cell_index(const std::int16_t* cell) const {
-  std::int32_t index = cell[D - 1];
-  for (int d = D - 2; d >= 0; --d) index = index * cells_per_side_ + cell[d];
-  return index;
+  while (std::pow(double(cells_per_side), D) > 8.0 * double(count_) + 64.0 && cells_per_side > 3)
+    --cells_per_side;
+  grid_.resize(box_side_, cells_per_side);
 }
 
 template <int D>
 void Engine<D>::insert_in_cell(std::int32_t i) {
   Particle& p = particles_[i];
   Schedule& s = schedule_[i];
-  const std::int32_t c = cell_index(s.cell);
+  const std::int32_t c = grid_.index(s.cell);
   s.previous_in_cell = -1;
-  p.next_in_cell = cell_head_[c];
+  p.next_in_cell = grid_.head(c);
   if (p.next_in_cell >= 0)
     schedule_[p.next_in_cell].previous_in_cell = i;
   else
-    set_occupied(s.cell, true);
-  cell_head_[c] = i;
+    grid_.set_occupied(s.cell, true);
+  grid_.head(c) = i;
 }
 
 template <int D>
@@ -294,8 +193,8 @@ void Engine<D>::remove_from_cell(std::int32_t i) {
   if (s.previous_in_cell >= 0) {
     particles_[s.previous_in_cell].next_in_cell = p.next_in_cell;
   } else {
-    cell_head_[cell_index(s.cell)] = p.next_in_cell;
-    if (p.next_in_cell < 0) set_occupied(s.cell, false);
+    grid_.head(grid_.index(s.cell)) = p.next_in_cell;
+    if (p.next_in_cell < 0) grid_.set_occupied(s.cell, false);
   }
   if (p.next_in_cell >= 0) schedule_[p.next_in_cell].previous_in_cell = s.previous_in_cell;
 }
@@ -325,7 +224,7 @@ void Engine<D>::place_in_box(std::int32_t i) {
     else if (x >= box_side_) x -= box_side_;
     if (!(x >= 0.0 && x < box_side_)) x = 0.0;  // -tiny + L rounded to L
     p.position[d] = x;
-    schedule_[i].cell[d] = std::int16_t(std::min(int(x / cell_side_), cells_per_side_ - 1));
+    schedule_[i].cell[d] = std::int16_t(std::min(int(x / grid_.cell_side()), grid_.cells_per_side() - 1));
     if (lists_) anchor_[i][d] = x;
   }
 }
@@ -339,8 +238,8 @@ void Engine<D>::for_each_within_list_range(std::int32_t i, Visit&& visit) const 
   std::int32_t heads[cells];
   double shifts[cells][D];
   int n = 0;
-  for_each_neighbour_cell(schedule_[i].cell, [&](std::int32_t cell, const double* shift) {
-    heads[n] = cell_head_[cell];
+  grid_.for_each_neighbour_cell(schedule_[i].cell, [&](std::int32_t cell, const double* shift) {
+    heads[n] = grid_.head(cell);
     const std::int32_t first = heads[n] & ~(heads[n] >> 31);  // an empty cell requests particle 0
     __builtin_prefetch(&particles_[first]);
     __builtin_prefetch(&anchor_[first]);
@@ -372,14 +271,14 @@ void Engine<D>::build_all_lists() {
   neighbours_ = PairLists<std::uint16_t>(count_, 16, "neighbours");
   // Each pair once: add_neighbours(i) enters both directions, so it must see only the
   // particles before i: they enter the cells one by one.
-  clear_cells();
+  grid_.clear();
   for (std::int32_t i = 0; i < count_; ++i) {
     add_neighbours(i);
     insert_in_cell(i);
   }
   // The cell lists now run in descending order; rebuild them ascending (determinism does not
   // depend on it, but the scans of the checker and of renumbering are cheaper in order).
-  clear_cells();
+  grid_.clear();
   for (std::int32_t i = count_; i-- > 0;) insert_in_cell(i);
 }
 
@@ -456,7 +355,7 @@ void Engine<D>::predict_cell_crossing(std::int32_t i) {
   for (int d = 0; d < D; ++d) {
     const double v = p.velocity[d];
     const int forward = v > 0.0;
-    const double face = (schedule_[i].cell[d] + forward) * cell_side_;
+    const double face = (schedule_[i].cell[d] + forward) * grid_.cell_side();
     // face - x forward, x - face backward (a negation is exact); by arithmetic, as the
     // direction is unpredictable.
     double distance = (face - p.position[d]) * double(2 * forward - 1);
@@ -675,16 +574,6 @@ void Engine<D>::scan_pair(std::int32_t i, std::int32_t j) {
 }
 
 template <int D>
-inline std::uint32_t Engine<D>::slab_mask(int axis, int side) {
-  static constexpr auto masks = [] {
-    std::array<std::array<std::uint32_t, 2>, D> m{};
-    for (int d = 0; d < D; ++d) m[d] = {slab_bits<D>(d, -1), slab_bits<D>(d, 1)};
-    return m;
-  }();
-  return masks[axis][side > 0];
-}
-
-template <int D>
 template <bool pair>
 void Engine<D>::scan_cells(std::int32_t i, std::int32_t other, bool full, int axis, int side) {
   counts_.scans += pair ? 2 : 1;
@@ -693,49 +582,16 @@ void Engine<D>::scan_cells(std::int32_t i, std::int32_t other, bool full, int ax
   for (int d = 0; d < D; ++d) xi[d] = p.position[d];  // p is at now_
   if constexpr (pair)
     for (int d = 0; d < D; ++d) xo[d] = particles_[other].position[d];  // at now_ too
-  const int n = cells_per_side_;
+  const int n = grid_.cells_per_side();
   const std::int16_t* cell = schedule_[i].cell;
   std::int32_t coord[D][3];
   double shift[D][3];
-  block_of(cell, coord, shift);
-  // Gather the occupied cells first: one load of the occupancy bits per row of three cells
-  // along x, then a visit of the set bits only (at the occupancies of dilute gases, "is this
-  // cell empty" is a coin toss the branch predictor keeps losing, and most cells are). Every
-  // row of the 3^D block is read, each into the bits of its cells at the fixed places
-  // a0 + 3 a1 + 9 a2 (a_d = 0, 1, 2 for c_d - 1, c_d, c_d + 1), and a slab keeps its cells by a
-  // mask: fixed loops, no per-row bookkeeping (these bits are in the cache, or requested ahead
-  // with the whole block by prefetch_cells).
+  grid_.block_of(cell, coord, shift);
+  // Gather the occupied cells first, then visit the set bits only (at the occupancies of
+  // dilute gases, "is this cell empty" is a coin toss the branch predictor keeps losing, and
+  // most cells are); these bits are in the cache, or requested ahead by prefetch_cells.
   constexpr int most = D == 2 ? 9 : 27;
-  std::uint32_t occupied = 0;
-  {
-    const int x = cell[0];  // bit x + 1 is cell x (padded rows)
-    const std::uint8_t* bits = occupied_.data() + (x >> 3);
-    const int bit_shift = x & 7;  // so that bits 0, 1, 2 are cells x - 1, x, x + 1
-    auto row_bits = [&](std::size_t offset) {
-      std::uint64_t word;
-      std::memcpy(&word, bits + offset, 8);
-      return std::uint32_t(word >> bit_shift) & 7u;
-    };
-    // A slab across y (z) reads its one row (plane) of rows again in place of the others,
-    // whose bits the slab's mask drops: the same line, no further miss in a large system.
-    const int slab_row = 1 + side;
-    const std::int32_t across_y = -std::int32_t(!full & (axis == 1));  // -1 or 0
-    const std::int32_t across_z = -std::int32_t(!full & (axis == 2));
-    std::size_t y_offset[3];
-    for (int a = 0; a < 3; ++a)
-      y_offset[a] = std::size_t(coord[1][a + ((slab_row - a) & across_y)]) * occupied_stride_;
-    if constexpr (D == 2) {
-      for (int a1 = 0; a1 < 3; ++a1) occupied |= row_bits(y_offset[a1]) << (3 * a1);
-    } else {
-      for (int a2 = 0; a2 < 3; ++a2) {
-        const std::size_t z_offset = std::size_t(coord[2][a2 + ((slab_row - a2) & across_z)]) *
-                                     std::size_t(n) * occupied_stride_;
-        for (int a1 = 0; a1 < 3; ++a1)
-          occupied |= row_bits(z_offset + y_offset[a1]) << (3 * a1 + 9 * a2);
-      }
-    }
-    if (!full) occupied &= slab_mask(axis, side);
-  }
+  std::uint32_t occupied = grid_.occupied_block(cell, coord, full, axis, side);
   std::int32_t heads[most];
   std::uint8_t bit_of[most];
   int found = 0;
@@ -745,7 +601,7 @@ void Engine<D>::scan_cells(std::int32_t i, std::int32_t other, bool full, int ax
     const std::uint8_t* a = cell_places[k].data();
     std::int32_t index = coord[D - 1][a[D - 1]];
     for (int d = D - 2; d >= 0; --d) index = index * n + coord[d][a[d]];
-    heads[found] = cell_head_[index];
+    heads[found] = grid_.head(index);
     __builtin_prefetch(&particles_[heads[found]]);  // occupied: a particle, not -1
     bit_of[found] = std::uint8_t(k);
     ++found;
@@ -956,17 +812,17 @@ void Engine<D>::handle_cell_crossing(std::int32_t i) {
   // after wrapping). By arithmetic: the direction is unpredictable.
   const int up = p.velocity[axis] > 0.0;
   const int side = 2 * up - 1;
-  const int n = cells_per_side_;
+  const int n = grid_.cells_per_side();
   const int cell = step_cell(s.cell[axis], side, n);
   s.cell[axis] = std::int16_t(cell);
-  p.position[axis] = (cell + 1 - up) * cell_side_;
+  p.position[axis] = (cell + 1 - up) * grid_.cell_side();
   insert_in_cell(i);
   ++counts_.cell_crossing;
   // Only the slab of cells that has just come into range can hold new partners.
   scan_neighbours(i, false, axis, side);
   // On the face now, so the next face along this axis is one cell side away; the other axes'
   // crossings are unchanged.
-  s.axis_time[axis] = now_ + cell_side_ / std::abs(p.velocity[axis]);
+  s.axis_time[axis] = now_ + grid_.cell_side() / std::abs(p.velocity[axis]);
   select_cell_crossing(i);
   queue_.update(*this, i);
 }
@@ -1069,7 +925,7 @@ void Engine<D>::prefetch_neighbours(std::int32_t i) const {
 template <int D>
 void Engine<D>::prefetch_cells(std::int32_t i) const {
   const Schedule& s = schedule_[i];
-  const int n = cells_per_side_;
+  const int n = grid_.cells_per_side();
   std::int16_t c[D];
   for (int d = 0; d < D; ++d) c[d] = s.cell[d];
   if (s.cross_time() < s.pair_time) {
@@ -1081,50 +937,18 @@ void Engine<D>::prefetch_cells(std::int32_t i) const {
     __builtin_prefetch(&particles_[s.partner]);
     __builtin_prefetch(&schedule_[s.partner]);
   }
-  // The rows of scan_cells' block: occupancy bits and both ends of the three cell heads.
   std::int32_t coord[D][3];
   double shift[D][3];
-  block_of(c, coord, shift);
-  const int x = c[0];
-  auto row = [&](std::int32_t r) {
-    __builtin_prefetch(occupied_.data() + std::size_t(r) * occupied_stride_ + (x >> 3));
-    __builtin_prefetch(&cell_head_[std::size_t(r) * n + coord[0][0]]);
-    __builtin_prefetch(&cell_head_[std::size_t(r) * n + coord[0][2]]);
-  };
-  if constexpr (D == 2) {
-    for (int a1 = 0; a1 < 3; ++a1) row(coord[1][a1]);
-  } else {
-    for (int a2 = 0; a2 < 3; ++a2)
-      for (int a1 = 0; a1 < 3; ++a1) row(coord[2][a2] * n + coord[1][a1]);
-  }
+  grid_.block_of(c, coord, shift);
+  grid_.prefetch_block(c, coord);
 }
 
 template <int D>
 void Engine<D>::reorder_by_cell() {
-  // Cells in Z (Morton) order, so that the particles of a neighbourhood of cells lie close
-  // together in memory in every direction, not only along rows.
-  if (morton_cells_.size() != cell_head_.size()) {
-    const std::size_t cells = cell_head_.size();
-    std::vector<std::pair<std::uint64_t, std::int32_t>> keyed(cells);
-    for (std::size_t c = 0; c < cells; ++c) {
-      std::uint64_t key = 0, rest = c;
-      std::uint64_t coordinate[D];
-      for (int d = 0; d < D; ++d) {
-        coordinate[d] = rest % std::uint64_t(cells_per_side_);
-        rest /= std::uint64_t(cells_per_side_);
-      }
-      for (int bit = 0; bit < 21; ++bit)
-        for (int d = 0; d < D; ++d) key |= ((coordinate[d] >> bit) & 1u) << (bit * D + d);
-      keyed[c] = {key, std::int32_t(c)};
-    }
-    std::sort(keyed.begin(), keyed.end());
-    morton_cells_.resize(cells);
-    for (std::size_t k = 0; k < cells; ++k) morton_cells_[k] = keyed[k].second;
-  }
   std::vector<std::int32_t> order;
   order.reserve(count_);
-  for (std::int32_t c : morton_cells_)
-    for (std::int32_t j = cell_head_[c]; j >= 0; j = particles_[j].next_in_cell) order.push_back(j);
+  for (std::int32_t c : grid_.morton_order())
+    for (std::int32_t j = grid_.head(c); j >= 0; j = particles_[j].next_in_cell) order.push_back(j);
   std::vector<std::int32_t> rank(count_);
   for (std::int32_t k = 0; k < count_; ++k) rank[order[k]] = k;
   // Fresh arrays, on huge pages like the first ones (random access at large N).
@@ -1153,7 +977,7 @@ void Engine<D>::reorder_by_cell() {
   partners_.renumber(order, rank);
   if (lists_) neighbours_.renumber(order, rank);
   anchor_.swap(anchors);
-  clear_cells();
+  grid_.clear();
   for (std::int32_t k = count_; k-- > 0;) insert_in_cell(k);  // lists in ascending order
 }
 
@@ -1233,7 +1057,7 @@ bool Engine<D>::layout_wanted(bool& lists) const {
     // A full search of a homogeneous gas meets n (3 cell side)^D candidates (slab searches
     // fewer); only clusters, denser than the mean, push the average well above it.
     const double homogeneous =
-        double(count_) / std::pow(box_side_, D) * std::pow(3.0 * cell_side_, D);
+        double(count_) / std::pow(box_side_, D) * std::pow(3.0 * grid_.cell_side(), D);
     lists = scans > 0.0 && double(now.candidates - then.candidates) >
                                cluster_candidates_per_scan * homogeneous * scans;
   } else {
@@ -1246,7 +1070,7 @@ bool Engine<D>::layout_wanted(bool& lists) const {
 
 template <int D>
 void Engine<D>::relayout_cells() {
-  clear_cells();
+  grid_.clear();
   for (std::int32_t i = count_; i-- > 0;) {
     place_in_box(i);
     insert_in_cell(i);
@@ -1420,8 +1244,8 @@ InvariantReport Engine<D>::check_invariants(double tolerance) const {
     // Cell membership: the particle (list mode: its anchor) lies in its cell (to round-off).
     for (int d = 0; d < D; ++d) {
       const double x = lists_ ? anchor_[i][d] : xi[d];
-      if (x < schedule_[i].cell[d] * cell_side_ - tolerance * cell_side_ ||
-          x > (schedule_[i].cell[d] + 1) * cell_side_ + tolerance * cell_side_)
+      if (x < schedule_[i].cell[d] * grid_.cell_side() - tolerance * grid_.cell_side() ||
+          x > (schedule_[i].cell[d] + 1) * grid_.cell_side() + tolerance * grid_.cell_side())
         ++report.inconsistent_lists;
     }
     // The next crossing (cell mode) is the earliest face along any axis, in the direction of
@@ -1444,8 +1268,8 @@ InvariantReport Engine<D>::check_invariants(double tolerance) const {
         if (list[k] < 0 || list[k] >= count_ || list[k] == i || !listed(list[k], i))
           ++report.inconsistent_lists;
     }
-    for_each_neighbour_cell(schedule_[i].cell, [&](std::int32_t cell, const double* shift) {
-      for (std::int32_t j = cell_head_[cell]; j >= 0; j = particles_[j].next_in_cell) {
+    grid_.for_each_neighbour_cell(schedule_[i].cell, [&](std::int32_t cell, const double* shift) {
+      for (std::int32_t j = grid_.head(cell); j >= 0; j = particles_[j].next_in_cell) {
         if (j <= i) continue;
         const auto xj = position_now(particles_[j]);
         double r2 = 0.0;
@@ -1473,16 +1297,7 @@ InvariantReport Engine<D>::check_invariants(double tolerance) const {
     }
   }
   if (inside_seen != inside_pairs_) ++report.inconsistent_lists;
-  // The occupancy bits (with their periodic mirrors) agree with the cell heads.
-  const int n = cells_per_side_;
-  for (std::size_t row = 0; row * std::size_t(n) < cell_head_.size(); ++row) {
-    const std::uint8_t* bits = occupied_.data() + row * occupied_stride_;
-    auto bit = [&](int b) { return (bits[b >> 3] >> (b & 7)) & 1; };
-    for (int x = 0; x < n; ++x)
-      if (bit(x + 1) != int(cell_head_[row * std::size_t(n) + std::size_t(x)] >= 0))
-        ++report.inconsistent_lists;
-    if (bit(0) != bit(n) || bit(n + 1) != bit(1)) ++report.inconsistent_lists;
-  }
+  report.inconsistent_lists += grid_.inconsistencies();
   report.inconsistent_lists += queue_.inconsistencies(*this, std::int32_t(count_));
   return report;
 }
@@ -1493,8 +1308,8 @@ std::size_t Engine<D>::bytes() const {
          queue_.bytes() +
          original_id_.capacity() * sizeof(std::int32_t) +
          last_core_.capacity() * sizeof(double) +
-         cell_head_.capacity() * sizeof(std::int32_t) + partners_.bytes() + neighbours_.bytes() +
-         anchor_.capacity() * sizeof(std::array<double, D>) + occupied_.capacity() +
+         grid_.bytes() + partners_.bytes() + neighbours_.bytes() +
+         anchor_.capacity() * sizeof(std::array<double, D>) +
          list_mark_.capacity() + fresh_list_.capacity() * sizeof(std::int32_t) + sizeof(*this);
 }
 

@@ -21,6 +21,7 @@
 
 #include "particles/binary_io.hpp"
 #include "particles/calendar_queue.hpp"
+#include "particles/cell_grid.hpp"
 #include "particles/pair_events.hpp"
 #include "particles/pair_lists.hpp"
 
@@ -132,10 +133,10 @@ class Engine {
   double pressure_at(double true_time) const;  // the same value, without resetting the window
 
   InvariantReport check_invariants(double tolerance = 1e-9) const;
-  double cell_side() const { return cell_side_; }
+  double cell_side() const { return grid_.cell_side(); }
   bool uses_neighbour_lists() const { return lists_; }
   double neighbour_skin() const { return lists_ ? skin_ : 0.0; }
-  int cells_per_side() const { return cells_per_side_; }
+  int cells_per_side() const { return grid_.cells_per_side(); }
   std::size_t bytes() const;  // memory held by the engine
 
  private:
@@ -200,8 +201,6 @@ class Engine {
   // Cell mode: the scan of i, and with `pair` the same scan for `other` (in i's cell) at once.
   template <bool pair>
   void scan_cells(std::int32_t i, std::int32_t other, bool full, int axis, int side);
-  // scan_cells' occupancy bits of the slab entered along `axis` towards `side` (+-1).
-  static std::uint32_t slab_mask(int axis, int side);
   // A search's best event so far: its time (the bound for the candidates after it) and kind.
   struct Best {
     double bound;
@@ -248,17 +247,8 @@ class Engine {
 
   bool is_inside(std::int32_t i, std::int32_t j) const { return partners_.contains(i, j); }
   void set_inside(std::int32_t i, std::int32_t j, bool inside);
-  std::int32_t cell_index(const std::int16_t* cell) const;
-  template <class Visit>
-  void for_each_neighbour_cell(const std::int16_t* cell, Visit&& visit) const;
-  // The three cells along each axis around `cell` (c - 1, c, c + 1, periodically wrapped) and
-  // the shift of each (what a position there must lose to come next to `cell`).
-  void block_of(const std::int16_t* cell, std::int32_t (&coord)[D][3], double (&shift)[D][3]) const;
   void insert_in_cell(std::int32_t i);
   void remove_from_cell(std::int32_t i);
-  void clear_cells();  // every cell empty (heads and occupancy bits)
-  void set_occupied(const std::int16_t* cell, bool occupied);
-  void size_occupancy();  // occupancy bits for the cell grid, all clear
 
   // The queue's host interface (calendar_queue.hpp): the queue links in the schedules, the
   // event time min(pair_time, cross_time), and a hint for the particles of the next events.
@@ -275,8 +265,6 @@ class Engine {
   EngineParameters parameters_;
   std::int64_t count_ = 0;
   double box_side_ = 0.0;
-  double cell_side_ = 0.0;
-  int cells_per_side_ = 0;
   bool has_step_ = false;
   double width2_ = 0.0;
   double range2_ = 1.0;  // squared interaction range
@@ -306,13 +294,7 @@ class Engine {
   static constexpr std::size_t prefetch_lanes = queue_lookahead;  // about 24 events
   PrefetchLane lanes_[prefetch_lanes];
   std::size_t next_lane_ = 0;
-  std::vector<std::int32_t> cell_head_;
-  // One bit per cell, "holds a particle", in rows along x padded by the periodic neighbour at
-  // each end (bit x + 1 is cell x; bit 0 mirrors cell n - 1, bit n + 1 cell 0): a scan reads the
-  // three cells of a row with one load and visits only the occupied ones. Derived.
-  std::vector<std::uint8_t> occupied_;
-  std::size_t occupied_stride_ = 0;  // bytes per row (with room for an 8-byte load)
-  std::vector<std::int32_t> morton_cells_;  // cell indices in Z order (renumbering; derived)
+  CellGrid<D> grid_;
   // Explicit step state: the partners inside the step of each particle.
   PairLists<std::uint8_t> partners_;
   // Neighbour lists (list mode) and the anchors.

@@ -51,14 +51,12 @@ void Engine<D>::checkpoint_fields(Self& e, Io& io) {
     io.value(e.parameters_);
   }
   io.value(e.box_side_);
-  io.value(e.cell_side_);
-  io.value(e.cells_per_side_);
+  decltype(e.grid_)::fields(e.grid_, io);
   io.vector(e.particles_);
   io.vector(e.schedule_);  // with the queue links
   io.vector(e.last_core_);  // 3D (2D: in the schedules)
   io.vector(e.original_id_);
   decltype(e.queue_)::fields(e.queue_, io);
-  io.vector(e.cell_head_);
   io.lists(e.partners_, "partners inside the step");
   io.value(e.inside_pairs_);
   io.value(e.lists_);
@@ -103,14 +101,13 @@ Engine<D>::Engine(const EngineParameters& parameters, BinaryReader& r) : paramet
   set_interaction();
   prefetch_ahead_ = count_ > prefetch_threshold;
   queue_.after_load(prefetch_ahead_);
-  size_occupancy();  // a cell is occupied when one of its particles says it is in it
-  for (const Schedule& s : schedule_) set_occupied(s.cell, true);
+  grid_.after_load(box_side_);  // a cell is occupied when one of its particles is in it
+  for (const Schedule& s : schedule_) grid_.set_occupied(s.cell, true);
   set_list_geometry();
   list_mark_.assign(lists_ ? count_ : 0, 0);
   // The randomly accessed arrays on huge pages, as in a run started afresh.
   move_to_huge_pages(particles_);
   move_to_huge_pages(schedule_);
-  move_to_huge_pages(cell_head_);
 }
 
 template void Engine<2>::save(BinaryWriter&) const;
