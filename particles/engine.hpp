@@ -23,6 +23,7 @@
 #include "particles/calendar_queue.hpp"
 #include "particles/cell_grid.hpp"
 #include "particles/pair_events.hpp"
+#include "particles/particle_records.hpp"
 #include "particles/pair_lists.hpp"
 
 namespace freecool::particles {
@@ -140,41 +141,8 @@ class Engine {
   std::size_t bytes() const;  // memory held by the engine
 
  private:
-  // Per particle, in two arrays: what a neighbour scan reads of every candidate (position,
-  // velocity, time, counter, next in cell: 48 bytes in 2D, one 64-byte line in 3D), and the
-  // particle's own schedule and bookkeeping, read only when the particle itself is touched. The
-  // scans' working set is then half the particle data (cache, large N).
-  struct alignas(D == 3 ? 64 : 16) Particle {
-    double position[D];
-    double velocity[D];
-    double time;                    // internal time at which `position` holds
-    std::uint32_t counter;          // changes whenever this particle's velocity changes
-    std::int32_t next_in_cell;
-  };
-  struct NoTime {};
-  struct alignas(64) Schedule {  // exactly one cache line, 2D and 3D
-    double pair_time;       // predicted pair event (internal time), `never` if none
-    // Cell mode: internal time of the next face crossing along each axis (`never` at rest). A
-    // crossing changes only its own axis, so its successor costs one division. List mode:
-    // axis_time[0] is the next list update. The next crossing / list update is
-    // axis_time[cross_axis] (not stored twice, so that the record fits one line in 3D).
-    double axis_time[D];
-    std::int32_t partner;
-    std::uint32_t partner_counter;  // partner's collision counter at prediction
-    std::int32_t previous_in_cell;
-    std::int16_t cell[D];           // cell coordinates (cells per side <= max_cells_per_side)
-    std::uint8_t cross_axis;        // axis of the next crossing (list mode: 0); its direction
-                                    // is that of the velocity along it
-    PairEventKind pair_kind;
-    // The queue links, in the line every event of the particle reads anyway (and which holds
-    // its event time).
-    QueueLinks links;
-    // 2D: the TC model's memory (internal time of the last core collision) fits the line too;
-    // 3D has no room, it is in last_core_.
-    [[no_unique_address]] std::conditional_t<D == 2, double, NoTime> last_core_time;
-    double cross_time() const { return axis_time[cross_axis]; }
-  };
-  static_assert(sizeof(Schedule) == 64);
+  using Particle = ParticleRecord<D>;
+  using Schedule = ScheduleRecord<D>;
   void build_cells();
   void set_interaction();  // has_step_, width2_, range2_ from the parameters
   // The checkpoint's table of fields (engine_checkpoint.cpp), for save (Self const) and load.
