@@ -1,10 +1,8 @@
-// The engine of another revision, compiled under the namespace fcold behind a small C
-// interface, so that ab_engine.cpp can run it side by side with this revision's engine in one
-// process (see ab_engine.sh). Built by that script only, with the other revision's tree first
-// on the include path.
-#define freecool fcold
-#include "particles/engine.cpp"
-#undef freecool
+// The engine of another revision behind a small C interface, so that ab_engine.cpp can run it
+// side by side with this tree's engine in one process. Compiled by tools/CMakeLists.txt with
+// that revision's tree first on the include path and -Dfreecool=fcold, so its engine lives in
+// the namespace fcold.
+#include "particles/engine.hpp"
 
 #include <span>
 

@@ -2,7 +2,12 @@
 // the same prepared state and run alternating segments of `pops` queue entries, so that both
 // see the same phases of a shared host. Prints the medians of each and of the pair ratios, and
 // the event counts after equal pops (equal when the two revisions' trajectories are the same).
-// Built and run by ab_engine.sh.
+// A shared host's speed swings by tens of per cent over minutes, so separate runs of two
+// binaries cannot resolve a few per cent; alternating segments in one process can. Built with
+// -DFREECOOL_AB_REVISION=REV (tools/CMakeLists.txt), best in a -DFREECOOL_NATIVE=ON build:
+//   ab_engine D N nu r phi width SEGMENTS POPS [WARM_UP_POPS]
+// e.g. ab_engine 2 6400 0.0578 0.99 -0.001 1.5 10 1000000 35000000 (the paper's case (a) in
+// its clustered phase).
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
