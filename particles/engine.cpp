@@ -358,8 +358,7 @@ void Engine<D>::process_next() {
   } else if (lists_) {
     // Small systems on lists: the next events' particles are among the root's children, and
     // the first loads of their searches are their neighbour lists (they miss the L2 cache in
-    // dense systems): requested one event ahead (3D nu = 0.5, N = 32000: about +4%, median of
-    // 14 paired runs).
+    // dense systems): requested one event ahead.
     const auto& heap = queue_.heap();
     const std::size_t last = std::min<std::size_t>(heap.size(), 1 + queue_.heap_arity);
     for (std::size_t k = 1; k < last; ++k) prefetch_list(heap[k].particle);

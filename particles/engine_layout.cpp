@@ -46,7 +46,7 @@ void Engine<D>::set_layout(double skin) {
     side = std::max(P.cell_side, range);
   } else {
     // Cells of the interaction range in dense systems; in dilute ones larger cells, so that
-    // cell crossings do not swamp the collisions (issue 3). Per distance travelled, crossings
+    // cell crossings do not swamp the collisions. Per distance travelled, crossings
     // cost ~ 1/side and the searches after pair events ~ (pair events per distance, which grow
     // as range^(D-1)) x side^D, so the best side goes as range^(-(D-1)/(D+1)): the occupancy
     // as range^(-D(D-1)/(D+1)). The prefactor, 0.25 particles per cell for hard particles, is

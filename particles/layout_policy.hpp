@@ -1,6 +1,6 @@
 // How the engine lays out its data for speed (never for physics): cells or neighbour lists and
 // when to switch, when to renumber particles and when to fetch records ahead of the queue.
-// The numbers are measured optima of bench_particles (see particles/README.md).
+// The numbers are measured optima of bench_particles.
 #pragma once
 
 #include <cstdint>

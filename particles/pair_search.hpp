@@ -129,9 +129,8 @@ void Engine<D>::scan_list(std::int32_t i) {
   for (int d = 0; d < D; ++d) xi[d] = p.position[d];  // p is at now_
   const std::int32_t* list = neighbours_.begin(i);
   const int n = neighbours_.size(i);
-  // The candidates' records are requested first where they no longer stay in the cache (3D
-  // nu = 0.5, N = 32000: without it -6%); in small systems they do, and the requests only cost
-  // (the paper's case (a), N = 6400, in its clusters: +4% without them).
+  // The candidates' records are requested first where they no longer stay in the cache; in
+  // small systems they do, and the requests would only cost.
   if (count_ >= list_prefetch_threshold)
     for (int k = 0; k < n; ++k) __builtin_prefetch(&particles_[list[k]]);
   // Each candidate's relative state, `pair_lanes` candidates at a time in vector form, with

@@ -30,7 +30,7 @@ void Engine<D>::prefetch_list(std::int32_t i) const {
 template <int D>
 void Engine<D>::prefetch_step() {
   // Two lane visits per event: each lane comes round every four events, so a node requested
-  // at one visit has arrived by the next (4 visits per event measured no faster).
+  // at one visit has arrived by the next.
   prefetch_advance();
   prefetch_advance();
 }
