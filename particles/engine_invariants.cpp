@@ -95,9 +95,12 @@ std::size_t Engine<D>::bytes() const {
          list_mark_.capacity() + fresh_list_.capacity() * sizeof(std::int32_t) + sizeof(*this);
 }
 
-template InvariantReport Engine<2>::check_invariants(double) const;
-template std::size_t Engine<2>::bytes() const;
-template InvariantReport Engine<3>::check_invariants(double) const;
-template std::size_t Engine<3>::bytes() const;
+// The members defined here, for D = 2 and 3.
+#define FREECOOL_ENGINE_INVARIANTS(D) \
+  template InvariantReport Engine<D>::check_invariants(double) const; \
+  template std::size_t Engine<D>::bytes() const;
+FREECOOL_ENGINE_INVARIANTS(2)
+FREECOOL_ENGINE_INVARIANTS(3)
+#undef FREECOOL_ENGINE_INVARIANTS
 
 }  // namespace freecool::particles

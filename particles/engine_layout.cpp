@@ -138,17 +138,16 @@ void Engine<D>::reorder_by_cell() {
   for (std::int32_t k = count_; k-- > 0;) insert_in_cell(k);  // lists in ascending order
 }
 
-template double Engine<2>::packing_fraction() const;
-template void Engine<2>::set_list_geometry();
-template void Engine<2>::set_layout(double);
-template bool Engine<2>::layout_wanted(bool&) const;
-template void Engine<2>::relayout_cells();
-template void Engine<2>::reorder_by_cell();
-template double Engine<3>::packing_fraction() const;
-template void Engine<3>::set_list_geometry();
-template void Engine<3>::set_layout(double);
-template bool Engine<3>::layout_wanted(bool&) const;
-template void Engine<3>::relayout_cells();
-template void Engine<3>::reorder_by_cell();
+// The members defined here, for D = 2 and 3.
+#define FREECOOL_ENGINE_LAYOUT(D) \
+  template double Engine<D>::packing_fraction() const; \
+  template void Engine<D>::set_list_geometry(); \
+  template void Engine<D>::set_layout(double); \
+  template bool Engine<D>::layout_wanted(bool&) const; \
+  template void Engine<D>::relayout_cells(); \
+  template void Engine<D>::reorder_by_cell();
+FREECOOL_ENGINE_LAYOUT(2)
+FREECOOL_ENGINE_LAYOUT(3)
+#undef FREECOOL_ENGINE_LAYOUT
 
 }  // namespace freecool::particles

@@ -112,23 +112,19 @@ double Engine<D>::take_pressure(double true_time) {
   return pressure;
 }
 
-template double Engine<2>::current_time() const;
-template double Engine<2>::next_event_time() const;
-template double Engine<2>::kinetic_energy() const;
-template std::array<double, 2> Engine<2>::total_momentum() const;
-template void Engine<2>::positions_at(double, std::vector<double>&) const;
-template void Engine<2>::velocities(std::vector<double>&) const;
-template Engine<2>::VelocityMoments Engine<2>::velocity_moments() const;
-template double Engine<2>::pressure_at(double) const;
-template double Engine<2>::take_pressure(double);
-template double Engine<3>::current_time() const;
-template double Engine<3>::next_event_time() const;
-template double Engine<3>::kinetic_energy() const;
-template std::array<double, 3> Engine<3>::total_momentum() const;
-template void Engine<3>::positions_at(double, std::vector<double>&) const;
-template void Engine<3>::velocities(std::vector<double>&) const;
-template Engine<3>::VelocityMoments Engine<3>::velocity_moments() const;
-template double Engine<3>::pressure_at(double) const;
-template double Engine<3>::take_pressure(double);
+// The members defined here, for D = 2 and 3.
+#define FREECOOL_ENGINE_OBSERVABLES(D) \
+  template double Engine<D>::current_time() const; \
+  template double Engine<D>::next_event_time() const; \
+  template double Engine<D>::kinetic_energy() const; \
+  template std::array<double, D> Engine<D>::total_momentum() const; \
+  template void Engine<D>::positions_at(double, std::vector<double>&) const; \
+  template void Engine<D>::velocities(std::vector<double>&) const; \
+  template Engine<D>::VelocityMoments Engine<D>::velocity_moments() const; \
+  template double Engine<D>::pressure_at(double) const; \
+  template double Engine<D>::take_pressure(double);
+FREECOOL_ENGINE_OBSERVABLES(2)
+FREECOOL_ENGINE_OBSERVABLES(3)
+#undef FREECOOL_ENGINE_OBSERVABLES
 
 }  // namespace freecool::particles

@@ -10,3 +10,4 @@ freecool_test(particles_pair_events_vector_test SOURCES pair_events_vector_test.
 target_compile_options(particles_pair_events_vector_test PRIVATE -ffp-contract=off)
 freecool_test(particles_calendar_queue_test SOURCES calendar_queue_test.cpp LIBS freecool_particles)
 freecool_test(particles_cell_grid_test SOURCES cell_grid_test.cpp LIBS freecool_particles)
+freecool_test(particles_renumbering_test SOURCES renumbering_test.cpp LIBS freecool_particles)
