@@ -1,5 +1,7 @@
 # Tests of the event-driven engine: two-body events, equilibrium physics against Henderson /
-# Carnahan-Starling / Enskog / B2, conservation laws, homogeneous cooling, runs and the CLI.
+# Carnahan-Starling / Enskog / B2, conservation laws, homogeneous cooling, runs and the CLI;
+# and the engine's mechanisms on their own: the vector prediction against predict_pair, the
+# calendar queue against a sorted reference, the cell grid against brute force, renumbering.
 freecool_test(particles_pair_events_test SOURCES pair_events_test.cpp LIBS freecool_particles)
 freecool_test(particles_equilibrium_test SOURCES equilibrium_test.cpp LIBS freecool_particles)
 freecool_test(particles_cooling_test SOURCES cooling_test.cpp LIBS freecool_particles freecool_stability)
