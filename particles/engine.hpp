@@ -143,19 +143,22 @@ class Engine {
  private:
   using Particle = ParticleRecord<D>;
   using Schedule = ScheduleRecord<D>;
+
+  // engine.cpp: construction, the event loop, its handlers, maintenance.
   void build_cells();
   void set_interaction();  // has_step_, width2_, range2_ from the parameters
-  // The checkpoint's table of fields (engine_checkpoint.cpp), for save (Self const) and load.
-  template <class Self, class Io>
-  static void checkpoint_fields(Self& engine, Io& io);
-  void set_layout(double skin);  // cells only (skin 0) or neighbour lists; allocates the cells
-  double packing_fraction() const;
-  // Automatic layout: switch between cells and lists when the run clusters or dilutes.
-  bool layout_wanted(bool& lists) const;
-  void relayout_cells();  // cell membership (list mode: anchors) from the positions, at now_
   void rebuild_all_events();
   void advance_particle(Particle& p) const;  // to now_
   std::array<double, D> position_now(const Particle& p) const;
+  void handle_pair_event(std::int32_t i);
+  void handle_cell_crossing(std::int32_t i);
+  void maintenance();  // rebase the clock; rescale velocities when T has fallen
+  bool is_inside(std::int32_t i, std::int32_t j) const { return partners_.contains(i, j); }
+  void set_inside(std::int32_t i, std::int32_t j, bool inside);
+  void insert_in_cell(std::int32_t i);
+  void remove_from_cell(std::int32_t i);
+
+  // pair_search.hpp: crossing predictions and neighbour searches.
   // The particle's next bookkeeping event: its cell crossing (cell mode) or the moment it
   // leaves the sphere of radius skin/2 around its anchor (list mode).
   void predict_crossing(std::int32_t i);
@@ -190,33 +193,39 @@ class Engine {
     const Schedule& s = schedule_[i];
     return lists_ ? std::min(s.pair_time, s.cross_time()) : s.pair_time;
   }
-  void handle_pair_event(std::int32_t i);
-  void handle_cell_crossing(std::int32_t i);
-  // List mode (Verlet lists on anchors): i's list holds every j with |a_i - a_j| < range +
-  // skin, a the positions at the last rebuild; a particle rebuilds its list when it has moved
-  // skin/2 from its anchor, so no pair can come within range unseen.
+  void scan_list(std::int32_t i);  // list mode, in vector blocks
+
+  // neighbour_lists.hpp: list mode (Verlet lists on anchors): i's list holds every j with
+  // |a_i - a_j| < range + skin, a the positions at the last update; a particle updates its
+  // list when it has moved skin/2 from its anchor, so no pair can come within range unseen.
   void handle_list_update(std::int32_t i);
   void build_all_lists();
-  void scan_list(std::int32_t i);
   void add_neighbours(std::int32_t i);  // from the anchor cells around i, both directions
   template <class Visit>  // visit(j) for every j != i with |a_i - a_j| < range + skin
   void for_each_within_list_range(std::int32_t i, Visit&& visit) const;
   // Wraps i's position into the box and sets its cell (and, in list mode, its anchor).
   void place_in_box(std::int32_t i);
-  void set_list_geometry();  // half_skin2_, list_range2_ from skin_ and the range
-  void maintenance();  // rebase the clock; rescale velocities when T has fallen
-  // Large N: cache hints for the events a few buckets ahead (prefetch_step, once per event).
+
+  // prefetch.hpp: cache hints.
+  // Large N: the events a few buckets ahead (prefetch_step, once per event).
   void prefetch_step();
   void prefetch_advance();  // one visit of the next lane
   void prefetch_cells(std::int32_t i) const;
   void prefetch_list(std::int32_t i) const;  // i's neighbour list (list mode)
   void prefetch_neighbours(std::int32_t i) const;  // the records on i's list (list mode)
+
+  // engine_layout.cpp: cells or lists, and renumbering.
+  void set_layout(double skin);  // cells only (skin 0) or neighbour lists; allocates the cells
+  void set_list_geometry();  // half_skin2_, list_range2_ from skin_ and the range
+  double packing_fraction() const;
+  // Automatic layout: switch between cells and lists when the run clusters or dilutes.
+  bool layout_wanted(bool& lists) const;
+  void relayout_cells();  // cell membership (list mode: anchors) from the positions, at now_
   void reorder_by_cell();  // renumber particles along the cells (memory locality, large N)
 
-  bool is_inside(std::int32_t i, std::int32_t j) const { return partners_.contains(i, j); }
-  void set_inside(std::int32_t i, std::int32_t j, bool inside);
-  void insert_in_cell(std::int32_t i);
-  void remove_from_cell(std::int32_t i);
+  // engine_checkpoint.cpp: the checkpoint's table of fields, for save (Self const) and load.
+  template <class Self, class Io>
+  static void checkpoint_fields(Self& engine, Io& io);
 
   // The queue's host interface (calendar_queue.hpp): the queue links in the schedules, the
   // event time min(pair_time, cross_time), and a hint for the particles of the next events.
