@@ -1,4 +1,4 @@
-// Throughput of the event-driven engine (particles/engine.hpp) on the cases of issue 3:
+// Throughput of the event-driven engine (particles/engine.hpp) on its benchmark cases:
 // events/s (all kinds, cell crossings included), core collisions/s and bytes/particle, each
 // the median of several repeats after a warm-up from an equilibrated state (collisions/s also
 // with the range over the repeats: on a shared host the spread is part of the figure).
