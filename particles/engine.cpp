@@ -1,7 +1,7 @@
-// The event-driven engine (see engine.hpp): cells or neighbour lists (switched automatically),
-// one-event-per-particle lazy scheduling in a calendar queue, collision rules of
-// pair_events.hpp, velocity/clock rescaling, the invariant checker and checkpoint
-// serialisation. Physics: physics.md section 1.
+// The event-driven engine (engine.hpp): construction, the event loop and its handlers (pair
+// events with the collision rules of pair_events.hpp, cell crossings), and the maintenance that
+// rebases the clock and rescales velocities (physics.md section 1). The hot components are
+// included here, so that the whole event loop is one translation unit.
 #include "particles/engine.hpp"
 
 #include <fmt/core.h>
@@ -9,196 +9,23 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <immintrin.h>
 #include <stdexcept>
 
+#include "particles/layout_policy.hpp"
+#include "particles/neighbour_lists.hpp"
+#include "particles/pair_search.hpp"
+#include "particles/prefetch.hpp"
+
 namespace freecool::particles {
-
-void BinaryReader::take(void* out, std::size_t size) {
-  if (size > bytes_.size() - offset_) throw std::runtime_error("checkpoint: truncated or corrupt");
-  if (size == 0) return;  // an empty vector may have no storage at all
-  std::memcpy(out, bytes_.data() + offset_, size);
-  offset_ += size;
-}
-
-std::string InvariantReport::describe() const {
-  return fmt::format("{} overlapping pairs, {} pairs on the wrong side of their step, {} list or "
-                     "queue inconsistencies, smallest distance {:.17g}",
-                     overlapping_pairs, wrong_side_pairs, inconsistent_lists, smallest_distance);
-}
 
 namespace {
 // Rescale internal velocities when the internal temperature leaves [1e-2, 1e2].
 constexpr double rescale_below = 1e-2, rescale_above = 1e2;
-// Neighbour-list scans request their candidates' records first from this many particles on.
-constexpr std::int64_t list_prefetch_threshold = 16384;
-// Candidates per block of the vector filter of neighbour-list scans.
-constexpr int filter_lanes = 8;
-static_assert(filter_lanes >= 1 && filter_lanes < 32);  // a lane mask in one unsigned
-// Cell coordinates are 16-bit (the 3D schedule fits one cache line): at most this many cells
-// per side (a larger box gets larger cells).
-constexpr int max_cells_per_side = 32767;
-// Systems this large are renumbered along the cells at every maintenance (memory locality).
-constexpr std::int64_t reorder_threshold = 16384;
-// A 4-ary heap: half the depth of a binary one, its four children in one cache line.
-constexpr std::size_t heap_arity = 4;
-// Squared-distance margin beyond which a pair's explicit step state must be "outside".
-constexpr double state_lookup_margin = 1e-6;
 // Bounces closer to the tangent than this angle (radians) are reflected at this angle, so that
 // the reflected normal velocity is far above round-off (see handle_pair_event).
 constexpr double grazing_bounce_floor = 1e-5;
 constexpr double grazing_bounce_floor2 = grazing_bounce_floor * grazing_bounce_floor;
-// Relative margin on the squared list range: a particle is re-anchored when round-off may have
-// carried it a hair beyond skin/2.
-constexpr double list_range_margin = 1e-9;
-
-// Square roots of a GCC vector of doubles, in the widest instructions the build has (each
-// lane correctly rounded, as std::sqrt).
-template <class V>
-inline void vector_sqrt(V& x) {  // in place: a 64-byte vector passed by value changes the ABI
-  static_assert(sizeof(V) % 16 == 0);
-#if defined(__AVX512F__)
-  if constexpr (sizeof(V) % 64 == 0) {
-    __m512d part[sizeof(V) / 64];
-    std::memcpy(part, &x, sizeof(V));
-    // (The masked form: GCC 12 warns about the unmasked one's undefined pass-through.)
-    for (auto& v : part) v = _mm512_mask_sqrt_pd(v, __mmask8(0xff), v);
-    std::memcpy(&x, part, sizeof(V));
-    return;
-  }
-#endif
-#if defined(__AVX__)
-  if constexpr (sizeof(V) % 32 == 0) {
-    __m256d part[sizeof(V) / 32];
-    std::memcpy(part, &x, sizeof(V));
-    for (auto& v : part) v = _mm256_sqrt_pd(v);
-    std::memcpy(&x, part, sizeof(V));
-    return;
-  }
-#endif
-  __m128d part[sizeof(V) / 16];
-  std::memcpy(part, &x, sizeof(V));
-  for (auto& v : part) v = _mm_sqrt_pd(v);
-  std::memcpy(&x, part, sizeof(V));
-}
-
-// Bit l set for each lane l of a vector compare's result (lanes of 64 bits, all ones or all
-// zeros) in one or two instructions: GCC 12 turns a lane-by-lane loop into an extraction and a
-// shift per lane.
-template <class M>
-inline unsigned lane_bits(const M& m) {
-  static_assert(sizeof(M) % 16 == 0 && sizeof(M) <= 64);
-  unsigned bits = 0;
-#if defined(__AVX512F__)
-  if constexpr (sizeof(M) == 64) {
-    __m512i v;
-    std::memcpy(&v, &m, sizeof v);
-    return unsigned(_mm512_test_epi64_mask(v, v));
-  }
-#endif
-#if defined(__AVX__)
-  if constexpr (sizeof(M) % 32 == 0) {
-    __m256d part[sizeof(M) / 32];
-    std::memcpy(part, &m, sizeof(M));
-    for (std::size_t k = 0; k < sizeof(M) / 32; ++k)
-      bits |= unsigned(_mm256_movemask_pd(part[k])) << (4 * k);
-    return bits;
-  }
-#endif
-  __m128d part[sizeof(M) / 16];
-  std::memcpy(part, &m, sizeof(M));
-  for (std::size_t k = 0; k < sizeof(M) / 16; ++k)
-    bits |= unsigned(_mm_movemask_pd(part[k])) << (2 * k);
-  return bits;
-}
-
-// The automatic neighbour-list skin (0: cells only) for a packing fraction: lists pay off once
-// a scan of the 3^D cells holds several times more candidates than the range sphere
-// (measured with bench_particles, see particles/README.md).
-double automatic_skin(int dimension, double packing_fraction) {
-  if (dimension == 3) return packing_fraction < 0.25 ? 0.0 : (packing_fraction < 0.4 ? 0.8 : 0.6);
-  return packing_fraction < 0.55 ? 0.0 : 0.8;
-}
-// Automatic layout in runs that cluster: cells -> lists when the searches meet on average more
-// candidates than this many times what a full search of the homogeneous gas would (the paper's
-// 2D gas: ~2.2, its clusters ~20), lists -> cells when there are more list updates than this
-// per pair event (particles flying through a dilute gas).
-constexpr double cluster_candidates_per_scan = 3.5;  // x the homogeneous full-scan count
-constexpr double gas_updates_per_pair_event = 3.0;
-constexpr double cluster_skin = 0.4;
-// Above this many particles the data no longer fit in the caches, and the engine fetches the
-// records of the coming events ahead of time (measured with bench_particles d).
-constexpr std::int64_t prefetch_threshold = 65536;
-// Large N: insertions more than this many buckets ahead (twice the prefetch window) are
-// deferred to a log of this size.
-constexpr std::int64_t defer_distance = 16;
-constexpr std::size_t pending_capacity = 128;
-// QueueLinks::slot of a particle not in a bucket list: in the current bucket's heap, in the
-// overflow list, or in the log of deferred insertions.
-constexpr std::int32_t slot_heap = -1, slot_overflow = -2, slot_deferred = -3;
-// The 3^D block of cells around a cell in a fixed order: entry k = a0 + 3 a1 + 9 a2 is the
-// cell at offset a_d - 1 along axis d (scan_cells' bit layout, for_each_neighbour_cell's order).
-constexpr std::array<std::array<std::uint8_t, 3>, 27> cell_places = [] {
-  std::array<std::array<std::uint8_t, 3>, 27> places{};
-  for (int k = 0; k < 27; ++k)
-    places[k] = {std::uint8_t(k % 3), std::uint8_t(k / 3 % 3), std::uint8_t(k / 9)};
-  return places;
-}();
-
-// The cells of a slab in scan_cells' layout (cell_places): those whose a_axis is 1 + side.
-template <int D>
-constexpr std::uint32_t slab_bits(int axis, int side) {
-  std::uint32_t mask = 0;
-  for (int k = 0; k < (D == 2 ? 9 : 27); ++k)
-    if (cell_places[k][axis] == 1 + side) mask |= 1u << k;
-  return mask;
-}
-
-// Cell coordinate c + side (side = +-1) on a periodic axis of n cells, by integer masks (the
-// direction is unpredictable).
-inline int step_cell(int c, int side, int n) {
-  c += side;
-  c += n & -int(c < 0);
-  return c & -int(c != n);
-}
 }  // namespace
-
-// Calls visit(cell index, periodic shift[D]) for the 3^D cells around `cell` (itself included);
-// the shift is what must be subtracted from a position in that cell to bring it next to `cell`
-// across the periodic boundary.
-template <int D>
-template <class Visit>
-void Engine<D>::for_each_neighbour_cell(const std::int16_t* cell, Visit&& visit) const {
-  const int n = cells_per_side_;
-  std::int32_t coord[D][3];
-  double shift[D][3];
-  block_of(cell, coord, shift);
-  for (int k = 0; k < (D == 2 ? 9 : 27); ++k) {
-    const std::uint8_t* a = cell_places[k].data();
-    std::int32_t index = coord[D - 1][a[D - 1]];
-    for (int d = D - 2; d >= 0; --d) index = index * n + coord[d][a[d]];
-    double s[D];
-    for (int d = 0; d < D; ++d) s[d] = shift[d][a[d]];
-    visit(index, static_cast<const double*>(s));
-  }
-}
-
-template <int D>
-void Engine<D>::block_of(const std::int16_t* cell, std::int32_t (&coord)[D][3],
-                         double (&shift)[D][3]) const {
-  // By arithmetic rather than branches: whether a cell is at the box's edge is unpredictable.
-  const int n = cells_per_side_;
-  for (int d = 0; d < D; ++d) {
-    const std::int32_t c = cell[d];
-    const std::int32_t low = -std::int32_t(c == 0), high = -std::int32_t(c == n - 1);  // 0 or -1
-    coord[d][0] = c - 1 + (n & low);
-    coord[d][1] = c;
-    coord[d][2] = (c + 1) & ~high;
-    shift[d][0] = double(low) * box_side_;
-    shift[d][1] = 0.0;
-    shift[d][2] = double(-high) * box_side_;
-  }
-}
 
 template <int D>
 Engine<D>::Engine(const EngineParameters& parameters, std::span<const double> positions,
@@ -227,7 +54,7 @@ Engine<D>::Engine(const EngineParameters& parameters, std::span<const double> po
       if (x >= box_side_) x = 0.0;
       p.position[d] = x;
       p.velocity[d] = velocities[i * D + d];
-      s.cell[d] = std::int16_t(std::min(int(x / cell_side_), cells_per_side_ - 1));
+      s.cell[d] = std::int16_t(std::min(int(x / grid_.cell_side()), grid_.cells_per_side() - 1));
     }
     p.time = 0.0;
     s.pair_time = never;
@@ -248,8 +75,8 @@ Engine<D>::Engine(const EngineParameters& parameters, std::span<const double> po
     for (std::int32_t i = 0; i < count_; ++i) {
       const Particle& p = particles_[i];
       // Neighbour cells (all 3^D), pairs j > i.
-      for_each_neighbour_cell(schedule_[i].cell, [&](std::int32_t cell, const double* shift) {
-        for (std::int32_t j = cell_head_[cell]; j >= 0; j = particles_[j].next_in_cell) {
+      grid_.for_each_neighbour_cell(schedule_[i].cell, [&](std::int32_t cell, const double* shift) {
+        for (std::int32_t j = grid_.head(cell); j >= 0; j = particles_[j].next_in_cell) {
           if (j <= i) continue;
           double r2 = 0.0;
           for (int d = 0; d < D; ++d) {
@@ -273,114 +100,31 @@ template <int D>
 void Engine<D>::build_cells() {
   const auto& P = parameters_;
   if (!(box_side_ > 0.0)) throw std::invalid_argument("Engine: box side must be positive");
-  has_step_ = P.phi != 0.0;
+  set_interaction();
   if (has_step_ && !(P.width > 1.0)) throw std::invalid_argument("Engine: step width must be > 1");
-  width2_ = P.width * P.width;
-  const double range = has_step_ ? P.width : 1.0;
-  range2_ = range * range;
   set_layout(P.neighbour_skin < 0.0 ? automatic_skin(D, packing_fraction()) : P.neighbour_skin);
 }
 
 template <int D>
-double Engine<D>::packing_fraction() const {
-  return double(count_) / std::pow(box_side_, D) * (D == 2 ? M_PI / 4.0 : M_PI / 6.0);
-}
-
-template <int D>
-void Engine<D>::set_list_geometry() {
+void Engine<D>::set_interaction() {
+  has_step_ = parameters_.phi != 0.0;
+  width2_ = parameters_.width * parameters_.width;
   const double range = has_step_ ? parameters_.width : 1.0;
-  half_skin2_ = 0.25 * skin_ * skin_;
-  list_range2_ = (range + skin_) * (range + skin_) * (1.0 + list_range_margin);
-}
-
-template <int D>
-void Engine<D>::set_layout(double skin) {
-  const auto& P = parameters_;
-  const double range = has_step_ ? P.width : 1.0;
-  const double density = double(count_) / std::pow(box_side_, D);
-  // Lists need at least 3 anchor cells of side range + skin per box side.
-  lists_ = skin > 0.0 && std::floor(box_side_ / (range + skin)) >= 3.0;
-  skin_ = lists_ ? skin : 0.0;
-  set_list_geometry();
-  double side = range;
-  if (lists_) {
-    side = std::max(range + skin_, P.cell_side);
-  } else if (P.cell_side > 0.0) {
-    side = std::max(P.cell_side, range);
-  } else {
-    // Cells of the interaction range in dense systems; in dilute ones larger cells, so that
-    // cell crossings do not swamp the collisions (issue 3). Per distance travelled, crossings
-    // cost ~ 1/side and the searches after pair events ~ (pair events per distance, which grow
-    // as range^(D-1)) x side^D, so the best side goes as range^(-(D-1)/(D+1)): the occupancy
-    // as range^(-D(D-1)/(D+1)). The prefactor, 0.25 particles per cell for hard particles, is
-    // a measured optimum of bench_particles (3D nu = 0.0052 ... 0.5); the range dependence
-    // matched the measured optimum of the 3D shoulder case (c) (0.14 per cell at range 1.5).
-    const double occupancy = 0.25 * std::pow(range, -double(D * (D - 1)) / double(D + 1));
-    const double side_for_occupancy = std::pow(occupancy / density, 1.0 / D);
-    side = std::max(range, std::min(side_for_occupancy, box_side_ / 3.0));
-  }
-  cells_per_side_ = int(std::min(std::floor(box_side_ / side), double(max_cells_per_side)));
-  if (cells_per_side_ < 3)
-    throw std::invalid_argument(fmt::format(
-        "Engine: the box side {:.6g} must be at least 3 interaction ranges ({:.6g})", box_side_,
-        range));
-  // Keep the cell grid within a few cells per particle (memory).
-  while (std::pow(double(cells_per_side_), D) > 8.0 * double(count_) + 64.0 && cells_per_side_ > 3)
-    --cells_per_side_;
-  cell_side_ = box_side_ / cells_per_side_;
-  std::size_t cells = 1;
-  for (int d = 0; d < D; ++d) cells *= std::size_t(cells_per_side_);
-  reserve_on_huge_pages(cell_head_, cells);
-  cell_head_.assign(cells, -1);
-  size_occupancy();
-}
-
-template <int D>
-void Engine<D>::size_occupancy() {
-  occupied_stride_ = std::size_t(cells_per_side_ + 2 + 7) / 8 + 8;
-  occupied_.assign(cell_head_.size() / std::size_t(cells_per_side_) * occupied_stride_, 0);
-}
-
-template <int D>
-void Engine<D>::set_occupied(const std::int16_t* cell, bool occupied) {
-  std::size_t row = 0;
-  for (int d = D - 1; d >= 1; --d) row = row * std::size_t(cells_per_side_) + std::size_t(cell[d]);
-  std::uint8_t* bits = occupied_.data() + row * occupied_stride_;
-  auto put = [&](int bit) {
-    const std::uint8_t mask = std::uint8_t(1u << (bit & 7));
-    bits[bit >> 3] = occupied ? std::uint8_t(bits[bit >> 3] | mask) : std::uint8_t(bits[bit >> 3] & ~mask);
-  };
-  put(cell[0] + 1);
-  if (cell[0] == cells_per_side_ - 1) put(0);
-  if (cell[0] == 0) put(cells_per_side_ + 1);
-}
-
-template <int D>
-void Engine<D>::clear_cells() {
-  std::fill(cell_head_.begin(), cell_head_.end(), -1);
-  std::fill(occupied_.begin(), occupied_.end(), std::uint8_t(0));
-}
-
-
-template <int D>
-std::int32_t Engine<D>::cell_index(const std::int16_t* cell) const {
-  std::int32_t index = cell[D - 1];
-  for (int d = D - 2; d >= 0; --d) index = index * cells_per_side_ + cell[d];
-  return index;
+  range2_ = range * range;
 }
 
 template <int D>
 void Engine<D>::insert_in_cell(std::int32_t i) {
   Particle& p = particles_[i];
   Schedule& s = schedule_[i];
-  const std::int32_t c = cell_index(s.cell);
+  const std::int32_t c = grid_.index(s.cell);
   s.previous_in_cell = -1;
-  p.next_in_cell = cell_head_[c];
+  p.next_in_cell = grid_.head(c);
   if (p.next_in_cell >= 0)
     schedule_[p.next_in_cell].previous_in_cell = i;
   else
-    set_occupied(s.cell, true);
-  cell_head_[c] = i;
+    grid_.set_occupied(s.cell, true);
+  grid_.head(c) = i;
 }
 
 template <int D>
@@ -390,13 +134,11 @@ void Engine<D>::remove_from_cell(std::int32_t i) {
   if (s.previous_in_cell >= 0) {
     particles_[s.previous_in_cell].next_in_cell = p.next_in_cell;
   } else {
-    cell_head_[cell_index(s.cell)] = p.next_in_cell;
-    if (p.next_in_cell < 0) set_occupied(s.cell, false);
+    grid_.head(grid_.index(s.cell)) = p.next_in_cell;
+    if (p.next_in_cell < 0) grid_.set_occupied(s.cell, false);
   }
   if (p.next_in_cell >= 0) schedule_[p.next_in_cell].previous_in_cell = s.previous_in_cell;
 }
-
-// ---- explicit step state ------------------------------------------------------------------
 
 template <int D>
 void Engine<D>::set_inside(std::int32_t i, std::int32_t j, bool inside) {
@@ -408,384 +150,6 @@ void Engine<D>::set_inside(std::int32_t i, std::int32_t j, bool inside) {
     --inside_pairs_;
   }
 }
-
-// ---- neighbour lists (list mode) -----------------------------------------------------------
-
-template <int D>
-void Engine<D>::place_in_box(std::int32_t i) {
-  // Positions are at most skin/2 outside the box (list mode), so one period suffices.
-  Particle& p = particles_[i];
-  for (int d = 0; d < D; ++d) {
-    double x = p.position[d];
-    if (x < 0.0) x += box_side_;
-    else if (x >= box_side_) x -= box_side_;
-    if (!(x >= 0.0 && x < box_side_)) x = 0.0;  // -tiny + L rounded to L
-    p.position[d] = x;
-    schedule_[i].cell[d] = std::int16_t(std::min(int(x / cell_side_), cells_per_side_ - 1));
-    if (lists_) anchor_[i][d] = x;
-  }
-}
-
-template <int D>
-template <class Visit>
-void Engine<D>::for_each_within_list_range(std::int32_t i, Visit&& visit) const {
-  const auto& a = anchor_[i];
-  // The first particle of each cell is requested from memory before the walks start.
-  constexpr int cells = D == 2 ? 9 : 27;
-  std::int32_t heads[cells];
-  double shifts[cells][D];
-  int n = 0;
-  for_each_neighbour_cell(schedule_[i].cell, [&](std::int32_t cell, const double* shift) {
-    heads[n] = cell_head_[cell];
-    const std::int32_t first = heads[n] & ~(heads[n] >> 31);  // an empty cell requests particle 0
-    __builtin_prefetch(&particles_[first]);
-    __builtin_prefetch(&anchor_[first]);
-    for (int d = 0; d < D; ++d) shifts[n][d] = shift[d];
-    ++n;
-  });
-  for (int k = 0; k < n; ++k)
-    for (std::int32_t j = heads[k]; j >= 0; j = particles_[j].next_in_cell) {
-      if (j == i) continue;
-      double r2 = 0.0;
-      for (int d = 0; d < D; ++d) {
-        const double r = a[d] - anchor_[j][d] - shifts[k][d];
-        r2 += r * r;
-      }
-      if (r2 < list_range2_) visit(j);
-    }
-}
-
-template <int D>
-void Engine<D>::add_neighbours(std::int32_t i) {
-  for_each_within_list_range(i, [&](std::int32_t j) { neighbours_.add(i, j); });
-}
-
-template <int D>
-void Engine<D>::build_all_lists() {
-  anchor_.resize(count_);
-  list_mark_.assign(count_, 0);
-  for (std::int32_t i = 0; i < count_; ++i) place_in_box(i);
-  neighbours_ = PairLists<std::uint16_t>(count_, 16, "neighbours");
-  // Each pair once: add_neighbours(i) enters both directions, so it must see only the
-  // particles before i: they enter the cells one by one.
-  clear_cells();
-  for (std::int32_t i = 0; i < count_; ++i) {
-    add_neighbours(i);
-    insert_in_cell(i);
-  }
-  // The cell lists now run in descending order; rebuild them ascending (determinism does not
-  // depend on it, but the scans of the checker and of renumbering are cheaper in order).
-  clear_cells();
-  for (std::int32_t i = count_; i-- > 0;) insert_in_cell(i);
-}
-
-template <int D>
-void Engine<D>::handle_list_update(std::int32_t i) {
-  Particle& p = particles_[i];
-  now_ = schedule_[i].cross_time();
-  advance_particle(p);
-  remove_from_cell(i);
-  place_in_box(i);
-  insert_in_cell(i);
-  // The new list from the anchor cells. Most neighbours stay (a particle moves skin/2 between
-  // updates): only those that left or joined change the other lists.
-  // The old neighbours are marked; a mark still set after the walk is a neighbour that left.
-  // Every mark is cleared again before returning.
-  const std::int32_t* old_list = neighbours_.begin(i);
-  const int old_count = neighbours_.size(i);
-  for (int k = 0; k < old_count; ++k) list_mark_[old_list[k]] = 1;
-  fresh_list_.clear();
-  for_each_within_list_range(i, [&](std::int32_t j) {
-    fresh_list_.push_back(j);
-    if (list_mark_[j])
-      list_mark_[j] = 0;  // stays: j's list already holds i
-    else
-      neighbours_.add_one(j, i);
-  });
-  old_list = neighbours_.begin(i);  // add_one may have grown the storage
-  for (int k = 0; k < old_count; ++k)
-    if (list_mark_[old_list[k]]) {
-      neighbours_.remove_one(old_list[k], i);
-      list_mark_[old_list[k]] = 0;
-    }
-  neighbours_.set_own(i, fresh_list_.data(), int(fresh_list_.size()));
-  ++counts_.list_updates;
-  // A full search, bounded by the next update (events beyond the old bound were not kept).
-  schedule_[i].pair_time = never;
-  predict_crossing(i);
-  scan_list(i);
-  queue_update(i);
-}
-
-// ---- event queue -----------------------------------------------------------------------------
-
-template <int D>
-std::int64_t Engine<D>::bucket_of(double time) const {
-  const double b = std::floor(time * inverse_bucket_width_);
-  if (!(b < 4e18)) return std::numeric_limits<std::int64_t>::max();  // never (or far away)
-  return std::int64_t(b);
-}
-
-template <int D>
-void Engine<D>::list_push(std::int32_t& head, std::int32_t i, std::int32_t slot) {
-  QueueLinks& own = links(i);
-  own.previous = -1;
-  own.next = head;
-  // The old head (if any) points back to i; for an empty list the store goes to a spare link
-  // instead. The address is chosen by integer masks, not a branch (whether the bucket is empty
-  // is unpredictable), and nothing is loaded (the old head's line may be far).
-  const auto empty = std::uintptr_t(std::intptr_t(head >> 31));  // all ones if empty, else 0
-  const auto old_head = reinterpret_cast<std::uintptr_t>(&links(head & ~std::int32_t(empty)));
-  const auto spare = reinterpret_cast<std::uintptr_t>(&spare_links_);
-  reinterpret_cast<QueueLinks*>((old_head & ~empty) | (spare & empty))->previous = i;
-  head = i;
-  own.slot = slot;
-}
-
-template <int D>
-void Engine<D>::list_remove(std::int32_t& head, std::int32_t i) {
-  const std::int32_t previous = links(i).previous, next = links(i).next;
-  if (previous >= 0)
-    links(previous).next = next;
-  else
-    head = next;
-  if (next >= 0) links(next).previous = previous;
-}
-
-template <int D>
-void Engine<D>::heap_push(std::int32_t i, double time) {
-  heap_.push_back({time, i});
-  links(i).slot = slot_heap;
-  heap_sift_up(heap_.size() - 1);
-}
-
-template <int D>
-void Engine<D>::heap_remove(std::int32_t i) {
-  const std::size_t k = std::size_t(links(i).next);  // its place in the heap
-  const HeapEntry last = heap_.back();
-  heap_.pop_back();
-  if (k >= heap_.size()) return;
-  const double old = heap_[k].time;
-  heap_[k] = last;
-  links(last.particle).next = std::int32_t(k);
-  if (last.time < old)
-    heap_sift_up(k);
-  else
-    heap_sift_down(k);
-}
-
-template <int D>
-void Engine<D>::heap_sift_up(std::size_t k) {
-  const HeapEntry entry = heap_[k];
-  while (k > 0) {
-    const std::size_t parent = (k - 1) / heap_arity;
-    if (!(entry.time < heap_[parent].time)) break;
-    heap_[k] = heap_[parent];
-    links(heap_[k].particle).next = std::int32_t(k);
-    k = parent;
-  }
-  heap_[k] = entry;
-  links(entry.particle).next = std::int32_t(k);
-}
-
-template <int D>
-void Engine<D>::heap_sift_down(std::size_t k) {
-  const HeapEntry entry = heap_[k];
-  const std::size_t n = heap_.size();
-  while (true) {
-    const std::size_t first = heap_arity * k + 1;
-    if (first >= n) break;
-    std::size_t child;
-    if (first + heap_arity <= n) {
-      // Branch-free minimum of four (the comparisons are unpredictable).
-      const HeapEntry* c = heap_.data() + first;
-      const std::size_t a = first + (c[1].time < c[0].time);
-      const std::size_t b = first + 2 + (c[3].time < c[2].time);
-      child = heap_[b].time < heap_[a].time ? b : a;
-    } else {
-      child = first;
-      for (std::size_t c = first + 1; c < n; ++c)
-        if (heap_[c].time < heap_[child].time) child = c;
-    }
-    if (!(heap_[child].time < entry.time)) break;
-    heap_[k] = heap_[child];
-    links(heap_[k].particle).next = std::int32_t(k);
-    k = child;
-  }
-  heap_[k] = entry;
-  links(entry.particle).next = std::int32_t(k);
-}
-
-template <int D>
-void Engine<D>::queue_insert(std::int32_t i) {
-  const double time = event_time(i);
-  queue_insert(i, time, bucket_of(time));
-}
-
-template <int D>
-void Engine<D>::queue_insert(std::int32_t i, double time, std::int64_t b) {
-  if (b <= base_bucket_)
-    heap_push(i, time);
-  else if (b - base_bucket_ > bucket_mask_)
-    list_push(overflow_head_, i, slot_overflow);
-  else if (!prefetch_ahead_ || b - base_bucket_ <= defer_distance)
-    list_push(bucket_head_[b & bucket_mask_], i, std::int32_t(b & bucket_mask_));
-  else {
-    links(i).slot = slot_deferred;
-    links(i).next = std::int32_t(pending_.size());
-    pending_.push_back({b, i, 0});
-    pending_first_bucket_ = std::min(pending_first_bucket_, b);
-    if (pending_.size() == pending_capacity) flush_pending();
-  }
-}
-
-template <int D>
-void Engine<D>::flush_pending() {
-  // Software-pipelined: the bucket head of entry k + far and the node of the head of entry
-  // k + near are requested while entry k is linked.
-  constexpr std::size_t far = 16, near = 8;
-  const PendingInsert* e = pending_.data();
-  const std::size_t n = pending_.size();
-  auto head = [&](std::size_t k) -> std::int32_t& {
-    return bucket_head_[e[k].bucket & bucket_mask_];
-  };
-  auto request_head_node = [&](std::size_t k) {
-    const std::int32_t h = head(k);
-    if (h >= 0) __builtin_prefetch(&links(h), 1);
-  };
-  for (std::size_t k = 0; k < std::min(n, far); ++k) __builtin_prefetch(&head(k), 1);
-  for (std::size_t k = 0; k < std::min(n, near); ++k) request_head_node(k);
-  for (std::size_t k = 0; k < n; ++k) {
-    if (k + far < n) __builtin_prefetch(&head(k + far), 1);
-    if (k + near < n) request_head_node(k + near);
-    const std::int32_t i = e[k].particle;
-    // Entries whose particle has been removed or re-queued since are void.
-    if (links(i).slot != slot_deferred || links(i).next != std::int32_t(k)) continue;
-    list_push(head(k), i, std::int32_t(e[k].bucket & bucket_mask_));
-  }
-  pending_.clear();
-  pending_first_bucket_ = std::numeric_limits<std::int64_t>::max();
-}
-
-template <int D>
-void Engine<D>::queue_remove(std::int32_t i) {
-  const std::int32_t slot = links(i).slot;
-  if (slot == slot_heap)
-    heap_remove(i);
-  else if (slot == slot_deferred)
-    links(i).next = -1;  // its log entry is void
-  else if (slot == slot_overflow)
-    list_remove(overflow_head_, i);
-  else
-    list_remove(bucket_head_[slot], i);
-}
-
-template <int D>
-void Engine<D>::queue_update(std::int32_t i) {
-  const double time = event_time(i);
-  const std::int64_t b = bucket_of(time);
-  if (links(i).slot == slot_heap && b <= base_bucket_) {
-    const std::size_t k = std::size_t(links(i).next);
-    const double old = heap_[k].time;
-    heap_[k].time = time;
-    if (time < old)
-      heap_sift_up(k);
-    else
-      heap_sift_down(k);
-  } else {
-    queue_remove(i);
-    queue_insert(i, time, b);
-  }
-  if (heap_.empty()) queue_refill();
-}
-
-template <int D>
-void Engine<D>::redistribute_overflow() {
-  std::int32_t j = overflow_head_;
-  while (j >= 0) {
-    const std::int32_t next = links(j).next;
-    if (bucket_of(event_time(j)) - base_bucket_ <= bucket_mask_) {
-      list_remove(overflow_head_, j);
-      queue_insert(j);
-    }
-    j = next;
-  }
-}
-
-template <int D>
-void Engine<D>::queue_refill() {
-  std::int64_t empty_buckets = 0;
-  while (heap_.empty()) {
-    if (empty_buckets > bucket_mask_) {
-      // A whole year of empty buckets: jump to the earliest waiting event.
-      flush_pending();
-      std::int64_t earliest = std::numeric_limits<std::int64_t>::max();
-      for (std::int32_t j = overflow_head_; j >= 0; j = links(j).next)
-        earliest = std::min(earliest, bucket_of(event_time(j)));
-      if (earliest == std::numeric_limits<std::int64_t>::max()) return;  // nothing will happen
-      base_bucket_ = earliest;
-      redistribute_overflow();
-      empty_buckets = 0;
-      continue;
-    }
-    ++base_bucket_;
-    ++empty_buckets;
-    if (base_bucket_ + std::int64_t(prefetch_lanes) >= pending_first_bucket_) flush_pending();
-    if ((base_bucket_ & bucket_mask_) == 0) redistribute_overflow();
-    std::int32_t& head = bucket_head_[base_bucket_ & bucket_mask_];
-    for (std::int32_t j = head; j >= 0;) {
-      if (!prefetch_ahead_) {
-        // These are the next few events: request their records (and lists) now, while the
-        // events before them run (small N, where no lanes run ahead: 3D nu = 0.5 / 0.3, N =
-        // 32000, +6% / +4%; 2D N = 1e4 +3.6%; medians of 12 alternating segment pairs).
-        __builtin_prefetch(&schedule_[j]);
-        __builtin_prefetch(&particles_[j]);
-        if (lists_) prefetch_list(j);
-      }
-      const std::int32_t next = links(j).next;
-      heap_push(j, event_time(j));
-      j = next;
-    }
-    head = -1;
-  }
-}
-
-template <int D>
-void Engine<D>::queue_build() {
-  // Bucket width: three times the mean delay of the predicted events over N, so that about
-  // three events fall in each bucket near the front (fewer empty buckets to step over, a heap
-  // still tiny; measured with bench_particles, 1x to 6x differ by a few per cent); 2N buckets
-  // span about six mean delays.
-  double delay_sum = 0.0;
-  std::int64_t finite = 0;
-  for (std::int32_t i = 0; i < count_; ++i) {
-    const double t = event_time(i);
-    if (t < never) {
-      delay_sum += t - now_;
-      ++finite;
-    }
-  }
-  const double mean_delay = finite > 0 ? delay_sum / double(finite) : 0.0;
-  bucket_width_ = mean_delay > 0.0 ? 3.0 * mean_delay / double(finite) : 1.0;
-  inverse_bucket_width_ = 1.0 / bucket_width_;
-  std::int64_t buckets = 16;
-  while (buckets < 2 * count_) buckets *= 2;
-  bucket_mask_ = buckets - 1;
-  reserve_on_huge_pages(bucket_head_, std::size_t(buckets));
-  bucket_head_.assign(std::size_t(buckets), -1);
-  for (std::int32_t i = 0; i < count_; ++i) links(i) = {-1, -1, slot_overflow};
-  heap_.clear();
-  heap_.reserve(64);
-  overflow_head_ = -1;
-  pending_.clear();
-  pending_.reserve(pending_capacity);
-  pending_first_bucket_ = std::numeric_limits<std::int64_t>::max();
-  base_bucket_ = bucket_of(now_);
-  for (std::int32_t i = 0; i < count_; ++i) queue_insert(i);
-  queue_refill();
-}
-
-// ---- prediction ------------------------------------------------------------------------------
 
 template <int D>
 void Engine<D>::advance_particle(Particle& p) const {
@@ -803,376 +167,6 @@ std::array<double, D> Engine<D>::position_now(const Particle& p) const {
 }
 
 template <int D>
-void Engine<D>::predict_cell_crossing(std::int32_t i) {
-  const Particle& p = particles_[i];
-  auto& axis_time = schedule_[i].axis_time;
-  for (int d = 0; d < D; ++d) {
-    const double v = p.velocity[d];
-    const int forward = v > 0.0;
-    const double face = (schedule_[i].cell[d] + forward) * cell_side_;
-    // face - x forward, x - face backward (a negation is exact); by arithmetic, as the
-    // direction is unpredictable.
-    double distance = (face - p.position[d]) * double(2 * forward - 1);
-    distance = distance < 0.0 ? 0.0 : distance;
-    const double speed = std::abs(v);
-    axis_time[d] = speed > 0.0 ? p.time + distance / speed : never;
-  }
-  select_cell_crossing(i);
-}
-
-template <int D>
-void Engine<D>::select_cell_crossing(std::int32_t i) {
-  // By selects and arithmetic rather than branches: which axis wins is unpredictable.
-  Schedule& s = schedule_[i];
-  const auto& axis_time = s.axis_time;
-  double best = axis_time[0];
-  int axis = 0;
-  for (int d = 1; d < D; ++d) {
-    const bool earlier = axis_time[d] < best;
-    best = earlier ? axis_time[d] : best;
-    axis += (d - axis) & -int(earlier);
-  }
-  s.cross_axis = std::uint8_t(axis);
-}
-
-template <int D>
-void Engine<D>::predict_crossing(std::int32_t i) {
-  const Particle& p = particles_[i];
-  if (!lists_) {
-    predict_cell_crossing(i);
-    return;
-  }
-  // |x + v t - a| = skin/2 (p is at now_), the root without cancellation.
-  const auto& a = anchor_[i];
-  double along = 0.0, v2 = 0.0, d2 = 0.0;
-  for (int d = 0; d < D; ++d) {
-    const double s = p.position[d] - a[d];
-    along += s * p.velocity[d];
-    v2 += p.velocity[d] * p.velocity[d];
-    d2 += s * s;
-  }
-  const double room = half_skin2_ - d2;
-  double dt = never;
-  if (room <= 0.0) {
-    dt = 0.0;
-  } else if (v2 > 0.0) {
-    const double root = std::sqrt(along * along + v2 * room);
-    dt = along > 0.0 ? room / (along + root) : (root - along) / v2;
-  }
-  schedule_[i].axis_time[0] = p.time + dt;
-  schedule_[i].cross_axis = 0;
-}
-
-template <int D>
-inline void Engine<D>::consider_pair(std::int32_t i, const std::array<double, D>& position_i,
-                                     std::int32_t j, const double* shift, Best& best) {
-  const Particle& p = particles_[i];
-  const Particle& q = particles_[j];
-  const double bound = best.bound;
-  const double dt = now_ - q.time;
-  double r2 = 0.0, approach = 0.0, speed2 = 0.0;
-  for (int d = 0; d < D; ++d) {
-    const double r = position_i[d] - (q.position[d] + q.velocity[d] * dt) - shift[d];
-    const double v = p.velocity[d] - q.velocity[d];
-    r2 += r * r;
-    approach += r * v;
-    speed2 += v * v;
-  }
-  const bool inside = has_step_ && r2 < width2_ * (1.0 + state_lookup_margin) && is_inside(i, j);
-  if (!may_beat(bound, r2, approach, speed2, inside)) return;
-  const PairPrediction next = predict_pair(r2, approach, speed2, inside, has_step_, width2_);
-  if (next.kind == PairEventKind::none) return;
-  const double time = now_ + next.delay;
-  if (time < bound) best = {time, j, next.kind};
-}
-
-template <int D>
-inline bool Engine<D>::may_beat(double bound, double r2, double approach, double speed2,
-                                bool inside) const {
-  // Outside every boundary, a separating pair has no event, and an approaching one cannot reach
-  // the boundary ahead (core, or the step when there is one) before gap / (2 |r.v|) (the root's
-  // denominator is at most 2 |r.v|): skip pairs that cannot beat the best event found so far
-  // without a square root. One branch on the combined test (its parts are unpredictable).
-  const double window = bound - now_;
-  const double gap = r2 - (has_step_ ? width2_ : 1.0);
-  bool candidate = (approach < 0.0) & (gap <= -2.0 * approach * window);
-  if (has_step_ && r2 < width2_ * (1.0 + state_lookup_margin)) {
-    // Inside the step the pair meets the core (not before (r2 - 1) / (2 |r.v|), as above) or
-    // the step from inside; |r(t)|^2 is convex in t, so if it is still below omega^2 at the end
-    // of the window the step is not reached within it.
-    const bool core_possible = (approach < 0.0) & (r2 - 1.0 <= -2.0 * approach * window);
-    const bool step_possible = !(r2 + window * (2.0 * approach + window * speed2) < width2_);
-    candidate = inside ? (core_possible | step_possible) : candidate;
-  }
-  return candidate;
-}
-
-template <int D>
-void Engine<D>::scan_list(std::int32_t i) {
-  ++counts_.scans;
-  const Particle& p = particles_[i];
-  std::array<double, D> xi;
-  for (int d = 0; d < D; ++d) xi[d] = p.position[d];  // p is at now_
-  const std::int32_t* list = neighbours_.begin(i);
-  const int n = neighbours_.size(i);
-  // The candidates' records are requested first where they no longer stay in the cache (3D
-  // nu = 0.5, N = 32000: without it -6%); in small systems they do, and the requests only cost
-  // (the paper's case (a), N = 6400, in its clusters: +4% without them).
-  if (count_ >= list_prefetch_threshold)
-    for (int k = 0; k < n; ++k) __builtin_prefetch(&particles_[list[k]]);
-  // Each candidate's relative state, `filter_lanes` candidates at a time in vector form, with
-  // the minimum image handle_pair_event will use (same expressions, same rounding). Then a
-  // filter: the test of may_beat (the early rejection), with the pair state of each (a compare
-  // against the particle's partners) and the bound at the start of the block, which is only
-  // later than the bound each candidate meets in may_beat. The candidates it passes are
-  // offered in list order, so the result is exactly that of offering every candidate; the
-  // others cost no unpredictable branch.
-  constexpr int lanes = filter_lanes;
-  using vd = double __attribute__((vector_size(8 * lanes)));
-  using vm = long long __attribute__((vector_size(8 * lanes)));
-  const double half = 0.5 * box_side_;
-  const double boundary2 = has_step_ ? width2_ : 1.0;
-  const double near2 = width2_ * (1.0 + state_lookup_margin);
-  const std::int32_t* partners = partners_.begin(i);
-  const int partner_count = partners_.size(i);
-  for (int k = 0; k < n; k += lanes) {
-    // A last, partial block repeats its last candidate in the missing lanes, masked off below.
-    std::int32_t j[lanes];
-    const Particle* q[lanes];
-    const vd zero{};
-    vd dt;
-    for (int l = 0; l < lanes; ++l) {
-      j[l] = list[std::min(k + l, n - 1)];
-      q[l] = &particles_[j[l]];
-      dt[l] = q[l]->time;
-    }
-    // The bound at the start of the block: the filter's window, and the accept loop's bound.
-    Best best{search_bound(i), -1, PairEventKind::none};
-    const double window = best.bound - now_;
-    dt = now_ - dt;
-    vd r2 = zero, approach = zero, speed2 = zero;
-    for (int d = 0; d < D; ++d) {
-      vd qx, qv;
-      for (int l = 0; l < lanes; ++l) {
-        qx[l] = q[l]->position[d];
-        qv[l] = q[l]->velocity[d];
-      }
-      const vd dx = xi[d] - (qx + qv * dt);
-      const vd s = dx > half ? zero + box_side_ : (dx < -half ? zero - box_side_ : zero);
-      const vd r = dx - s;
-      const vd v = p.velocity[d] - qv;
-      r2 += r * r;
-      approach += r * v;
-      speed2 += v * v;
-    }
-    vm pass = (approach < 0.0) & (r2 - boundary2 <= -2.0 * approach * window);
-    vm near_inside{};
-    if (has_step_) {
-      vm jv;
-      for (int l = 0; l < lanes; ++l) jv[l] = j[l];
-      for (int m = 0; m < partner_count; ++m) near_inside |= jv == partners[m];
-      near_inside &= r2 < near2;
-      const vm core_possible = (approach < 0.0) & (r2 - 1.0 <= -2.0 * approach * window);
-      const vm step_possible = ~(r2 + window * (2.0 * approach + window * speed2) < width2_);
-      pass = near_inside ? (core_possible | step_possible) : pass;
-    }
-    unsigned bits = lane_bits(pass);
-    bits &= (1u << std::min(lanes, n - k)) - 1u;
-    if (bits == 0) continue;
-    // The predictions of the whole block in vector form: predict_pair's expressions, lane by
-    // lane the branch each lane would take, one square root and one division per lane (in
-    // clusters ~92% of the candidates that pass become the new best, so nearly every one is
-    // predicted). The one branch left to predict_pair itself: a separating pair that round-off
-    // put a hair past the rim.
-    const vm approaching = approach < 0.0;
-    const vm moving = speed2 > 0.0;
-    const vd gap_core = r2 - 1.0;
-    const vd disc_core = approach * approach - speed2 * gap_core;
-    const vm core = moving & (has_step_ ? near_inside : ~vm{}) & approaching & (disc_core > 0.0);
-    vd argument = disc_core, numerator = gap_core;
-    vm outward{}, inward{}, scalar{};
-    if (has_step_) {
-      const vd room = width2_ - r2;
-      const vd disc_out = approach * approach + speed2 * room;
-      const vd gap_step = r2 - width2_;
-      const vd disc_in = approach * approach - speed2 * gap_step;
-      outward = moving & near_inside & ~core;
-      inward = moving & ~near_inside & approaching & (disc_in > 0.0);
-      scalar = outward & ~approaching & (room <= 0.0);
-      argument = core ? disc_core : (outward ? (disc_out > 0.0 ? disc_out : zero) : disc_in);
-      numerator = core ? gap_core : (outward ? (approaching ? zero : room) : gap_step);
-    }
-    argument = argument > 0.0 ? argument : zero;
-    vd root = argument;
-    vector_sqrt(root);
-    // core / inward: gap / (-b + root); outward, b >= 0: room / (b + root); outward, b < 0:
-    // (-b + root) / v^2.
-    const vd forward = -approach + root;
-    numerator = outward & approaching ? forward : numerator;
-    const vd denominator =
-        outward ? (approaching ? speed2 : approach + root) : forward;
-    vd delay = numerator / denominator;
-    delay = (core | inward) & (numerator <= 0.0) ? zero : delay;
-    // The bound and the best event so far stay in registers through the block (accepting an
-    // event makes its time the bound: search_bound is min(pair_time, next update)); the
-    // schedule is written once, at the end of the block.
-    while (bits != 0) {
-      const int l = __builtin_ctz(bits);
-      bits &= bits - 1u;
-      const bool inside = (near_inside[l] & 1) != 0;
-      if (!may_beat(best.bound, r2[l], approach[l], speed2[l], inside)) continue;
-      PairPrediction next;
-      if (scalar[l] & 1) {
-        next = predict_pair(r2[l], approach[l], speed2[l], inside, has_step_, width2_);
-      } else if ((core[l] | outward[l] | inward[l]) & 1) {
-        next.delay = delay[l];
-        next.kind = (core[l] & 1) ? PairEventKind::core
-                                  : ((outward[l] & 1) ? PairEventKind::step_outward
-                                                      : PairEventKind::step_inward);
-      }
-      if (next.kind == PairEventKind::none) continue;
-      const double time = now_ + next.delay;
-      if (time < best.bound) best = {time, j[l], next.kind};
-    }
-    commit_best(i, best);
-  }
-  counts_.candidates += n;
-}
-
-template <int D>
-void Engine<D>::scan_neighbours(std::int32_t i, bool full, int axis, int side) {
-  if (lists_)
-    scan_list(i);
-  else
-    scan_cells<false>(i, -1, full, axis, side);
-}
-
-template <int D>
-void Engine<D>::scan_pair(std::int32_t i, std::int32_t j) {
-  bool same_cell = !lists_;
-  for (int d = 0; d < D; ++d) same_cell &= schedule_[i].cell[d] == schedule_[j].cell[d];
-  if (same_cell) {
-    // The same 3^D cells for both: gathered once, each candidate read once for the two (the
-    // predictions are those of two separate scans, made in the same order).
-    scan_cells<true>(i, j, true, 0, 0);
-  } else {
-    if (lists_) prefetch_list(j);  // while i's search runs (first loads miss when dense)
-    scan_neighbours(i, true, 0, 0);
-    scan_neighbours(j, true, 0, 0);
-  }
-}
-
-template <int D>
-inline std::uint32_t Engine<D>::slab_mask(int axis, int side) {
-  static constexpr auto masks = [] {
-    std::array<std::array<std::uint32_t, 2>, D> m{};
-    for (int d = 0; d < D; ++d) m[d] = {slab_bits<D>(d, -1), slab_bits<D>(d, 1)};
-    return m;
-  }();
-  return masks[axis][side > 0];
-}
-
-template <int D>
-template <bool pair>
-void Engine<D>::scan_cells(std::int32_t i, std::int32_t other, bool full, int axis, int side) {
-  counts_.scans += pair ? 2 : 1;
-  const Particle& p = particles_[i];
-  std::array<double, D> xi, xo{};
-  for (int d = 0; d < D; ++d) xi[d] = p.position[d];  // p is at now_
-  if constexpr (pair)
-    for (int d = 0; d < D; ++d) xo[d] = particles_[other].position[d];  // at now_ too
-  const int n = cells_per_side_;
-  const std::int16_t* cell = schedule_[i].cell;
-  std::int32_t coord[D][3];
-  double shift[D][3];
-  block_of(cell, coord, shift);
-  // Gather the occupied cells first: one load of the occupancy bits per row of three cells
-  // along x, then a visit of the set bits only (at the occupancies of dilute gases, "is this
-  // cell empty" is a coin toss the branch predictor keeps losing, and most cells are). Every
-  // row of the 3^D block is read, each into the bits of its cells at the fixed places
-  // a0 + 3 a1 + 9 a2 (a_d = 0, 1, 2 for c_d - 1, c_d, c_d + 1), and a slab keeps its cells by a
-  // mask: fixed loops, no per-row bookkeeping (these bits are in the cache, or requested ahead
-  // with the whole block by prefetch_cells).
-  constexpr int most = D == 2 ? 9 : 27;
-  std::uint32_t occupied = 0;
-  {
-    const int x = cell[0];  // bit x + 1 is cell x (padded rows)
-    const std::uint8_t* bits = occupied_.data() + (x >> 3);
-    const int bit_shift = x & 7;  // so that bits 0, 1, 2 are cells x - 1, x, x + 1
-    auto row_bits = [&](std::size_t offset) {
-      std::uint64_t word;
-      std::memcpy(&word, bits + offset, 8);
-      return std::uint32_t(word >> bit_shift) & 7u;
-    };
-    // A slab across y (z) reads its one row (plane) of rows again in place of the others,
-    // whose bits the slab's mask drops: the same line, no further miss in a large system.
-    const int slab_row = 1 + side;
-    const std::int32_t across_y = -std::int32_t(!full & (axis == 1));  // -1 or 0
-    const std::int32_t across_z = -std::int32_t(!full & (axis == 2));
-    std::size_t y_offset[3];
-    for (int a = 0; a < 3; ++a)
-      y_offset[a] = std::size_t(coord[1][a + ((slab_row - a) & across_y)]) * occupied_stride_;
-    if constexpr (D == 2) {
-      for (int a1 = 0; a1 < 3; ++a1) occupied |= row_bits(y_offset[a1]) << (3 * a1);
-    } else {
-      for (int a2 = 0; a2 < 3; ++a2) {
-        const std::size_t z_offset = std::size_t(coord[2][a2 + ((slab_row - a2) & across_z)]) *
-                                     std::size_t(n) * occupied_stride_;
-        for (int a1 = 0; a1 < 3; ++a1)
-          occupied |= row_bits(z_offset + y_offset[a1]) << (3 * a1 + 9 * a2);
-      }
-    }
-    if (!full) occupied &= slab_mask(axis, side);
-  }
-  std::int32_t heads[most];
-  std::uint8_t bit_of[most];
-  int found = 0;
-  while (occupied != 0) {
-    const int k = __builtin_ctz(occupied);
-    occupied &= occupied - 1u;
-    const std::uint8_t* a = cell_places[k].data();
-    std::int32_t index = coord[D - 1][a[D - 1]];
-    for (int d = D - 2; d >= 0; --d) index = index * n + coord[d][a[d]];
-    heads[found] = cell_head_[index];
-    __builtin_prefetch(&particles_[heads[found]]);  // occupied: a particle, not -1
-    bit_of[found] = std::uint8_t(k);
-    ++found;
-  }
-  std::int64_t candidates = 0;  // counted here, in a register (layout decisions)
-  // The bounds and best events so far in registers (accepting an event makes its time the
-  // bound: search_bound is the pair time in cell mode), written to the schedules at the end.
-  Best best_i{search_bound(i), -1, PairEventKind::none}, best_other{};
-  if constexpr (pair) best_other = {search_bound(other), -1, PairEventKind::none};
-  for (int k = 0; k < found; ++k) {
-    double s[D];
-    for (int d = 0; d < D; ++d) s[d] = shift[d][cell_places[bit_of[k]][d]];
-    std::int32_t j = heads[k];
-    do {
-      if (j != i) consider_pair(i, xi, j, s, best_i);
-      candidates += j != i;
-      if constexpr (pair) {
-        if (j != other) consider_pair(other, xo, j, s, best_other);
-        candidates += j != other;
-      }
-      j = particles_[j].next_in_cell;
-    } while (j >= 0);
-  }
-  commit_best(i, best_i);
-  if constexpr (pair) commit_best(other, best_other);
-  counts_.candidates += candidates;
-}
-
-template <int D>
-inline void Engine<D>::commit_best(std::int32_t i, const Best& best) {
-  if (best.partner < 0) return;
-  Schedule& ps = schedule_[i];
-  ps.pair_time = best.bound;
-  ps.partner = best.partner;
-  ps.partner_counter = particles_[best.partner].counter;
-  ps.pair_kind = best.kind;
-}
-
-template <int D>
 void Engine<D>::rebuild_all_events() {
   for (std::int32_t i = 0; i < count_; ++i) advance_particle(particles_[i]);
   if (lists_) build_all_lists();
@@ -1184,10 +178,8 @@ void Engine<D>::rebuild_all_events() {
     predict_crossing(i);  // first: in list mode it bounds the search
     scan_neighbours(i, true, 0, 0);
   }
-  queue_build();
+  queue_.build(*this, std::int32_t(count_), now_, prefetch_ahead_);
 }
-
-// ---- event processing -----------------------------------------------------------------------
 
 template <int D>
 void Engine<D>::handle_pair_event(std::int32_t i) {
@@ -1203,7 +195,7 @@ void Engine<D>::handle_pair_event(std::int32_t i) {
     advance_particle(p);
     ps.pair_time = never;
     scan_neighbours(i, true, 0, 0);
-    queue_update(i);
+    queue_.update(*this, i);
     return;
   }
   advance_particle(p);
@@ -1266,7 +258,7 @@ void Engine<D>::handle_pair_event(std::int32_t i) {
     ++counts_.grazing;
     ps.pair_time = never;
     scan_neighbours(i, true, 0, 0);
-    queue_update(i);
+    queue_.update(*this, i);
     return;
   }
   // Kinetic part of the pressure up to now, with the velocities before the event.
@@ -1327,8 +319,8 @@ void Engine<D>::handle_pair_event(std::int32_t i) {
   predict_crossing(i);  // first: in list mode it bounds the search
   predict_crossing(j);
   scan_pair(i, j);
-  queue_update(i);
-  queue_update(j);
+  queue_.update(*this, i);
+  queue_.update(*this, j);
 }
 
 template <int D>
@@ -1344,19 +336,19 @@ void Engine<D>::handle_cell_crossing(std::int32_t i) {
   // after wrapping). By arithmetic: the direction is unpredictable.
   const int up = p.velocity[axis] > 0.0;
   const int side = 2 * up - 1;
-  const int n = cells_per_side_;
+  const int n = grid_.cells_per_side();
   const int cell = step_cell(s.cell[axis], side, n);
   s.cell[axis] = std::int16_t(cell);
-  p.position[axis] = (cell + 1 - up) * cell_side_;
+  p.position[axis] = (cell + 1 - up) * grid_.cell_side();
   insert_in_cell(i);
   ++counts_.cell_crossing;
   // Only the slab of cells that has just come into range can hold new partners.
   scan_neighbours(i, false, axis, side);
   // On the face now, so the next face along this axis is one cell side away; the other axes'
   // crossings are unchanged.
-  s.axis_time[axis] = now_ + cell_side_ / std::abs(p.velocity[axis]);
+  s.axis_time[axis] = now_ + grid_.cell_side() / std::abs(p.velocity[axis]);
   select_cell_crossing(i);
-  queue_update(i);
+  queue_.update(*this, i);
 }
 
 template <int D>
@@ -1366,12 +358,12 @@ void Engine<D>::process_next() {
   } else if (lists_) {
     // Small systems on lists: the next events' particles are among the root's children, and
     // the first loads of their searches are their neighbour lists (they miss the L2 cache in
-    // dense systems): requested one event ahead (3D nu = 0.5, N = 32000: about +4%, median of
-    // 14 paired runs).
-    const std::size_t last = std::min<std::size_t>(heap_.size(), 1 + heap_arity);
-    for (std::size_t k = 1; k < last; ++k) prefetch_list(heap_[k].particle);
+    // dense systems): requested one event ahead.
+    const auto& heap = queue_.heap();
+    const std::size_t last = std::min<std::size_t>(heap.size(), 1 + queue_.heap_arity);
+    for (std::size_t k = 1; k < last; ++k) prefetch_list(heap[k].particle);
   }
-  const std::int32_t i = heap_[0].particle;
+  const std::int32_t i = queue_.top();
   const Schedule& s = schedule_[i];
   if (s.pair_time <= s.cross_time())
     handle_pair_event(i);
@@ -1380,168 +372,6 @@ void Engine<D>::process_next() {
   else
     handle_cell_crossing(i);
   if (++pops_since_maintenance_ >= maintenance_interval_) maintenance();
-}
-
-template <int D>
-void Engine<D>::prefetch_list(std::int32_t i) const {
-  const std::int32_t* list = neighbours_.begin(i);
-  const int reach = std::min(neighbours_.capacity(), 32);  // two cache lines at most
-  for (int offset = 0; offset < reach; offset += 16) __builtin_prefetch(list + offset);
-}
-
-template <int D>
-void Engine<D>::prefetch_step() {
-  // Two lane visits per event: each lane comes round every four events, so a node requested
-  // at one visit has arrived by the next (4 visits per event measured no faster).
-  prefetch_advance();
-  prefetch_advance();
-}
-
-template <int D>
-void Engine<D>::prefetch_advance() {
-  // The lanes walk the bucket lists of the next `prefetch_lanes` buckets side by side, one node
-  // per visit and lane, round robin: a node's record is read a whole round (several events)
-  // after it was requested, so no walk waits for memory. Each visit requests the records of the
-  // node it reaches (and, on lists, its neighbour list), and the cells (on lists, the
-  // neighbours' records) of the node reached at the visit before, whose schedule (list) has
-  // arrived by now. Hints only, never results: a lane whose node has left its bucket starts
-  // the bucket again, and a rebuilt queue (new bucket numbers) resets the lanes.
-  static_assert(defer_distance > std::int64_t(prefetch_lanes));
-  constexpr std::int64_t lanes = prefetch_lanes;
-  const std::size_t k = next_lane_;
-  next_lane_ = next_lane_ + 1 == prefetch_lanes ? 0 : next_lane_ + 1;
-  PrefetchLane& lane = lanes_[k];
-  if (lane.bucket <= base_bucket_ || lane.bucket > base_bucket_ + lanes) {
-    // Its bucket has been reached (or the queue was rebuilt): the lane's next bucket in the
-    // window (base, base + lanes], the one congruent to k.
-    const std::int64_t first = base_bucket_ + 1;
-    lane.bucket = first + ((std::int64_t(k) - first) % lanes + lanes) % lanes;
-    lane.node = -1;
-    lane.head_requested = true;
-    __builtin_prefetch(&bucket_head_[lane.bucket & bucket_mask_]);
-    return;
-  }
-  const std::int32_t slot = std::int32_t(lane.bucket & bucket_mask_);
-  std::int32_t j;
-  if (lane.head_requested) {
-    j = bucket_head_[slot];
-    lane.head_requested = false;
-  } else if (lane.node >= 0) {
-    j = links(lane.node).slot == slot ? links(lane.node).next : bucket_head_[slot];
-  } else {
-    j = -1;  // walked to the end
-  }
-  if (lane.node >= 0) {
-    if (lists_)
-      prefetch_neighbours(lane.node);
-    else
-      prefetch_cells(lane.node);
-  }
-  lane.node = j;
-  if (j < 0) return;
-  __builtin_prefetch(&particles_[j]);
-  __builtin_prefetch(&schedule_[j]);
-  if (lists_) prefetch_list(j);
-}
-
-template <int D>
-void Engine<D>::prefetch_neighbours(std::int32_t i) const {
-  // List mode, a visit after prefetch_list(i): the records of i's first neighbours (a dense
-  // gas's list holds ~15).
-  const std::int32_t* list = neighbours_.begin(i);
-  const int n = std::min(neighbours_.size(i), 24);
-  for (int k = 0; k < n; ++k) __builtin_prefetch(&particles_[list[k]]);
-}
-
-template <int D>
-void Engine<D>::prefetch_cells(std::int32_t i) const {
-  const Schedule& s = schedule_[i];
-  const int n = cells_per_side_;
-  std::int16_t c[D];
-  for (int d = 0; d < D; ++d) c[d] = s.cell[d];
-  if (s.cross_time() < s.pair_time) {
-    // A crossing: the neighbourhood of the cell it enters.
-    const int axis = s.cross_axis;
-    if (s.cross_time() < never)
-      c[axis] = std::int16_t(step_cell(c[axis], particles_[i].velocity[axis] > 0.0 ? 1 : -1, n));
-  } else if (s.partner >= 0) {
-    __builtin_prefetch(&particles_[s.partner]);
-    __builtin_prefetch(&schedule_[s.partner]);
-  }
-  // The rows of scan_cells' block: occupancy bits and both ends of the three cell heads.
-  std::int32_t coord[D][3];
-  double shift[D][3];
-  block_of(c, coord, shift);
-  const int x = c[0];
-  auto row = [&](std::int32_t r) {
-    __builtin_prefetch(occupied_.data() + std::size_t(r) * occupied_stride_ + (x >> 3));
-    __builtin_prefetch(&cell_head_[std::size_t(r) * n + coord[0][0]]);
-    __builtin_prefetch(&cell_head_[std::size_t(r) * n + coord[0][2]]);
-  };
-  if constexpr (D == 2) {
-    for (int a1 = 0; a1 < 3; ++a1) row(coord[1][a1]);
-  } else {
-    for (int a2 = 0; a2 < 3; ++a2)
-      for (int a1 = 0; a1 < 3; ++a1) row(coord[2][a2] * n + coord[1][a1]);
-  }
-}
-
-template <int D>
-void Engine<D>::reorder_by_cell() {
-  // Cells in Z (Morton) order, so that the particles of a neighbourhood of cells lie close
-  // together in memory in every direction, not only along rows.
-  if (morton_cells_.size() != cell_head_.size()) {
-    const std::size_t cells = cell_head_.size();
-    std::vector<std::pair<std::uint64_t, std::int32_t>> keyed(cells);
-    for (std::size_t c = 0; c < cells; ++c) {
-      std::uint64_t key = 0, rest = c;
-      std::uint64_t coordinate[D];
-      for (int d = 0; d < D; ++d) {
-        coordinate[d] = rest % std::uint64_t(cells_per_side_);
-        rest /= std::uint64_t(cells_per_side_);
-      }
-      for (int bit = 0; bit < 21; ++bit)
-        for (int d = 0; d < D; ++d) key |= ((coordinate[d] >> bit) & 1u) << (bit * D + d);
-      keyed[c] = {key, std::int32_t(c)};
-    }
-    std::sort(keyed.begin(), keyed.end());
-    morton_cells_.resize(cells);
-    for (std::size_t k = 0; k < cells; ++k) morton_cells_[k] = keyed[k].second;
-  }
-  std::vector<std::int32_t> order;
-  order.reserve(count_);
-  for (std::int32_t c : morton_cells_)
-    for (std::int32_t j = cell_head_[c]; j >= 0; j = particles_[j].next_in_cell) order.push_back(j);
-  std::vector<std::int32_t> rank(count_);
-  for (std::int32_t k = 0; k < count_; ++k) rank[order[k]] = k;
-  // Fresh arrays, on huge pages like the first ones (random access at large N).
-  std::vector<Particle> renumbered;
-  std::vector<Schedule> schedules;
-  reserve_on_huge_pages(renumbered, std::size_t(count_));
-  reserve_on_huge_pages(schedules, std::size_t(count_));
-  renumbered.resize(count_);
-  schedules.resize(count_);
-  std::vector<std::int32_t> ids(count_);
-  std::vector<double> last_core(last_core_.size());  // 3D (2D: in the schedules)
-  std::vector<std::array<double, D>> anchors(anchor_.size());
-  for (std::int32_t k = 0; k < count_; ++k) {
-    const std::int32_t old = order[k];
-    if (lists_) anchors[k] = anchor_[old];
-    renumbered[k] = particles_[old];
-    schedules[k] = schedule_[old];
-    if constexpr (D == 3) last_core[k] = last_core_[old];
-    if (schedules[k].partner >= 0) schedules[k].partner = rank[schedules[k].partner];
-    ids[k] = original_id_[old];
-  }
-  particles_.swap(renumbered);
-  schedule_.swap(schedules);
-  original_id_.swap(ids);
-  last_core_.swap(last_core);
-  partners_.renumber(order, rank);
-  if (lists_) neighbours_.renumber(order, rank);
-  anchor_.swap(anchors);
-  clear_cells();
-  for (std::int32_t k = count_; k-- > 0;) insert_in_cell(k);  // lists in ascending order
 }
 
 template <int D>
@@ -1604,40 +434,7 @@ void Engine<D>::maintenance() {
   if (rebuild)
     rebuild_all_events();
   else
-    queue_build();  // the times moved: new bucket indices
-}
-
-template <int D>
-bool Engine<D>::layout_wanted(bool& lists) const {
-  if (parameters_.neighbour_skin >= 0.0) return false;             // fixed by the user
-  if (automatic_skin(D, packing_fraction()) > 0.0) return false;   // dense: lists throughout
-  const double range = has_step_ ? parameters_.width : 1.0;
-  if (std::floor(box_side_ / (range + cluster_skin)) < 3.0) return false;  // too small for lists
-  const EventCounts& now = counts_;
-  const EventCounts& then = counts_at_maintenance_;
-  if (!lists_) {
-    const double scans = double(now.scans - then.scans);
-    // A full search of a homogeneous gas meets n (3 cell side)^D candidates (slab searches
-    // fewer); only clusters, denser than the mean, push the average well above it.
-    const double homogeneous =
-        double(count_) / std::pow(box_side_, D) * std::pow(3.0 * cell_side_, D);
-    lists = scans > 0.0 && double(now.candidates - then.candidates) >
-                               cluster_candidates_per_scan * homogeneous * scans;
-  } else {
-    const double pair_events = double(now.pair_events() - then.pair_events());
-    lists = !(double(now.list_updates - then.list_updates) >
-              gas_updates_per_pair_event * std::max(pair_events, 1.0));
-  }
-  return true;
-}
-
-template <int D>
-void Engine<D>::relayout_cells() {
-  clear_cells();
-  for (std::int32_t i = count_; i-- > 0;) {
-    place_in_box(i);
-    insert_in_cell(i);
-  }
+    queue_.build(*this, std::int32_t(count_), now_, prefetch_ahead_);  // new bucket indices
 }
 
 template <int D>
@@ -1645,7 +442,7 @@ AdvanceResult Engine<D>::advance(const AdvanceLimits& limits) {
   const double temperature_factor = 1.0 / (D * double(count_));
   for (std::int64_t pops = 0; pops < limits.max_queue_pops; ++pops) {
     const double limit = (limits.true_time - time_offset_) * velocity_scale_;
-    const double next = heap_.empty() ? never : heap_[0].time;
+    const double next = queue_.top_time();
     if (next > limit || next == never) return AdvanceResult::time_reached;
     process_next();
     if (counts_.core >= limits.core_collisions) return AdvanceResult::collisions_reached;
@@ -1686,339 +483,6 @@ void Engine<D>::restart_clock(double temperature) {
   counts_at_maintenance_ = EventCounts{};
   pops_since_maintenance_ = 0;
   rebuild_all_events();
-}
-
-// ---- observables -----------------------------------------------------------------------------
-
-template <int D>
-double Engine<D>::current_time() const {
-  return time_offset_ + now_ / velocity_scale_;
-}
-
-template <int D>
-double Engine<D>::next_event_time() const {
-  return time_offset_ + (heap_.empty() ? never : heap_[0].time) / velocity_scale_;
-}
-
-template <int D>
-double Engine<D>::kinetic_energy() const {
-  double sum = 0.0;
-  for (const Particle& p : particles_)
-    for (int d = 0; d < D; ++d) sum += p.velocity[d] * p.velocity[d];
-  return 0.5 * velocity_scale_ * velocity_scale_ * sum;
-}
-
-template <int D>
-std::array<double, D> Engine<D>::total_momentum() const {
-  std::array<double, D> sum{};
-  for (const Particle& p : particles_)
-    for (int d = 0; d < D; ++d) sum[d] += p.velocity[d];
-  for (int d = 0; d < D; ++d) sum[d] *= velocity_scale_;
-  return sum;
-}
-
-template <int D>
-void Engine<D>::positions_at(double true_time, std::vector<double>& out) const {
-  out.resize(std::size_t(count_) * D);
-  const double t = (true_time - time_offset_) * velocity_scale_;
-  for (std::int64_t i = 0; i < count_; ++i) {
-    const Particle& p = particles_[i];
-    for (int d = 0; d < D; ++d) {
-      double x = p.position[d] + p.velocity[d] * (t - p.time);
-      x -= box_side_ * std::floor(x / box_side_);
-      if (x >= box_side_) x = 0.0;
-      out[std::size_t(original_id_[i]) * D + d] = x;
-    }
-  }
-}
-
-template <int D>
-void Engine<D>::velocities(std::vector<double>& out) const {
-  out.resize(std::size_t(count_) * D);
-  for (std::int64_t i = 0; i < count_; ++i)
-    for (int d = 0; d < D; ++d)
-      out[std::size_t(original_id_[i]) * D + d] = velocity_scale_ * particles_[i].velocity[d];
-}
-
-template <int D>
-typename Engine<D>::VelocityMoments Engine<D>::velocity_moments() const {
-  // Kurtosis of a component: <v_c^4>/<v_c^2>^2 pooled over all D components; of the speed:
-  // central moments mu4/mu2^2 of |v| (physics.md section 4).
-  double s2 = 0.0, s4 = 0.0, speed_sum = 0.0;
-  for (const Particle& p : particles_) {
-    double v2 = 0.0;
-    for (int d = 0; d < D; ++d) {
-      const double c2 = p.velocity[d] * p.velocity[d];
-      s2 += c2;
-      s4 += c2 * c2;
-      v2 += c2;
-    }
-    speed_sum += std::sqrt(v2);
-  }
-  const double samples = double(count_) * D;
-  VelocityMoments m{};
-  m.kurtosis_component = s2 > 0.0 ? samples * s4 / (s2 * s2) : 0.0;
-  const double mean_speed = speed_sum / double(count_);
-  double m2 = 0.0, m4 = 0.0;
-  for (const Particle& p : particles_) {
-    double v2 = 0.0;
-    for (int d = 0; d < D; ++d) v2 += p.velocity[d] * p.velocity[d];
-    const double deviation2 = (std::sqrt(v2) - mean_speed) * (std::sqrt(v2) - mean_speed);
-    m2 += deviation2;
-    m4 += deviation2 * deviation2;
-  }
-  m2 /= double(count_);
-  m4 /= double(count_);
-  m.kurtosis_speed = m2 > 0.0 ? m4 / (m2 * m2) : 0.0;
-  return m;
-}
-
-template <int D>
-double Engine<D>::pressure_at(double true_time) const {
-  const double volume = std::pow(box_side_, D);
-  const double t_internal = (true_time - time_offset_) * velocity_scale_;
-  const double kinetic =
-      window_kinetic_ + velocity_scale_ * internal_sum_v2_ * (t_internal - window_last_time_);
-  const double window = true_time - window_start_;
-  if (window > 0.0) return (kinetic + window_virial_) / (D * volume * window);
-  // An empty window (the first sample): the kinetic part N T / V alone.
-  return velocity_scale_ * velocity_scale_ * internal_sum_v2_ / (D * volume);
-}
-
-template <int D>
-double Engine<D>::take_pressure(double true_time) {
-  const double pressure = pressure_at(true_time);
-  window_start_ = true_time;
-  window_kinetic_ = 0.0;
-  window_virial_ = 0.0;
-  window_last_time_ = (true_time - time_offset_) * velocity_scale_;
-  return pressure;
-}
-
-// ---- checker ---------------------------------------------------------------------------------
-
-template <int D>
-InvariantReport Engine<D>::check_invariants(double tolerance) const {
-  InvariantReport report;
-  std::int64_t inside_seen = 0;
-  for (std::int32_t i = 0; i < count_; ++i) {
-    const Particle& p = particles_[i];
-    const auto xi = position_now(p);
-    // Cell membership: the particle (list mode: its anchor) lies in its cell (to round-off).
-    for (int d = 0; d < D; ++d) {
-      const double x = lists_ ? anchor_[i][d] : xi[d];
-      if (x < schedule_[i].cell[d] * cell_side_ - tolerance * cell_side_ ||
-          x > (schedule_[i].cell[d] + 1) * cell_side_ + tolerance * cell_side_)
-        ++report.inconsistent_lists;
-    }
-    // The next crossing (cell mode) is the earliest face along any axis, in the direction of
-    // motion; list mode keeps its next update in axis_time[0].
-    const Schedule& s = schedule_[i];
-    if (lists_ ? s.cross_axis != 0 : s.cross_axis >= D) ++report.inconsistent_lists;
-    if (!lists_ && s.cross_axis < D) {
-      for (int d = 0; d < D; ++d)
-        if (s.axis_time[d] < s.cross_time()) ++report.inconsistent_lists;
-    }
-    const auto listed = [&](std::int32_t a, std::int32_t b) { return neighbours_.contains(a, b); };
-    if (lists_) {
-      const std::int32_t* list = neighbours_.begin(i);
-      // The particle has not left the sphere of radius skin/2 around its anchor, and its list
-      // is symmetric.
-      double d2 = 0.0;
-      for (int d = 0; d < D; ++d) d2 += (xi[d] - anchor_[i][d]) * (xi[d] - anchor_[i][d]);
-      if (d2 > half_skin2_ * (1.0 + tolerance)) ++report.inconsistent_lists;
-      for (int k = 0; k < neighbours_.size(i); ++k)
-        if (list[k] < 0 || list[k] >= count_ || list[k] == i || !listed(list[k], i))
-          ++report.inconsistent_lists;
-    }
-    for_each_neighbour_cell(schedule_[i].cell, [&](std::int32_t cell, const double* shift) {
-      for (std::int32_t j = cell_head_[cell]; j >= 0; j = particles_[j].next_in_cell) {
-        if (j <= i) continue;
-        const auto xj = position_now(particles_[j]);
-        double r2 = 0.0;
-        for (int d = 0; d < D; ++d) {
-          const double r = xi[d] - xj[d] - shift[d];
-          r2 += r * r;
-        }
-        const double distance = std::sqrt(r2);
-        report.smallest_distance = std::min(report.smallest_distance, distance);
-        // Every pair within the interaction range is in both lists.
-        if (lists_ && r2 < range2_ * (1.0 + tolerance) && !(listed(i, j) && listed(j, i)))
-          ++report.inconsistent_lists;
-        if (distance < 1.0 - tolerance) ++report.overlapping_pairs;
-        if (has_step_) {
-          const bool inside = is_inside(i, j);
-          if (inside) ++inside_seen;
-          if (inside && distance > parameters_.width * (1.0 + tolerance)) ++report.wrong_side_pairs;
-          if (!inside && distance < parameters_.width * (1.0 - tolerance)) ++report.wrong_side_pairs;
-        }
-      }
-    });
-    for (int k = 0; k < partners_.size(i); ++k) {
-      const std::int32_t j = partners_.begin(i)[k];
-      if (j < 0 || j >= count_ || !is_inside(j, i)) ++report.inconsistent_lists;
-    }
-  }
-  if (inside_seen != inside_pairs_) ++report.inconsistent_lists;
-  // The occupancy bits (with their periodic mirrors) agree with the cell heads.
-  const int n = cells_per_side_;
-  for (std::size_t row = 0; row * std::size_t(n) < cell_head_.size(); ++row) {
-    const std::uint8_t* bits = occupied_.data() + row * occupied_stride_;
-    auto bit = [&](int b) { return (bits[b >> 3] >> (b & 7)) & 1; };
-    for (int x = 0; x < n; ++x)
-      if (bit(x + 1) != int(cell_head_[row * std::size_t(n) + std::size_t(x)] >= 0))
-        ++report.inconsistent_lists;
-    if (bit(0) != bit(n) || bit(n + 1) != bit(1)) ++report.inconsistent_lists;
-  }
-  // The event queue: each heap entry carries its particle's event time and knows its place, and
-  // a particle in a bucket's list is in the bucket of its event time, ahead of the current one
-  // and within a year (queue_refill moves a bucket into the heap on that promise).
-  for (std::size_t k = 0; k < heap_.size(); ++k) {
-    const std::int32_t j = heap_[k].particle;
-    if (j < 0 || j >= count_ || links(j).slot != slot_heap || links(j).next != std::int32_t(k) ||
-        !(heap_[k].time == event_time(j)))
-      ++report.inconsistent_lists;
-  }
-  for (std::int32_t i = 0; i < count_; ++i) {
-    const std::int32_t slot = links(i).slot;
-    if (slot < 0) continue;  // heap, overflow, log
-    const std::int64_t b = bucket_of(event_time(i));
-    if (b <= base_bucket_ || b - base_bucket_ > bucket_mask_ || (b & bucket_mask_) != slot)
-      ++report.inconsistent_lists;
-  }
-  return report;
-}
-
-template <int D>
-std::size_t Engine<D>::bytes() const {
-  return particles_.capacity() * sizeof(Particle) + schedule_.capacity() * sizeof(Schedule) +
-         heap_.capacity() * sizeof(HeapEntry) +
-         original_id_.capacity() * sizeof(std::int32_t) +
-         last_core_.capacity() * sizeof(double) + bucket_head_.capacity() * sizeof(std::int32_t) +
-         cell_head_.capacity() * sizeof(std::int32_t) + partners_.bytes() + neighbours_.bytes() +
-         anchor_.capacity() * sizeof(std::array<double, D>) + occupied_.capacity() +
-         list_mark_.capacity() + fresh_list_.capacity() * sizeof(std::int32_t) + sizeof(*this);
-}
-
-// ---- checkpoints -----------------------------------------------------------------------------
-
-template <int D>
-void Engine<D>::save(BinaryWriter& w) const {
-  w.put(std::uint32_t(0x46434537));  // "FCE7" (FCE6 had separate 3D queue nodes, FCE5 2D ones)
-  w.put(std::int32_t(D));
-  w.put(count_);
-  w.put(parameters_);
-  w.put(box_side_);
-  w.put(cell_side_);
-  w.put(cells_per_side_);
-  w.put_vector(particles_);
-  w.put_vector(schedule_);  // with the queue links
-  w.put_vector(last_core_);  // 3D (2D: in the schedules)
-  w.put_vector(original_id_);
-  w.put_vector(heap_);
-  w.put_vector(bucket_head_);
-  w.put(overflow_head_);
-  w.put_vector(pending_);
-  w.put(base_bucket_);
-  w.put(bucket_mask_);
-  w.put(bucket_width_);
-  w.put(inverse_bucket_width_);
-  w.put_vector(cell_head_);
-  partners_.save(w);
-  w.put(inside_pairs_);
-  w.put(lists_);
-  w.put(skin_);
-  neighbours_.save(w);
-  w.put_vector(anchor_);
-  w.put(now_);
-  w.put(velocity_scale_);
-  w.put(time_offset_);
-  w.put(internal_phi_);
-  w.put(internal_tc_);
-  w.put(internal_sum_v2_);
-  w.put(pops_since_maintenance_);
-  w.put(counts_at_maintenance_);
-  w.put(maintenance_interval_);
-  w.put(window_start_);
-  w.put(window_kinetic_);
-  w.put(window_virial_);
-  w.put(window_last_time_);
-  w.put(dissipated_);
-  w.put(counts_);
-}
-
-template <int D>
-Engine<D>::Engine(const EngineParameters& parameters, BinaryReader& r) : parameters_(parameters) {
-  const auto magic = r.get<std::uint32_t>();
-  if (magic >= 0x46434531 && magic <= 0x46434536)
-    throw std::runtime_error(fmt::format(
-        "checkpoint: written by an older freecool (engine format FCE{}); it cannot be resumed "
-        "by this version, start the run again", magic - 0x46434530));
-  if (magic != 0x46434537 || r.get<std::int32_t>() != D)
-    throw std::runtime_error("checkpoint: not an engine state of this dimension");
-  count_ = r.get<std::int64_t>();
-  prefetch_ahead_ = count_ > prefetch_threshold;
-  const auto saved = r.get<EngineParameters>();
-  // Stop-related keys may change on resume; the physics may not (checked by the caller too).
-  parameters_.cell_side = saved.cell_side;
-  parameters_.neighbour_skin = saved.neighbour_skin;
-  box_side_ = r.get<double>();
-  cell_side_ = r.get<double>();
-  cells_per_side_ = r.get<int>();
-  has_step_ = parameters_.phi != 0.0;
-  width2_ = parameters_.width * parameters_.width;
-  const double range = has_step_ ? parameters_.width : 1.0;
-  range2_ = range * range;
-  particles_ = r.get_vector<Particle>();
-  schedule_ = r.get_vector<Schedule>();
-  last_core_ = r.get_vector<double>();
-  original_id_ = r.get_vector<std::int32_t>();
-  heap_ = r.get_vector<HeapEntry>();
-  bucket_head_ = r.get_vector<std::int32_t>();
-  overflow_head_ = r.get<std::int32_t>();
-  pending_ = r.get_vector<PendingInsert>();
-  pending_.reserve(pending_capacity);
-  pending_first_bucket_ = std::numeric_limits<std::int64_t>::max();  // derived
-  for (const PendingInsert& e : pending_)
-    pending_first_bucket_ = std::min(pending_first_bucket_, e.bucket);
-  base_bucket_ = r.get<std::int64_t>();
-  bucket_mask_ = r.get<std::int64_t>();
-  bucket_width_ = r.get<double>();
-  inverse_bucket_width_ = r.get<double>();
-  cell_head_ = r.get_vector<std::int32_t>();
-  size_occupancy();  // derived: a cell is occupied when one of its particles says it is in it
-  for (const Schedule& s : schedule_) set_occupied(s.cell, true);
-  partners_.load(r, "partners inside the step");
-  inside_pairs_ = r.get<std::int64_t>();
-  lists_ = r.get<bool>();
-  skin_ = r.get<double>();
-  set_list_geometry();
-  neighbours_.load(r, "neighbours");
-  list_mark_.assign(lists_ ? count_ : 0, 0);
-  anchor_ = r.get_vector<std::array<double, D>>();
-  now_ = r.get<double>();
-  velocity_scale_ = r.get<double>();
-  time_offset_ = r.get<double>();
-  internal_phi_ = r.get<double>();
-  internal_tc_ = r.get<double>();
-  internal_sum_v2_ = r.get<double>();
-  pops_since_maintenance_ = r.get<std::int64_t>();
-  counts_at_maintenance_ = r.get<EventCounts>();
-  maintenance_interval_ = r.get<std::int64_t>();
-  window_start_ = r.get<double>();
-  window_kinetic_ = r.get<double>();
-  window_virial_ = r.get<double>();
-  window_last_time_ = r.get<double>();
-  dissipated_ = r.get<double>();
-  counts_ = r.get<EventCounts>();
-  if (std::int64_t(particles_.size()) != count_ || std::int64_t(schedule_.size()) != count_ ||
-      std::int64_t(last_core_.size()) != (D == 3 ? count_ : 0))
-    throw std::runtime_error("checkpoint: inconsistent engine state");
-  // The randomly accessed arrays on huge pages, as in a run started afresh.
-  move_to_huge_pages(particles_);
-  move_to_huge_pages(schedule_);
-  move_to_huge_pages(bucket_head_);
-  move_to_huge_pages(cell_head_);
 }
 
 template class Engine<2>;

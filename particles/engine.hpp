@@ -19,30 +19,30 @@
 #include <type_traits>
 #include <vector>
 
+#include "particles/binary_io.hpp"
+#include "particles/calendar_queue.hpp"
+#include "particles/cell_grid.hpp"
 #include "particles/pair_events.hpp"
+#include "particles/particle_records.hpp"
 #include "particles/pair_lists.hpp"
 
 namespace freecool::particles {
 
-class BinaryWriter;
-class BinaryReader;
-
-// Layout choices that change speed, not physics (0 / negative: automatic).
+// Layout choices that change speed, not physics.
 struct EngineTuning {
-  double cell_side = 0.0;
+  double cell_side = 0.0;  // requested cell side (0: automatic); never below the range
+  // Neighbour lists (Verlet lists with a skin, for dense systems and clusters): < 0 automatic
+  // (by density), 0 off (cells only), > 0 on with this skin (diameters).
   double neighbour_skin = -1.0;
 };
 
-struct EngineParameters {
+// The physics of a run, and its layout choices.
+struct EngineParameters : EngineTuning {
   double box_side = 0.0;    // L
   double restitution = 1.0; // r of core collisions (normal component)
   double phi = 0.0;         // step height in units of T0 (< 0 well, > 0 shoulder, 0 hard)
   double width = 1.5;       // omega, step radius in diameters (> 1)
   double tc = 0.0;          // TC-model time in true time units (0 disables)
-  double cell_side = 0.0;   // requested cell side (0: automatic); never below the range
-  // Neighbour lists (Verlet lists with a skin, for dense systems and clusters): < 0 automatic
-  // (by density), 0 off (cells only), > 0 on with this skin (diameters).
-  double neighbour_skin = -1.0;
 };
 
 // Events processed, by kind. `events()` counts the ones that happened physically plus cell
@@ -134,68 +134,31 @@ class Engine {
   double pressure_at(double true_time) const;  // the same value, without resetting the window
 
   InvariantReport check_invariants(double tolerance = 1e-9) const;
-  double cell_side() const { return cell_side_; }
+  double cell_side() const { return grid_.cell_side(); }
   bool uses_neighbour_lists() const { return lists_; }
   double neighbour_skin() const { return lists_ ? skin_ : 0.0; }
-  int cells_per_side() const { return cells_per_side_; }
+  int cells_per_side() const { return grid_.cells_per_side(); }
   std::size_t bytes() const;  // memory held by the engine
 
  private:
-  // Per particle, in two arrays: what a neighbour scan reads of every candidate (position,
-  // velocity, time, counter, next in cell: 48 bytes in 2D, one 64-byte line in 3D), and the
-  // particle's own schedule and bookkeeping, read only when the particle itself is touched. The
-  // scans' working set is then half the particle data (cache, large N).
-  struct alignas(D == 3 ? 64 : 16) Particle {
-    double position[D];
-    double velocity[D];
-    double time;                    // internal time at which `position` holds
-    std::uint32_t counter;          // changes whenever this particle's velocity changes
-    std::int32_t next_in_cell;
-  };
-  // A particle's place in the event queue: its bucket-list links and slot (bucket, or -1 heap,
-  // -2 overflow, -3 deferred); in the heap `next` is its place in heap_, deferred its place in
-  // pending_ (it is in no list then).
-  struct QueueLinks {
-    std::int32_t next, previous, slot;
-  };
-  struct NoTime {};
-  struct alignas(64) Schedule {  // exactly one cache line, 2D and 3D
-    double pair_time;       // predicted pair event (internal time), `never` if none
-    // Cell mode: internal time of the next face crossing along each axis (`never` at rest). A
-    // crossing changes only its own axis, so its successor costs one division. List mode:
-    // axis_time[0] is the next list update. The next crossing / list update is
-    // axis_time[cross_axis] (not stored twice, so that the record fits one line in 3D).
-    double axis_time[D];
-    std::int32_t partner;
-    std::uint32_t partner_counter;  // partner's collision counter at prediction
-    std::int32_t previous_in_cell;
-    std::int16_t cell[D];           // cell coordinates (cells per side <= max_cells_per_side)
-    std::uint8_t cross_axis;        // axis of the next crossing (list mode: 0); its direction
-                                    // is that of the velocity along it
-    PairEventKind pair_kind;
-    // The queue links, in the line every event of the particle reads anyway (and which holds
-    // its event time).
-    QueueLinks links;
-    // 2D: the TC model's memory (internal time of the last core collision) fits the line too;
-    // 3D has no room, it is in last_core_.
-    [[no_unique_address]] std::conditional_t<D == 2, double, NoTime> last_core_time;
-    double cross_time() const { return axis_time[cross_axis]; }
-  };
-  static_assert(sizeof(Schedule) == 64);
-  struct HeapEntry {
-    double time;
-    std::int32_t particle;
-  };
+  using Particle = ParticleRecord<D>;
+  using Schedule = ScheduleRecord<D>;
 
+  // engine.cpp: construction, the event loop, its handlers, maintenance.
   void build_cells();
-  void set_layout(double skin);  // cells only (skin 0) or neighbour lists; allocates the cells
-  double packing_fraction() const;
-  // Automatic layout: switch between cells and lists when the run clusters or dilutes.
-  bool layout_wanted(bool& lists) const;
-  void relayout_cells();  // cell membership (list mode: anchors) from the positions, at now_
+  void set_interaction();  // has_step_, width2_, range2_ from the parameters
   void rebuild_all_events();
   void advance_particle(Particle& p) const;  // to now_
   std::array<double, D> position_now(const Particle& p) const;
+  void handle_pair_event(std::int32_t i);
+  void handle_cell_crossing(std::int32_t i);
+  void maintenance();  // rebase the clock; rescale velocities when T has fallen
+  bool is_inside(std::int32_t i, std::int32_t j) const { return partners_.contains(i, j); }
+  void set_inside(std::int32_t i, std::int32_t j, bool inside);
+  void insert_in_cell(std::int32_t i);
+  void remove_from_cell(std::int32_t i);
+
+  // pair_search.hpp: crossing predictions and neighbour searches.
   // The particle's next bookkeeping event: its cell crossing (cell mode) or the moment it
   // leaves the sphere of radius skin/2 around its anchor (list mode).
   void predict_crossing(std::int32_t i);
@@ -209,8 +172,6 @@ class Engine {
   // Cell mode: the scan of i, and with `pair` the same scan for `other` (in i's cell) at once.
   template <bool pair>
   void scan_cells(std::int32_t i, std::int32_t other, bool full, int axis, int side);
-  // scan_cells' occupancy bits of the slab entered along `axis` towards `side` (+-1).
-  static std::uint32_t slab_mask(int axis, int side);
   // A search's best event so far: its time (the bound for the candidates after it) and kind.
   struct Best {
     double bound;
@@ -232,62 +193,46 @@ class Engine {
     const Schedule& s = schedule_[i];
     return lists_ ? std::min(s.pair_time, s.cross_time()) : s.pair_time;
   }
-  void handle_pair_event(std::int32_t i);
-  void handle_cell_crossing(std::int32_t i);
-  // List mode (Verlet lists on anchors): i's list holds every j with |a_i - a_j| < range +
-  // skin, a the positions at the last rebuild; a particle rebuilds its list when it has moved
-  // skin/2 from its anchor, so no pair can come within range unseen.
+  void scan_list(std::int32_t i);  // list mode, in vector blocks
+
+  // neighbour_lists.hpp: list mode (Verlet lists on anchors): i's list holds every j with
+  // |a_i - a_j| < range + skin, a the positions at the last update; a particle updates its
+  // list when it has moved skin/2 from its anchor, so no pair can come within range unseen.
   void handle_list_update(std::int32_t i);
   void build_all_lists();
-  void scan_list(std::int32_t i);
   void add_neighbours(std::int32_t i);  // from the anchor cells around i, both directions
   template <class Visit>  // visit(j) for every j != i with |a_i - a_j| < range + skin
   void for_each_within_list_range(std::int32_t i, Visit&& visit) const;
   // Wraps i's position into the box and sets its cell (and, in list mode, its anchor).
   void place_in_box(std::int32_t i);
-  void set_list_geometry();  // half_skin2_, list_range2_ from skin_ and the range
-  void maintenance();  // rebase the clock; rescale velocities when T has fallen
-  // Large N: cache hints for the events a few buckets ahead (prefetch_step, once per event).
+
+  // prefetch.hpp: cache hints.
+  // Large N: the events a few buckets ahead (prefetch_step, once per event).
   void prefetch_step();
   void prefetch_advance();  // one visit of the next lane
   void prefetch_cells(std::int32_t i) const;
   void prefetch_list(std::int32_t i) const;  // i's neighbour list (list mode)
   void prefetch_neighbours(std::int32_t i) const;  // the records on i's list (list mode)
+
+  // engine_layout.cpp: cells or lists, and renumbering.
+  void set_layout(double skin);  // cells only (skin 0) or neighbour lists; allocates the cells
+  void set_list_geometry();  // half_skin2_, list_range2_ from skin_ and the range
+  double packing_fraction() const;
+  // Automatic layout: switch between cells and lists when the run clusters or dilutes.
+  bool layout_wanted(bool& lists) const;
+  void relayout_cells();  // cell membership (list mode: anchors) from the positions, at now_
   void reorder_by_cell();  // renumber particles along the cells (memory locality, large N)
 
-  bool is_inside(std::int32_t i, std::int32_t j) const { return partners_.contains(i, j); }
-  void set_inside(std::int32_t i, std::int32_t j, bool inside);
-  std::int32_t cell_index(const std::int16_t* cell) const;
-  template <class Visit>
-  void for_each_neighbour_cell(const std::int16_t* cell, Visit&& visit) const;
-  // The three cells along each axis around `cell` (c - 1, c, c + 1, periodically wrapped) and
-  // the shift of each (what a position there must lose to come next to `cell`).
-  void block_of(const std::int16_t* cell, std::int32_t (&coord)[D][3], double (&shift)[D][3]) const;
-  void insert_in_cell(std::int32_t i);
-  void remove_from_cell(std::int32_t i);
-  void clear_cells();  // every cell empty (heads and occupancy bits)
-  void set_occupied(const std::int16_t* cell, bool occupied);
-  void size_occupancy();  // occupancy bits for the cell grid, all clear
+  // engine_checkpoint.cpp: the checkpoint's table of fields, for save (Self const) and load.
+  template <class Self, class Io>
+  static void checkpoint_fields(Self& engine, Io& io);
 
-  // Event queue over particles, keyed by min(pair_time, cross_time): a calendar queue
-  // (Paul, J. Comput. Phys. 221, 615 (2007); as in Smallenburg's EDMD): buckets of width
-  // bucket_width_ hold unsorted lists; the current bucket is a small 4-ary heap; events beyond
-  // one "year" of buckets wait in an overflow list. O(1) per event, cache-friendly at large N.
-  void queue_build();
-  void queue_update(std::int32_t i);
-  void queue_insert(std::int32_t i);
-  void queue_insert(std::int32_t i, double time, std::int64_t bucket);  // bucket_of(time)
-  void queue_remove(std::int32_t i);
-  void queue_refill();
-  void redistribute_overflow();
-  std::int64_t bucket_of(double time) const;
-  void list_push(std::int32_t& head, std::int32_t i, std::int32_t slot);
-  void list_remove(std::int32_t& head, std::int32_t i);
-  void flush_pending();  // links the deferred insertions into their buckets
-  void heap_push(std::int32_t i, double time);
-  void heap_remove(std::int32_t i);
-  void heap_sift_up(std::size_t k);
-  void heap_sift_down(std::size_t k);
+  // The queue's host interface (calendar_queue.hpp): the queue links in the schedules, the
+  // event time min(pair_time, cross_time), and a hint for the particles of the next events.
+  friend class CalendarQueue<Engine>;
+  QueueLinks& links(std::int32_t i) { return schedule_[i].links; }
+  const QueueLinks& links(std::int32_t i) const { return schedule_[i].links; }
+  void entering_heap(std::int32_t i) const;
   double event_time(std::int32_t i) const {
     const Schedule& s = schedule_[i];
     const double cross = s.cross_time();
@@ -297,8 +242,6 @@ class Engine {
   EngineParameters parameters_;
   std::int64_t count_ = 0;
   double box_side_ = 0.0;
-  double cell_side_ = 0.0;
-  int cells_per_side_ = 0;
   bool has_step_ = false;
   double width2_ = 0.0;
   double range2_ = 1.0;  // squared interaction range
@@ -314,24 +257,7 @@ class Engine {
     if constexpr (D == 2) return schedule_[i].last_core_time; else return last_core_[i];
   }
   std::vector<std::int32_t> original_id_;  // input index of each (renumbered) particle
-  std::vector<HeapEntry> heap_;               // the current bucket, as a heap
-  QueueLinks& links(std::int32_t i) { return schedule_[i].links; }
-  QueueLinks spare_links_{};  // where list_push's back link goes when the list was empty
-  const QueueLinks& links(std::int32_t i) const { return schedule_[i].links; }
-  std::vector<std::int32_t> bucket_head_;      // first particle of each bucket's list
-  std::int32_t overflow_head_ = -1;
-  // Large N: insertions into buckets far ahead wait in this log (slot -3, next = place in the
-  // log) and are linked in batches, so that the cache misses on their bucket heads
-  // overlap instead of each stalling its event. Flushed before the queue comes near the
-  // earliest of them.
-  struct PendingInsert {
-    std::int64_t bucket;
-    std::int32_t particle;
-    std::int32_t padding;  // zero: the checkpoint's bytes are all defined
-  };
-  std::vector<PendingInsert> pending_;
-  // The earliest bucket in pending_ (voided entries included; derived, kept up to date).
-  std::int64_t pending_first_bucket_ = std::numeric_limits<std::int64_t>::max();
+  CalendarQueue<Engine> queue_;
   // Prefetching ahead of the queue (large N; hints only, not checkpointed).
   bool prefetch_ahead_ = false;
   // One lane per bucket of the lookahead window (lane k: the buckets = k modulo the lane
@@ -342,19 +268,10 @@ class Engine {
     std::int32_t node = -1;
     bool head_requested = false;
   };
-  static constexpr std::size_t prefetch_lanes = 8;  // the window: 8 buckets, about 24 events
+  static constexpr std::size_t prefetch_lanes = queue_lookahead;  // about 24 events
   PrefetchLane lanes_[prefetch_lanes];
   std::size_t next_lane_ = 0;
-  std::int64_t base_bucket_ = 0;               // absolute index of the current bucket
-  std::int64_t bucket_mask_ = 0;               // bucket count - 1 (a power of two)
-  double bucket_width_ = 1.0, inverse_bucket_width_ = 1.0;
-  std::vector<std::int32_t> cell_head_;
-  // One bit per cell, "holds a particle", in rows along x padded by the periodic neighbour at
-  // each end (bit x + 1 is cell x; bit 0 mirrors cell n - 1, bit n + 1 cell 0): a scan reads the
-  // three cells of a row with one load and visits only the occupied ones. Derived.
-  std::vector<std::uint8_t> occupied_;
-  std::size_t occupied_stride_ = 0;  // bytes per row (with room for an 8-byte load)
-  std::vector<std::int32_t> morton_cells_;  // cell indices in Z order (renumbering; derived)
+  CellGrid<D> grid_;
   // Explicit step state: the partners inside the step of each particle.
   PairLists<std::uint8_t> partners_;
   // Neighbour lists (list mode) and the anchors.
@@ -386,60 +303,6 @@ class Engine {
 
   double dissipated_ = 0.0;  // true units, cumulative
   EventCounts counts_;
-};
-
-// Minimal binary serialisation for checkpoints (native byte order, checked by a header).
-class BinaryWriter {
- public:
-  template <class T>
-  void put(const T& value) {
-    bytes_.append(reinterpret_cast<const char*>(&value), sizeof(T));
-  }
-  template <class T>
-  void put_vector(const std::vector<T>& values) {
-    put(std::uint64_t(values.size()));
-    bytes_.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T));
-  }
-  void put_string(const std::string& text) {
-    put(std::uint64_t(text.size()));
-    bytes_.append(text);
-  }
-  const std::string& bytes() const { return bytes_; }
-
- private:
-  std::string bytes_;
-};
-
-class BinaryReader {
- public:
-  explicit BinaryReader(std::string bytes) : bytes_(std::move(bytes)) {}
-  template <class T>
-  T get() {
-    T value;
-    take(&value, sizeof(T));
-    return value;
-  }
-  template <class T>
-  std::vector<T> get_vector() {
-    const auto size = get<std::uint64_t>();
-    if (size > (bytes_.size() - offset_) / (sizeof(T) > 0 ? sizeof(T) : 1))
-      throw std::runtime_error("checkpoint: truncated or corrupt");
-    std::vector<T> values(size);
-    take(values.data(), size * sizeof(T));
-    return values;
-  }
-  std::string get_string() {
-    const auto size = get<std::uint64_t>();
-    if (size > bytes_.size() - offset_) throw std::runtime_error("checkpoint: truncated or corrupt");
-    std::string text = bytes_.substr(offset_, size);
-    offset_ += size;
-    return text;
-  }
-
- private:
-  void take(void* out, std::size_t size);
-  std::string bytes_;
-  std::size_t offset_ = 0;
 };
 
 }  // namespace freecool::particles

@@ -1,7 +1,15 @@
 # Tests of the event-driven engine: two-body events, equilibrium physics against Henderson /
-# Carnahan-Starling / Enskog / B2, conservation laws, homogeneous cooling, runs and the CLI.
+# Carnahan-Starling / Enskog / B2, conservation laws, homogeneous cooling, runs and the CLI;
+# and the engine's mechanisms on their own: the vector prediction against predict_pair, the
+# calendar queue against a sorted reference, the cell grid against brute force, renumbering.
 freecool_test(particles_pair_events_test SOURCES pair_events_test.cpp LIBS freecool_particles)
 freecool_test(particles_equilibrium_test SOURCES equilibrium_test.cpp LIBS freecool_particles)
 freecool_test(particles_cooling_test SOURCES cooling_test.cpp LIBS freecool_particles freecool_stability)
 freecool_test(particles_run_test SOURCES run_test.cpp LIBS freecool_particles)
 freecool_test(particles_neighbour_lists_test SOURCES neighbour_lists_test.cpp LIBS freecool_particles)
+freecool_test(particles_pair_events_vector_test SOURCES pair_events_vector_test.cpp LIBS freecool_particles)
+# The vector and scalar predictions must round alike (as in the engine).
+target_compile_options(particles_pair_events_vector_test PRIVATE -ffp-contract=off)
+freecool_test(particles_calendar_queue_test SOURCES calendar_queue_test.cpp LIBS freecool_particles)
+freecool_test(particles_cell_grid_test SOURCES cell_grid_test.cpp LIBS freecool_particles)
+freecool_test(particles_renumbering_test SOURCES renumbering_test.cpp LIBS freecool_particles)
