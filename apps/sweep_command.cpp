@@ -6,6 +6,7 @@
 
 #include "apps/common.hpp"
 #include "comparisons/sweep.hpp"
+#include "core/run_directory.hpp"
 
 namespace freecool::apps {
 
@@ -44,11 +45,9 @@ void register_sweep_command(CLI::App& app) {
   command->add_flag("--no-draw", options->no_draw, "write sweep.h5 but no figures");
   command->callback([options] {
     const auto spec = comparisons::load_sweep(options->sweep_file, options->quick);
-    std::filesystem::path out = options->out_dir;
-    if (out.empty())
-      out = std::filesystem::path("runs") /
-            (std::filesystem::path(options->sweep_file).stem().string() +
-             (options->quick ? "-quick" : ""));
+    const auto out = freecool::run_directory(
+        options->out_dir, std::filesystem::path(options->sweep_file).stem().string() +
+                              (options->quick ? "-quick" : ""));
     MpiSession mpi;
     const auto outcome = comparisons::run_sweep(spec, out, !options->no_draw);
     if (outcome.failed_here > 0)

@@ -18,6 +18,7 @@
 #include "comparisons/comparison_file.hpp"
 #include "comparisons/cooling_comparison.hpp"
 #include "comparisons/stage_runner.hpp"
+#include "core/run_directory.hpp"
 
 #ifndef FREECOOL_REPORT_DIR
 #define FREECOOL_REPORT_DIR ""
@@ -71,12 +72,6 @@ struct Comparison {
   }
 };
 
-// The run folder: --out, or runs/<case stem>/.
-std::filesystem::path comparison_directory(const CompareOptions& options) {
-  return options.out_dir.empty() ? std::filesystem::path("runs") / options.user_case.name
-                                 : options.out_dir;
-}
-
 // With --reuse, a stage whose result file exists is not run again.
 bool reusable(const Comparison& comparison, const std::string& result) {
   return comparison.options.reuse && std::filesystem::exists(comparison.file(result));
@@ -100,7 +95,7 @@ Comparison start(const CompareOptions& options) {
     throw InputError(fmt::format(
         "system.restitution = {}: compare needs a cooling gas (restitution < 1)",
         options.user_case.system.restitution));
-  const auto directory = comparison_directory(options);
+  const auto directory = run_directory(options.out_dir, options.user_case.name);
   std::filesystem::create_directories(directory);
   Comparison comparison{options, std::filesystem::absolute(directory),
                         comparison_case(options.user_case, options.snapshots_per_decade),
