@@ -4,8 +4,11 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <toml++/toml.h>
+
 #include <algorithm>
 #include <functional>
+#include <map>
 
 namespace freecool {
 namespace {
@@ -67,7 +70,77 @@ bool defines(const PhysicsKey& key, ResultKind kind) {
   return kind == ResultKind::particles ? key.particles : key.hydro;
 }
 
+// A TOML value as text that is equal exactly when the values are: numbers in the shortest
+// form that reads back exactly; the snapshot times as a set (as snapshot_set).
+std::string value_text(const std::string& key, const toml::node& node) {
+  if (const auto* array = node.as_array()) {
+    std::vector<std::string> items;
+    std::vector<double> numbers;
+    for (const auto& element : *array) {
+      if (auto v = element.value<double>(); v && element.is_number())
+        numbers.push_back(*v);
+      items.push_back(value_text(key, element));
+    }
+    if (key == "output.snapshots_tau" && numbers.size() == array->size()) {
+      std::sort(numbers.begin(), numbers.end());
+      numbers.erase(std::unique(numbers.begin(), numbers.end()), numbers.end());
+      return fmt::format("[{}]", fmt::join(numbers, ", "));
+    }
+    return fmt::format("[{}]", fmt::join(items, ", "));
+  }
+  if (auto v = node.as_integer()) return text(v->get());
+  if (auto v = node.as_floating_point()) return text(v->get());
+  if (auto v = node.as_boolean()) return v->get() ? "true" : "false";
+  if (auto v = node.as_string()) return fmt::format("\"{}\"", v->get());
+  return "?";
+}
+
+// dotted key -> value text of a case text ([section] key = value).
+std::map<std::string, std::string> flat_keys(const toml::table& root) {
+  std::map<std::string, std::string> keys;
+  for (const auto& [section, node] : root) {
+    const auto* table = node.as_table();
+    if (!table) {
+      keys[std::string(section.str())] = value_text(std::string(section.str()), node);
+      continue;
+    }
+    for (const auto& [name, value] : *table) {
+      const auto key = fmt::format("{}.{}", section.str(), name.str());
+      keys[key] = value_text(key, value);
+    }
+  }
+  return keys;
+}
+
 }  // namespace
+
+std::vector<KeyDifference> result_differences(std::string_view stored_text, const Case& now) {
+  toml::table stored_root, now_root;
+  try {
+    stored_root = toml::parse(stored_text);
+  } catch (const toml::parse_error&) {
+    return {{"case", "unreadable", "the requested case"}};
+  }
+  now_root = toml::parse(now.text);
+  auto stored = flat_keys(stored_root), requested = flat_keys(now_root);
+  for (auto* keys : {&stored, &requested}) keys->erase("run.checkpoint_wall_seconds");
+  std::vector<KeyDifference> differences;
+  for (const auto& [key, value] : stored) {
+    const auto other = requested.find(key);
+    const std::string now_value = other == requested.end() ? "unset" : other->second;
+    if (now_value != value) differences.push_back({key, value, now_value});
+  }
+  for (const auto& [key, value] : requested)
+    if (!stored.count(key)) differences.push_back({key, "unset", value});
+  return differences;
+}
+
+std::string describe(const std::vector<KeyDifference>& differences) {
+  std::vector<std::string> items;
+  for (const auto& d : differences)
+    items.push_back(fmt::format("{} was {}, is now {}", d.key, d.saved, d.now));
+  return fmt::format("{}", fmt::join(items, "; "));
+}
 
 std::vector<std::string> physics_keys(ResultKind kind) {
   std::vector<std::string> keys;
@@ -91,12 +164,9 @@ void require_same_physics(const Case& saved, const Case& now, ResultKind kind,
                           std::string_view context, std::string_view what) {
   const auto differences = physics_differences(saved, now, kind);
   if (differences.empty()) return;
-  std::vector<std::string> items;
-  for (const auto& d : differences)
-    items.push_back(fmt::format("{} was {}, is now {}", d.key, d.saved, d.now));
   throw InputError(fmt::format("{}: {} belongs to a different case ({}); only the keys of run "
                                "control ({}) may differ",
-                               context, what, fmt::join(items, "; "),
+                               context, what, describe(differences),
                                kind == ResultKind::particles
                                    ? "run.stop_*, run.checkpoint_wall_seconds"
                                    : "run.*, output.*"));

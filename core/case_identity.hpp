@@ -1,6 +1,7 @@
 // Which case keys define the physics of a result (a particle or hydro run), and the one check
 // that a result about to be continued (--resume) or reused (compare --reuse, sweeps) belongs
 // to the case at hand. Every other key is run control (stop conditions, checkpoint interval).
+// A finished result is reused only if its stored case matches in every key that shapes it.
 #pragma once
 
 #include <string>
@@ -22,6 +23,15 @@ struct KeyDifference {
 };
 std::vector<KeyDifference> physics_differences(const Case& saved, const Case& now,
                                                ResultKind kind);
+
+// Every key whose value differs between a finished result's stored case text and the case
+// requested now: all keys of the case (physics and run control: stop conditions, seed,
+// snapshots), except run.checkpoint_wall_seconds, which never changes a result. A key present
+// in one only counts as differing; unreadable stored text is one difference named "case".
+std::vector<KeyDifference> result_differences(std::string_view stored_text, const Case& now);
+
+// "KEY was A, is now B; ..." for a message.
+std::string describe(const std::vector<KeyDifference>& differences);
 
 // Throws InputError "<context>: <what> belongs to a different case (KEY was A, is now B; ...)"
 // naming every differing key, if there is one.
