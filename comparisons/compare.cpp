@@ -18,6 +18,7 @@
 #include "comparisons/comparison_file.hpp"
 #include "comparisons/cooling_comparison.hpp"
 #include "comparisons/stage_runner.hpp"
+#include "comparisons/stored_case.hpp"
 #include "core/run_directory.hpp"
 
 #ifndef FREECOOL_REPORT_DIR
@@ -72,15 +73,24 @@ struct Comparison {
   }
 };
 
-// With --reuse, a stage whose result file exists is not run again.
-bool reusable(const Comparison& comparison, const std::string& result) {
-  return comparison.options.reuse && std::filesystem::exists(comparison.file(result));
+// With --reuse, a stage whose result file exists and was made from the case the stage runs
+// now is not run again; one made from another case is removed and the stage re-run.
+bool reusable(const Comparison& comparison, const std::string& stage, const std::string& result,
+              const std::filesystem::path& case_file) {
+  const auto file = comparison.file(result);
+  if (!comparison.options.reuse || !std::filesystem::exists(file)) return false;
+  const auto differences = stored_case_differences(file, load_case(case_file));
+  if (differences.empty()) return true;
+  comparison.say(fmt::format("{}: not reusing {}, it was made for a different case ({}); "
+                             "running again", stage, result, describe(differences)));
+  std::filesystem::remove(file);
+  return false;
 }
 
 void run_stage_once(const Comparison& comparison, const std::string& stage,
                     const std::string& result, const std::filesystem::path& case_file,
                     const std::vector<std::string>& extra_args = {}) {
-  if (reusable(comparison, result)) {
+  if (reusable(comparison, stage, result, case_file)) {
     comparison.say(fmt::format("{}: reusing {}", stage, result));
     return;
   }

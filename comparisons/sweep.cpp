@@ -18,7 +18,9 @@
 #include "comparisons/case_keys.hpp"
 #include "comparisons/classification.hpp"
 #include "comparisons/compare.hpp"
+#include "comparisons/comparison_case.hpp"
 #include "comparisons/stage_runner.hpp"
+#include "comparisons/stored_case.hpp"
 #include "core/case.hpp"
 #include "core/h5.hpp"
 #include "stability/lines.hpp"
@@ -218,26 +220,44 @@ int run_point(const SweepSpec& spec, const SweepPoint& point, const std::filesys
   return run_program(arguments, true);
 }
 
-// The points without a comparison.h5. Every rank sees the same file system, so every rank
+// A point to run; `stale`: its folder holds results of another case (the differing keys),
+// removed before it runs.
+struct PendingPoint {
+  const SweepPoint* point;
+  std::string stale;
+};
+
+// The points without a comparison.h5 of the point's case now (the case its compare run
+// resolves: comparison_case.hpp). Every rank sees the same file system, so every rank
 // derives the same list.
-std::vector<const SweepPoint*> pending_points(const SweepSpec& spec,
-                                              const std::filesystem::path& points_dir,
-                                              SweepOutcome& outcome) {
-  std::vector<const SweepPoint*> pending;
-  for (const auto& point : spec.points)
-    if (std::filesystem::exists(points_dir / point.name / "comparison.h5"))
+std::vector<PendingPoint> pending_points(const SweepSpec& spec,
+                                         const std::filesystem::path& points_dir,
+                                         SweepOutcome& outcome) {
+  std::vector<PendingPoint> pending;
+  for (const auto& point : spec.points) {
+    const auto comparison = points_dir / point.name / "comparison.h5";
+    if (!std::filesystem::exists(comparison)) {
+      pending.push_back({&point, {}});
+      continue;
+    }
+    const auto differences = stored_case_differences(
+        comparison, comparison_case(point.run_case, spec.snapshots_per_decade));
+    if (differences.empty()) {
       ++outcome.finished_before;
-    else
-      pending.push_back(&point);
+      continue;
+    }
+    pending.push_back({&point, describe(differences)});
+  }
   return pending;
 }
 
 // Point i of the pending list on rank i mod size; a failed point leaves failed.txt.
-void run_points_of_rank(const SweepSpec& spec, const std::vector<const SweepPoint*>& pending,
+void run_points_of_rank(const SweepSpec& spec, const std::vector<PendingPoint>& pending,
                         const std::filesystem::path& points_dir, int rank, int size,
                         SweepOutcome& outcome) {
   for (std::size_t i = std::size_t(rank); i < pending.size(); i += std::size_t(size)) {
-    const auto& point = *pending[i];
+    const auto& point = *pending[i].point;
+    if (!pending[i].stale.empty()) std::filesystem::remove_all(points_dir / point.name);
     const auto started = std::chrono::steady_clock::now();
     const int status = run_point(spec, point, points_dir / point.name);
     const double seconds =
@@ -364,9 +384,14 @@ SweepOutcome run_sweep(const SweepSpec& spec, const std::filesystem::path& out_d
   outcome.points = spec.points.size();
   const auto pending = pending_points(spec, points_dir, outcome);
   MPI_Barrier(MPI_COMM_WORLD);  // nobody starts before everybody has listed
-  if (rank == 0)
+  if (rank == 0) {
     fmt::print("sweep: {} points, {} finished before, {} to run on {} rank(s)\n",
                outcome.points, outcome.finished_before, pending.size(), size);
+    for (const auto& p : pending)
+      if (!p.stale.empty())
+        fmt::print("sweep: point {} was finished for a different case ({}); running it again\n",
+                   p.point->name, p.stale);
+  }
   std::fflush(stdout);
   run_points_of_rank(spec, pending, points_dir, rank, size, outcome);
   MPI_Barrier(MPI_COMM_WORLD);

@@ -3,8 +3,9 @@
 // run (particles + analysis, hydro optional) in OUT/points/<name>/, on the point's case
 // resolved once and written to OUT/points/<name>/point.toml. Distributed over MPI
 // ranks (one point per rank at a time, point i of the unfinished list on rank i mod P),
-// resumable (a point whose comparison.h5 exists is finished: that file is committed
-// atomically, so a killed point is simply run again). Rank 0 collects every point's state
+// resumable (a point whose comparison.h5 exists and stores the point's case now is finished:
+// that file is committed atomically, so a killed point is simply run again; one of another
+// case is removed and run again). Rank 0 collects every point's state
 // classes over time into OUT/sweep.h5 and draws the paper's two phase diagrams
 // (comparisons/report/phase_diagram.py): r-phi with the lines phi_c = Gamma*_c(r) T_g at the
 // given T_g, and r-Gamma* with the lines for the given r_c (stability/lines.hpp).

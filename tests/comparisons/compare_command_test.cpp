@@ -1,8 +1,8 @@
 // `freecool compare` and `freecool sweep` end to end on small cases: the result files and the
 // report exist and are complete (no NaN, figures embedded), the hydro run started from the
 // coarse-grained particle state follows the particles' T(tau) while the gas is homogeneous,
-// a killed sweep resumes without redoing finished points, and 2 MPI ranks give the same
-// phase diagram as 1.
+// a killed sweep resumes without redoing finished points, 2 MPI ranks give the same phase
+// diagram as 1, and a result of another case is never reused (compare --reuse, sweeps).
 #include <gtest/gtest.h>
 
 #include <signal.h>
@@ -20,6 +20,8 @@
 
 #include "comparisons/classification.hpp"
 #include "core/h5.hpp"
+#include "core/case.hpp"
+#include "small_case.hpp"
 
 namespace fs = std::filesystem;
 
@@ -125,6 +127,37 @@ TEST(CompareCommand, WritesComparisonAndSelfContainedReport) {
   }
   EXPECT_EQ(text.find("NaN"), std::string::npos);
   EXPECT_EQ(text.find(">nan<"), std::string::npos);  // a table cell printed from NaN
+  fs::remove_all(directory);
+}
+
+// The case a result file was made from, parsed.
+freecool::Case stored_case(const fs::path& file) {
+  return freecool::parse_case(freecool::h5::InputFile(file).read_string_attribute("case"),
+                              file.string());
+}
+
+TEST(CompareCommand, ReuseRerunsTheStagesOfAnotherCase) {
+  const auto directory = fresh_directory("compare_reuse");
+  std::ofstream(directory / "small.toml") << small_case_text;
+  const auto compare = [&](const std::string& options) {
+    return shell(executable.string() + " compare " + (directory / "small.toml").string() +
+                 " --no-hydro --no-report --no-stability --snapshots-per-decade 2 --set "
+                 "preparation.equilibration_collisions=5 --out " + (directory / "run").string() +
+                 " " + options + " > " + (directory / "log.txt").string() + " 2>&1");
+  };
+  ASSERT_EQ(compare(""), 0) << read_text(directory / "log.txt");
+  ASSERT_EQ(compare("--reuse --set system.restitution=0.5"), 0) << read_text(directory / "log.txt");
+  const auto log = read_text(directory / "log.txt");
+  for (const char* file : {"theory.h5", "particles.h5"}) {
+    EXPECT_NE(log.find(std::string("not reusing ") + file), std::string::npos) << log;
+    EXPECT_EQ(stored_case(directory / "run" / file).system.restitution, 0.5) << file;
+  }
+  EXPECT_NE(log.find("system.restitution was 0.9, is now 0.5"), std::string::npos) << log;
+  EXPECT_EQ(stored_case(directory / "run" / "comparison.h5").system.restitution, 0.5);
+  // The same case again: everything is reused.
+  ASSERT_EQ(compare("--reuse --set system.restitution=0.5"), 0) << read_text(directory / "log.txt");
+  EXPECT_NE(read_text(directory / "log.txt").find("particles: reusing particles.h5"),
+            std::string::npos);
   fs::remove_all(directory);
 }
 
@@ -242,6 +275,41 @@ TEST(SweepCommand, KilledSweepResumesAndTwoRanksGiveTheSameDiagram) {
   const auto two = read_sweep(directory / "two" / "sweep.h5");
   EXPECT_EQ(two.dominant, reference.dominant);
   EXPECT_EQ(two.states, reference.states);
+  fs::remove_all(directory);
+}
+
+TEST(SweepCommand, ReuseRedoesThePointsOfAnotherCase) {
+  const auto directory = fresh_directory("sweep_reuse");
+  std::ofstream(directory / "base.toml") << small_case_text;
+  const auto sweep = [&](const std::string& set) {
+    std::ofstream(directory / "sweep.toml")
+        << "case = \"base.toml\"\nrestitution = [0.8, 0.9]\nphi = [0.0]\nsnapshots_per_decade = 2\n"
+        << "set = [\"preparation.equilibration_collisions=5\", " << set << "]\n";
+    return shell(executable.string() + " sweep " + (directory / "sweep.toml").string() +
+                 " --no-draw --out " + (directory / "out").string() + " > " +
+                 (directory / "log.txt").string() + " 2>&1");
+  };
+  ASSERT_EQ(sweep("\"run.stop_tau=2\""), 0) << read_text(directory / "log.txt");
+  ASSERT_EQ(sweep("\"run.stop_tau=1\", \"preparation.seed=7\""), 0)
+      << read_text(directory / "log.txt");
+  const auto log = read_text(directory / "log.txt");
+  EXPECT_NE(log.find("0 finished before"), std::string::npos) << log;
+  EXPECT_NE(log.find("preparation.seed was 1, is now 7"), std::string::npos) << log;
+  EXPECT_NE(log.find("run.stop_tau was 2, is now 1"), std::string::npos) << log;
+  // Every point's result is of the new case, and sweep.h5 shows it.
+  freecool::h5::InputFile collected(directory / "out" / "sweep.h5");
+  const auto points = collected.open_group("points");
+  for (const auto& name : points.read_strings("name")) {
+    const auto c = stored_case(directory / "out" / "points" / name / "comparison.h5");
+    EXPECT_EQ(c.preparation.seed, 7u) << name;
+    EXPECT_EQ(c.run.stop_tau, 1.0) << name;
+    const auto tau = points.open_group(name).read_doubles("tau");
+    ASSERT_FALSE(tau.empty());
+    EXPECT_LE(tau.back(), 1.0) << name;
+  }
+  // The same sweep again: both points are finished.
+  ASSERT_EQ(sweep("\"run.stop_tau=1\", \"preparation.seed=7\""), 0);
+  EXPECT_NE(read_text(directory / "log.txt").find("2 finished before"), std::string::npos);
   fs::remove_all(directory);
 }
 
