@@ -51,6 +51,24 @@ std::vector<double> number_list(const std::filesystem::path& file, const toml::n
 
 std::string number_text(double value) { return fmt::format("{:.9g}", value); }
 
+// A grid axis lists each value once: a repeated value would run the same points twice.
+void require_distinct(const std::filesystem::path& file, const std::string& key,
+                      const std::vector<double>& values) {
+  for (std::size_t i = 0; i < values.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (values[i] == values[j])
+        bad(file, fmt::format("'{}' lists {} twice: the grid would have duplicate points; give "
+                              "each value once", key, values[i]));
+}
+
+// An axis of counts (dimension, particles): whole numbers only, never rounded.
+void require_integers(const std::filesystem::path& file, const std::string& key,
+                      const std::vector<double>& values) {
+  for (double v : values)
+    if (!(std::isfinite(v) && v == std::floor(v) && std::abs(v) < 9.0e15))
+      bad(file, fmt::format("{} = {}: each value must be an integer", key, v));
+}
+
 // The base case with the point's values set; the optional axes only when the sweep has them.
 Case point_case(const Case& base, const SweepPoint& point, const toml::table& root) {
   std::vector<CaseKey> keys;
@@ -138,6 +156,10 @@ void read_run_options(const std::filesystem::path& file, const toml::table& root
         spec.gamma_critical_restitutions = number_list(file, value, "diagram." + k);
       } else if (k == "temperatures") {
         spec.temperatures = number_list(file, value, "diagram." + k);
+        for (double t : spec.temperatures)
+          if (!(t > 0.0 && std::isfinite(t)))
+            bad(file, fmt::format("diagram.temperatures = {}: each granular temperature T_g "
+                                  "must be > 0 (phi_c = Gamma*_c T_g)", t));
       } else {
         bad(file, fmt::format("unknown key 'diagram.{}' (allowed: critical_restitution, "
                               "gamma_critical_restitutions, temperatures)", k));
@@ -151,11 +173,17 @@ void read_run_options(const std::filesystem::path& file, const toml::table& root
 void add_points(SweepSpec& spec, const toml::table& root, const Case& base,
                 const std::vector<double>& restitutions, const std::vector<double>& phis) {
   auto optional_axis = [&](const char* key, double fallback) {
-    return root[key] ? number_list(spec.sweep_file, *root[key].node(), key)
-                     : std::vector<double>{fallback};
+    auto values = root[key] ? number_list(spec.sweep_file, *root[key].node(), key)
+                            : std::vector<double>{fallback};
+    require_distinct(spec.sweep_file, key, values);
+    return values;
   };
   const auto dimensions = optional_axis("dimension", base.system.dimension);
   const auto particle_counts = optional_axis("particles", double(base.system.particles));
+  require_integers(spec.sweep_file, "dimension", dimensions);
+  for (double d : dimensions)
+    if (d != 2.0 && d != 3.0) bad(spec.sweep_file, fmt::format("dimension = {}: allowed 2 or 3", d));
+  require_integers(spec.sweep_file, "particles", particle_counts);
   const auto packings = optional_axis("packing_fraction", base.system.packing_fraction);
   const auto widths = optional_axis("width", base.potential.width);
   for (double dimension : dimensions)
@@ -198,6 +226,8 @@ SweepSpec load_sweep(const std::filesystem::path& file, bool quick) {
     if (!(r > 0.0 && r < 1.0))
       bad(file, fmt::format("restitution = {}: each r must be in (0, 1) (a cooling gas)", r));
   const auto phis = number_list(file, *root["phi"].node(), "phi");
+  require_distinct(file, "restitution", restitutions);
+  require_distinct(file, "phi", phis);
   const auto common = common_set(file, root);
   read_run_options(file, root, spec);
   const Case base = load_case(spec.base_case, common);

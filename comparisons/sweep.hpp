@@ -14,11 +14,12 @@
 //   case = "../demo.toml"             base case, relative to the sweep file
 //   restitution = [0.6, 0.9, 0.99]    phi = [-1e-4, 0.0, 1e-4]
 //   particles = [...]  packing_fraction = [...]  dimension = [...]  width = [...]
+//                                     (particles, dimension: integers; no axis repeats a value)
 //   set = ["run.stop_tau=10"]         --set overrides for every point
 //   hydro = false                     run hydro at every point too
 //   snapshots_per_decade = 5
 //   [diagram] critical_restitution = 0.97 (0: the theory's shear r_c of the base case),
-//             gamma_critical_restitutions = [0.9, 0.6], temperatures = [1e-3, 1e-4, 1e-5]
+//             gamma_critical_restitutions = [0.9, 0.6], temperatures = [1e-3, 1e-4, 1e-5] (> 0)
 //   [quick]   any of the top-level keys above, replacing them under --quick
 #pragma once
 

@@ -1,5 +1,6 @@
 // Sweep files: every point's case is the base case with the sweep's `set` and the point's
-// values as keys, resolved once; bad values are input errors naming the file.
+// values as keys, resolved once; bad values are input errors naming the file, the key and the
+// value: never rounded, never run twice.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -31,7 +32,52 @@ struct SweepFolder {
   }
 };
 
+// The InputError message of loading `text`, or "" if it loads.
+std::string load_error(const SweepFolder& folder, const std::string& text) {
+  try {
+    load_sweep(folder.write(text), false);
+  } catch (const InputError& error) {
+    return error.what();
+  }
+  return "";
+}
+
+const std::string grid = "case = \"base.toml\"\nrestitution = [0.9]\nphi = [0.0]\n";
+
 }  // namespace
+
+TEST(SweepSpec, CountAxesAreIntegersNeverRounded) {
+  SweepFolder folder;
+  EXPECT_NE(load_error(folder, grid + "particles = [400.7]\n").find("particles = 400.7"),
+            std::string::npos);
+  EXPECT_NE(load_error(folder, grid + "dimension = [2.5]\n").find("dimension = 2.5"),
+            std::string::npos);
+  EXPECT_NE(load_error(folder, grid + "dimension = [4]\n").find("dimension = 4"),
+            std::string::npos);
+  EXPECT_EQ(load_error(folder, grid + "particles = [400, 900.0]\n"), "");
+}
+
+TEST(SweepSpec, DuplicatePointsAreAnInputError) {
+  SweepFolder folder;
+  const auto message = load_error(
+      folder, "case = \"base.toml\"\nrestitution = [0.8, 0.9, 0.8]\nphi = [0.0]\n");
+  EXPECT_NE(message.find("'restitution' lists 0.8 twice"), std::string::npos) << message;
+  EXPECT_NE(load_error(folder, grid + "particles = [400, 400]\n").find("'particles' lists 400"),
+            std::string::npos);
+  EXPECT_NE(load_error(folder, "case = \"base.toml\"\nrestitution = [0.9]\nphi = [0, 0.0]\n")
+                .find("'phi' lists 0 twice"),
+            std::string::npos);
+}
+
+TEST(SweepSpec, DiagramTemperaturesArePositive) {
+  SweepFolder folder;
+  for (const char* temperatures : {"[-1]", "[0, 2]"})
+    EXPECT_NE(load_error(folder, grid + "[diagram]\ntemperatures = " + temperatures + "\n")
+                  .find("diagram.temperatures = "),
+              std::string::npos)
+        << temperatures;
+  EXPECT_EQ(load_error(folder, grid + "[diagram]\ntemperatures = [1e-3, 2]\n"), "");
+}
 
 TEST(SweepSpec, PointCasesCarryTheSetAndTheAxes) {
   SweepFolder folder;
