@@ -52,7 +52,7 @@ void register_sweep_command(CLI::App& app) {
     const auto outcome = comparisons::run_sweep(spec, out, !options->no_draw);
     if (outcome.failed_here > 0)
       throw std::runtime_error(fmt::format("{} sweep point(s) failed on this rank (see "
-                                           "points/*/failed.txt)", outcome.failed_here));
+                                           "points/*/compare.log)", outcome.failed_here));
   });
 }
 

@@ -101,10 +101,7 @@ void run_stage_once(const Comparison& comparison, const std::string& stage,
 
 // Checks the case, creates the folder and writes DIR/case.toml.
 Comparison start(const CompareOptions& options) {
-  if (!options.user_case.dissipative())
-    throw InputError(fmt::format(
-        "system.restitution = {}: compare needs a cooling gas (restitution < 1)",
-        options.user_case.system.restitution));
+  require_comparable(options.user_case);
   const auto directory = run_directory(options.out_dir, options.user_case.name);
   std::filesystem::create_directories(directory);
   Comparison comparison{options, std::filesystem::absolute(directory),

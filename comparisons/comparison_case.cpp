@@ -8,6 +8,7 @@
 
 #include "comparisons/case_keys.hpp"
 #include "core/clock.hpp"
+#include "stability/analysis.hpp"
 #include "stability/cooling.hpp"
 
 namespace freecool::comparisons {
@@ -34,6 +35,14 @@ std::vector<double> analysis_snapshot_taus(const Case& user_case, int per_decade
   std::vector<double> rounded;
   for (double tau : taus) rounded.push_back(nine_significant_digits(tau));
   return rounded;
+}
+
+void require_comparable(const Case& user_case) {
+  if (!user_case.dissipative())
+    throw InputError(fmt::format(
+        "system.restitution = {}: compare needs a cooling gas (restitution < 1)",
+        user_case.system.restitution));
+  stability::base_state(user_case);
 }
 
 Case comparison_case(const Case& user_case, int snapshots_per_decade) {

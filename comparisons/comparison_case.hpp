@@ -21,6 +21,11 @@ double analysis_clock_end(const Case& user_case);
 // the analysis.
 std::vector<double> analysis_snapshot_taus(const Case& user_case, int per_decade, double end_tau);
 
+// Throws InputError naming the key if `compare` cannot run this case to the end: not a
+// cooling gas (restitution < 1), or a transport set the analysis and hydro do not have in its
+// dimension (stability/analysis.hpp base_state). Checked before any stage runs.
+void require_comparable(const Case& user_case);
+
 // The user's case with those snapshot times.
 Case comparison_case(const Case& user_case, int snapshots_per_decade);
 

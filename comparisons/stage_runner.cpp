@@ -10,6 +10,8 @@
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
+#include <deque>
+#include <fstream>
 #include <stdexcept>
 
 #include "core/case.hpp"
@@ -33,7 +35,7 @@ std::filesystem::path freecool_executable() {
   return std::filesystem::read_symlink("/proc/self/exe");
 }
 
-int run_program(const std::vector<std::string>& arguments, bool quiet) {
+int run_program(const std::vector<std::string>& arguments, const std::filesystem::path& log) {
   std::vector<char*> argv;
   for (const auto& a : arguments) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
@@ -44,9 +46,11 @@ int run_program(const std::vector<std::string>& arguments, bool quiet) {
 
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
-  if (quiet) {
-    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-    posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
+  const std::string log_name = log.string();
+  if (!log.empty()) {
+    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log_name.c_str(),
+                                     O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW, 0644);
+    posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
   }
   pid_t child = 0;
   const int spawned =
@@ -60,6 +64,18 @@ int run_program(const std::vector<std::string>& arguments, bool quiet) {
   if (WIFEXITED(status)) return WEXITSTATUS(status);
   if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
   return 1;
+}
+
+std::string last_lines(const std::filesystem::path& file, std::size_t count) {
+  std::ifstream input(file);
+  std::deque<std::string> lines;
+  for (std::string line; std::getline(input, line);) {
+    lines.push_back(std::move(line));
+    if (lines.size() > count) lines.pop_front();
+  }
+  std::string text;
+  for (const auto& line : lines) text += line + "\n";
+  return text;
 }
 
 void run_stage(const StageCommand& command) {

@@ -26,7 +26,12 @@ std::filesystem::path freecool_executable();
 void run_stage(const StageCommand& command);
 
 // Runs an arbitrary program (argv[0] = path) with the cleaned environment; returns its exit
-// status (128 + signal when killed by a signal).
-int run_program(const std::vector<std::string>& argv, bool quiet = false);
+// status (128 + signal when killed by a signal). `log` empty: the program writes to this
+// process's stdout and stderr; else both go to that file (created or truncated, never
+// through a symbolic link).
+int run_program(const std::vector<std::string>& argv, const std::filesystem::path& log = {});
+
+// The last `count` lines of a text file ("" if it cannot be read).
+std::string last_lines(const std::filesystem::path& file, std::size_t count);
 
 }  // namespace freecool::comparisons

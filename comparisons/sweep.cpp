@@ -81,6 +81,19 @@ Case point_case(const Case& base, const SweepPoint& point, const toml::table& ro
   return with_case_keys(base, keys);
 }
 
+// The point's case, valid and one that compare runs to the end (InputError naming the point).
+Case checked_point_case(const SweepSpec& spec, const Case& base, const SweepPoint& point,
+                        const toml::table& root) {
+  try {
+    Case c = point_case(base, point, root);
+    require_comparable(c);
+    comparison_case(c, spec.snapshots_per_decade);
+    return c;
+  } catch (const InputError& error) {
+    bad(spec.sweep_file, fmt::format("point {}: {}", point.name, error.what()));
+  }
+}
+
 const std::set<std::string> top_keys = {"case",      "restitution",      "phi",
                                         "particles", "packing_fraction", "dimension",
                                         "set",       "hydro",            "snapshots_per_decade",
@@ -154,6 +167,10 @@ void read_run_options(const std::filesystem::path& file, const toml::table& root
         spec.critical_restitution = *v;
       } else if (k == "gamma_critical_restitutions") {
         spec.gamma_critical_restitutions = number_list(file, value, "diagram." + k);
+        for (double rc : spec.gamma_critical_restitutions)
+          if (!(rc > 0.0 && rc < 1.0))
+            bad(file, fmt::format("diagram.gamma_critical_restitutions = {}: each r_c of the "
+                                  "r-Gamma* lines must be in (0, 1)", rc));
       } else if (k == "temperatures") {
         spec.temperatures = number_list(file, value, "diagram." + k);
         for (double t : spec.temperatures)
@@ -203,7 +220,7 @@ void add_points(SweepSpec& spec, const toml::table& root, const Case& base,
               point.name = fmt::format("{:04d}_D{}_N{}_nu{}_w{}_r{}_phi{}", point.index,
                                        point.dimension, point.particles, number_text(packing),
                                        number_text(width), number_text(r), number_text(phi));
-              point.run_case = point_case(base, point, root);  // must be a valid case
+              point.run_case = checked_point_case(spec, base, point, root);
               spec.points.push_back(std::move(point));
             }
 }
@@ -237,7 +254,8 @@ SweepSpec load_sweep(const std::filesystem::path& file, bool quick) {
 
 namespace {
 
-// `freecool compare DIR/point.toml` for one point (quiet); returns its exit status.
+// `freecool compare DIR/point.toml` for one point, its output in DIR/compare.log; returns its
+// exit status.
 int run_point(const SweepSpec& spec, const SweepPoint& point, const std::filesystem::path& dir) {
   std::filesystem::create_directories(dir);
   const auto case_file = dir / "point.toml";
@@ -247,7 +265,7 @@ int run_point(const SweepSpec& spec, const SweepPoint& point, const std::filesys
       "--no-report", "--no-stability", "--reuse",
       "--snapshots-per-decade", std::to_string(spec.snapshots_per_decade)};
   if (!spec.hydro) arguments.push_back("--no-hydro");
-  return run_program(arguments, true);
+  return run_program(arguments, dir / "compare.log");
 }
 
 // A point to run; `stale`: its folder holds results of another case (the differing keys),
@@ -281,7 +299,8 @@ std::vector<PendingPoint> pending_points(const SweepSpec& spec,
   return pending;
 }
 
-// Point i of the pending list on rank i mod size; a failed point leaves failed.txt.
+// Point i of the pending list on rank i mod size; each point's output goes to its
+// compare.log, a failed point leaves failed.txt and has the end of its log printed.
 void run_points_of_rank(const SweepSpec& spec, const std::vector<PendingPoint>& pending,
                         const std::filesystem::path& points_dir, int rank, int size,
                         SweepOutcome& outcome) {
@@ -301,6 +320,10 @@ void run_points_of_rank(const SweepSpec& spec, const std::vector<PendingPoint>& 
     }
     fmt::print("sweep: rank {} point {} {} in {:.1f} s\n", rank, point.name,
                status == 0 ? "done" : fmt::format("FAILED (status {})", status), seconds);
+    if (status != 0) {
+      const auto log = points_dir / point.name / "compare.log";
+      fmt::print("sweep: the last lines of {}:\n{}", log.string(), last_lines(log, 12));
+    }
     std::fflush(stdout);
   }
 }

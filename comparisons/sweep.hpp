@@ -1,7 +1,9 @@
 // Phase-diagram sweeps (`freecool sweep SWEEP.toml`): a grid over restitution r and step
 // height phi (optionally N, nu, D, well width omega) around a base case; every point is a `freecool compare`
 // run (particles + analysis, hydro optional) in OUT/points/<name>/, on the point's case
-// resolved once and written to OUT/points/<name>/point.toml. Distributed over MPI
+// resolved once and written to OUT/points/<name>/point.toml, its output kept in
+// OUT/points/<name>/compare.log. Every option and every point's case is checked at load,
+// before any point runs. Distributed over MPI
 // ranks (one point per rank at a time, point i of the unfinished list on rank i mod P),
 // resumable (a point whose comparison.h5 exists and stores the point's case now is finished:
 // that file is committed atomically, so a killed point is simply run again; one of another
@@ -52,8 +54,9 @@ struct SweepSpec {
   std::vector<double> temperatures = {1e-3, 1e-4, 1e-5};
 };
 
-// Parses and validates a sweep file (InputError naming the key for bad input); `quick`
-// applies its [quick] table.
+// Parses and validates a sweep file and every point's case, including what compare checks
+// before it runs (InputError naming the key, or the point, for bad input); `quick` applies
+// its [quick] table.
 SweepSpec load_sweep(const std::filesystem::path& file, bool quick);
 
 struct SweepOutcome {

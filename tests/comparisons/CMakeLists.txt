@@ -1,7 +1,7 @@
 # Tests of comparisons/: coarse-graining, structure factors, clusters, classification
 # (analysis, against exact references); the resolved cases of a comparison and of a sweep's
 # points, the identity of a stored result, the comparison.h5 writer and the cooling
-# comparison; the compare and sweep commands end to end.
+# comparison; the child processes of the stages; the compare and sweep commands end to end.
 freecool_test(comparisons_analysis_test
   SOURCES coarse_grain_test.cpp structure_factor_test.cpp clusters_test.cpp
           classification_test.cpp linear_prediction_test.cpp
@@ -14,4 +14,7 @@ freecool_test(comparisons_case_test
   LIBS freecool_comparisons)
 freecool_test(comparisons_command_test
   SOURCES compare_command_test.cpp
+  LIBS freecool_comparisons)
+freecool_test(comparisons_stage_runner_test
+  SOURCES stage_runner_test.cpp
   LIBS freecool_comparisons)

@@ -289,27 +289,48 @@ TEST(SweepCommand, ReuseRedoesThePointsOfAnotherCase) {
                  " --no-draw --out " + (directory / "out").string() + " > " +
                  (directory / "log.txt").string() + " 2>&1");
   };
-  ASSERT_EQ(sweep("\"run.stop_tau=2\""), 0) << read_text(directory / "log.txt");
-  ASSERT_EQ(sweep("\"run.stop_tau=1\", \"preparation.seed=7\""), 0)
+  ASSERT_EQ(sweep("\"run.stop_tau=1\""), 0) << read_text(directory / "log.txt");
+  ASSERT_EQ(sweep("\"run.stop_tau=0.5\", \"preparation.seed=7\""), 0)
       << read_text(directory / "log.txt");
   const auto log = read_text(directory / "log.txt");
   EXPECT_NE(log.find("0 finished before"), std::string::npos) << log;
   EXPECT_NE(log.find("preparation.seed was 1, is now 7"), std::string::npos) << log;
-  EXPECT_NE(log.find("run.stop_tau was 2, is now 1"), std::string::npos) << log;
+  EXPECT_NE(log.find("run.stop_tau was 1, is now 0.5"), std::string::npos) << log;
   // Every point's result is of the new case, and sweep.h5 shows it.
   freecool::h5::InputFile collected(directory / "out" / "sweep.h5");
   const auto points = collected.open_group("points");
   for (const auto& name : points.read_strings("name")) {
     const auto c = stored_case(directory / "out" / "points" / name / "comparison.h5");
     EXPECT_EQ(c.preparation.seed, 7u) << name;
-    EXPECT_EQ(c.run.stop_tau, 1.0) << name;
+    EXPECT_EQ(c.run.stop_tau, 0.5) << name;
     const auto tau = points.open_group(name).read_doubles("tau");
     ASSERT_FALSE(tau.empty());
-    EXPECT_LE(tau.back(), 1.0) << name;
+    EXPECT_LE(tau.back(), 0.5) << name;
   }
   // The same sweep again: both points are finished.
-  ASSERT_EQ(sweep("\"run.stop_tau=1\", \"preparation.seed=7\""), 0);
+  ASSERT_EQ(sweep("\"run.stop_tau=0.5\", \"preparation.seed=7\""), 0);
   EXPECT_NE(read_text(directory / "log.txt").find("2 finished before"), std::string::npos);
+  fs::remove_all(directory);
+}
+
+// A point whose compare run fails keeps its output in its folder, and the sweep shows its end.
+// The failing run is a stand-in executable ($FREECOOL_EXECUTABLE), so nothing is computed.
+TEST(SweepCommand, AFailedPointKeepsItsLogAndShowsItsEnd) {
+  const auto directory = fresh_directory("sweep_failed_point");
+  std::ofstream(directory / "base.toml") << small_case_text;
+  std::ofstream(directory / "sweep.toml") << "case = \"base.toml\"\nrestitution = [0.9]\nphi = [0.0]\n";
+  std::ofstream(directory / "failing") << "#!/bin/sh\necho starting\necho 'the reason it failed' >&2\nexit 1\n";
+  fs::permissions(directory / "failing", fs::perms::owner_all);
+  EXPECT_EQ(shell("FREECOOL_EXECUTABLE=" + (directory / "failing").string() + " " +
+                  executable.string() + " sweep " + (directory / "sweep.toml").string() +
+                  " --no-draw --out " + (directory / "out").string() + " > " +
+                  (directory / "log.txt").string() + " 2>&1"),
+            1);
+  const auto log = read_text(directory / "log.txt");
+  EXPECT_NE(log.find("FAILED (status 1)"), std::string::npos) << log;
+  EXPECT_NE(log.find("the reason it failed"), std::string::npos) << log;
+  const auto point_log = directory / "out" / "points" / "0000_D2_N400_nu0.05_w1.5_r0.9_phi0" / "compare.log";
+  EXPECT_EQ(read_text(point_log), "starting\nthe reason it failed\n");
   fs::remove_all(directory);
 }
 

@@ -79,6 +79,19 @@ TEST(SweepSpec, DiagramTemperaturesArePositive) {
   EXPECT_EQ(load_error(folder, grid + "[diagram]\ntemperatures = [1e-3, 2]\n"), "");
 }
 
+// What would fail only after the points have run fails at load.
+TEST(SweepSpec, DiagramAndPointOptionsAreCheckedAtLoad) {
+  SweepFolder folder;
+  EXPECT_NE(load_error(folder, grid + "[diagram]\ngamma_critical_restitutions = [0.9, 2]\n")
+                .find("diagram.gamma_critical_restitutions = 2"),
+            std::string::npos);
+  // The analysis has no Garzo-Dufty transport in 2D (the base case is 2D).
+  const auto message = load_error(folder, grid + "set = [\"hydro.transport=garzo-dufty\"]\n");
+  EXPECT_NE(message.find("point 0000_"), std::string::npos) << message;
+  EXPECT_NE(message.find("garzo-dufty"), std::string::npos) << message;
+  EXPECT_EQ(load_error(folder, grid + "set = [\"hydro.transport=enskog\"]\n"), "");
+}
+
 TEST(SweepSpec, PointCasesCarryTheSetAndTheAxes) {
   SweepFolder folder;
   const auto spec = load_sweep(folder.write(R"(case = "base.toml"
