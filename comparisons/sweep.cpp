@@ -268,6 +268,11 @@ int run_point(const SweepSpec& spec, const SweepPoint& point, const std::filesys
   return run_program(arguments, dir / "compare.log");
 }
 
+// Whether a finished point's comparison.h5 holds the analysis of a hydro run.
+bool has_hydro(const std::filesystem::path& comparison) {
+  return h5::InputFile(comparison).exists("hydro_classification");
+}
+
 // A point to run; `stale`: its folder holds results of another case (the differing keys),
 // removed before it runs.
 struct PendingPoint {
@@ -276,7 +281,7 @@ struct PendingPoint {
 };
 
 // The points without a comparison.h5 of the point's case now (the case its compare run
-// resolves: comparison_case.hpp). Every rank sees the same file system, so every rank
+// resolves: comparison_case.hpp) and, when the sweep runs hydro, with hydro results. Every rank sees the same file system, so every rank
 // derives the same list.
 std::vector<PendingPoint> pending_points(const SweepSpec& spec,
                                          const std::filesystem::path& points_dir,
@@ -288,8 +293,10 @@ std::vector<PendingPoint> pending_points(const SweepSpec& spec,
       pending.push_back({&point, {}});
       continue;
     }
-    const auto differences = stored_case_differences(
+    auto differences = stored_case_differences(
         comparison, comparison_case(point.run_case, spec.snapshots_per_decade));
+    if (spec.hydro && differences.empty() && !has_hydro(comparison))
+      differences.push_back({"hydro", "false", "true"});
     if (differences.empty()) {
       ++outcome.finished_before;
       continue;

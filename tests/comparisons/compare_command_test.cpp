@@ -313,6 +313,29 @@ TEST(SweepCommand, ReuseRedoesThePointsOfAnotherCase) {
   fs::remove_all(directory);
 }
 
+// A point finished without hydro is not finished for a sweep that runs hydro.
+TEST(SweepCommand, ReuseRedoesAPointWithoutTheHydroItNowNeeds) {
+  const auto directory = fresh_directory("sweep_reuse_hydro");
+  std::ofstream(directory / "base.toml") << small_case_text;
+  const auto sweep = [&](const char* hydro) {
+    std::ofstream(directory / "sweep.toml")
+        << "case = \"base.toml\"\nrestitution = [0.9]\nphi = [0.0]\nsnapshots_per_decade = 2\n"
+        << "set = [\"preparation.equilibration_collisions=5\", \"run.stop_tau=0.5\", "
+        << "\"hydro.cells=8\"]\nhydro = " << hydro << "\n";
+    return shell(executable.string() + " sweep " + (directory / "sweep.toml").string() +
+                 " --no-draw --out " + (directory / "out").string() + " > " +
+                 (directory / "log.txt").string() + " 2>&1");
+  };
+  ASSERT_EQ(sweep("false"), 0) << read_text(directory / "log.txt");
+  ASSERT_EQ(sweep("true"), 0) << read_text(directory / "log.txt");
+  const auto log = read_text(directory / "log.txt");
+  EXPECT_NE(log.find("hydro was false, is now true"), std::string::npos) << log;
+  freecool::h5::InputFile comparison(directory / "out" / "points" /
+                                     "0000_D2_N400_nu0.05_w1.5_r0.9_phi0" / "comparison.h5");
+  EXPECT_TRUE(comparison.exists("hydro_classification"));
+  fs::remove_all(directory);
+}
+
 // A point whose compare run fails keeps its output in its folder, and the sweep shows its end.
 // The failing run is a stand-in executable ($FREECOOL_EXECUTABLE), so nothing is computed.
 TEST(SweepCommand, AFailedPointKeepsItsLogAndShowsItsEnd) {
