@@ -130,11 +130,15 @@ TEST(CompareCommand, WritesComparisonAndSelfContainedReport) {
   fs::remove_all(directory);
 }
 
+namespace {
+
 // The case a result file was made from, parsed.
 freecool::Case stored_case(const fs::path& file) {
   return freecool::parse_case(freecool::h5::InputFile(file).read_string_attribute("case"),
                               file.string());
 }
+
+}  // namespace
 
 TEST(CompareCommand, ReuseRerunsTheStagesOfAnotherCase) {
   const auto directory = fresh_directory("compare_reuse");
@@ -278,16 +282,26 @@ TEST(SweepCommand, KilledSweepResumesAndTwoRanksGiveTheSameDiagram) {
   fs::remove_all(directory);
 }
 
+namespace {
+
+// Writes DIR/sweep.toml (on DIR/base.toml, the small case, with `rest` appended) and runs
+// it into DIR/out, its output in DIR/log.txt; returns the exit status.
+int sweep_small_case(const fs::path& directory, const std::string& rest) {
+  std::ofstream(directory / "base.toml") << small_case_text;
+  std::ofstream(directory / "sweep.toml")
+      << "case = \"base.toml\"\nphi = [0.0]\nsnapshots_per_decade = 2\n" << rest;
+  return shell(executable.string() + " sweep " + (directory / "sweep.toml").string() +
+               " --no-draw --out " + (directory / "out").string() + " > " +
+               (directory / "log.txt").string() + " 2>&1");
+}
+
+}  // namespace
+
 TEST(SweepCommand, ReuseRedoesThePointsOfAnotherCase) {
   const auto directory = fresh_directory("sweep_reuse");
-  std::ofstream(directory / "base.toml") << small_case_text;
   const auto sweep = [&](const std::string& set) {
-    std::ofstream(directory / "sweep.toml")
-        << "case = \"base.toml\"\nrestitution = [0.8, 0.9]\nphi = [0.0]\nsnapshots_per_decade = 2\n"
-        << "set = [\"preparation.equilibration_collisions=5\", " << set << "]\n";
-    return shell(executable.string() + " sweep " + (directory / "sweep.toml").string() +
-                 " --no-draw --out " + (directory / "out").string() + " > " +
-                 (directory / "log.txt").string() + " 2>&1");
+    return sweep_small_case(directory, "restitution = [0.8, 0.9]\nset = [\"preparation."
+                                       "equilibration_collisions=5\", " + set + "]\n");
   };
   ASSERT_EQ(sweep("\"run.stop_tau=1\""), 0) << read_text(directory / "log.txt");
   ASSERT_EQ(sweep("\"run.stop_tau=0.5\", \"preparation.seed=7\""), 0)
@@ -316,15 +330,10 @@ TEST(SweepCommand, ReuseRedoesThePointsOfAnotherCase) {
 // A point finished without hydro is not finished for a sweep that runs hydro.
 TEST(SweepCommand, ReuseRedoesAPointWithoutTheHydroItNowNeeds) {
   const auto directory = fresh_directory("sweep_reuse_hydro");
-  std::ofstream(directory / "base.toml") << small_case_text;
-  const auto sweep = [&](const char* hydro) {
-    std::ofstream(directory / "sweep.toml")
-        << "case = \"base.toml\"\nrestitution = [0.9]\nphi = [0.0]\nsnapshots_per_decade = 2\n"
-        << "set = [\"preparation.equilibration_collisions=5\", \"run.stop_tau=0.5\", "
-        << "\"hydro.cells=8\"]\nhydro = " << hydro << "\n";
-    return shell(executable.string() + " sweep " + (directory / "sweep.toml").string() +
-                 " --no-draw --out " + (directory / "out").string() + " > " +
-                 (directory / "log.txt").string() + " 2>&1");
+  const auto sweep = [&](const std::string& hydro) {
+    return sweep_small_case(directory, "restitution = [0.9]\nset = [\"preparation.equilibration_"
+                                       "collisions=5\", \"run.stop_tau=0.5\", \"hydro.cells=8\"]\n"
+                                       "hydro = " + hydro + "\n");
   };
   ASSERT_EQ(sweep("false"), 0) << read_text(directory / "log.txt");
   ASSERT_EQ(sweep("true"), 0) << read_text(directory / "log.txt");
