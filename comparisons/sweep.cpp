@@ -18,7 +18,9 @@
 #include "comparisons/case_keys.hpp"
 #include "comparisons/classification.hpp"
 #include "comparisons/compare.hpp"
+#include "comparisons/comparison_case.hpp"
 #include "comparisons/stage_runner.hpp"
+#include "comparisons/stored_case.hpp"
 #include "core/case.hpp"
 #include "core/h5.hpp"
 #include "stability/lines.hpp"
@@ -49,6 +51,24 @@ std::vector<double> number_list(const std::filesystem::path& file, const toml::n
 
 std::string number_text(double value) { return fmt::format("{:.9g}", value); }
 
+// A grid axis lists each value once: a repeated value would run the same points twice.
+void require_distinct(const std::filesystem::path& file, const std::string& key,
+                      const std::vector<double>& values) {
+  for (std::size_t i = 0; i < values.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (values[i] == values[j])
+        bad(file, fmt::format("'{}' lists {} twice: the grid would have duplicate points; give "
+                              "each value once", key, values[i]));
+}
+
+// An axis of counts (dimension, particles): whole numbers only, never rounded.
+void require_integers(const std::filesystem::path& file, const std::string& key,
+                      const std::vector<double>& values) {
+  for (double v : values)
+    if (!(std::isfinite(v) && v == std::floor(v) && std::abs(v) < 9.0e15))
+      bad(file, fmt::format("{} = {}: each value must be an integer", key, v));
+}
+
 // The base case with the point's values set; the optional axes only when the sweep has them.
 Case point_case(const Case& base, const SweepPoint& point, const toml::table& root) {
   std::vector<CaseKey> keys;
@@ -59,6 +79,19 @@ Case point_case(const Case& base, const SweepPoint& point, const toml::table& ro
   keys.push_back({"system.restitution", point.restitution});
   keys.push_back({"potential.phi", point.phi});
   return with_case_keys(base, keys);
+}
+
+// The point's case, valid and one that compare runs to the end (InputError naming the point).
+Case checked_point_case(const SweepSpec& spec, const Case& base, const SweepPoint& point,
+                        const toml::table& root) {
+  try {
+    Case c = point_case(base, point, root);
+    require_comparable(c);
+    comparison_case(c, spec.snapshots_per_decade);
+    return c;
+  } catch (const InputError& error) {
+    bad(spec.sweep_file, fmt::format("point {}: {}", point.name, error.what()));
+  }
 }
 
 const std::set<std::string> top_keys = {"case",      "restitution",      "phi",
@@ -134,8 +167,16 @@ void read_run_options(const std::filesystem::path& file, const toml::table& root
         spec.critical_restitution = *v;
       } else if (k == "gamma_critical_restitutions") {
         spec.gamma_critical_restitutions = number_list(file, value, "diagram." + k);
+        for (double rc : spec.gamma_critical_restitutions)
+          if (!(rc > 0.0 && rc < 1.0))
+            bad(file, fmt::format("diagram.gamma_critical_restitutions = {}: each r_c of the "
+                                  "r-Gamma* lines must be in (0, 1)", rc));
       } else if (k == "temperatures") {
         spec.temperatures = number_list(file, value, "diagram." + k);
+        for (double t : spec.temperatures)
+          if (!(t > 0.0 && std::isfinite(t)))
+            bad(file, fmt::format("diagram.temperatures = {}: each granular temperature T_g "
+                                  "must be > 0 (phi_c = Gamma*_c T_g)", t));
       } else {
         bad(file, fmt::format("unknown key 'diagram.{}' (allowed: critical_restitution, "
                               "gamma_critical_restitutions, temperatures)", k));
@@ -149,11 +190,17 @@ void read_run_options(const std::filesystem::path& file, const toml::table& root
 void add_points(SweepSpec& spec, const toml::table& root, const Case& base,
                 const std::vector<double>& restitutions, const std::vector<double>& phis) {
   auto optional_axis = [&](const char* key, double fallback) {
-    return root[key] ? number_list(spec.sweep_file, *root[key].node(), key)
-                     : std::vector<double>{fallback};
+    auto values = root[key] ? number_list(spec.sweep_file, *root[key].node(), key)
+                            : std::vector<double>{fallback};
+    require_distinct(spec.sweep_file, key, values);
+    return values;
   };
   const auto dimensions = optional_axis("dimension", base.system.dimension);
   const auto particle_counts = optional_axis("particles", double(base.system.particles));
+  require_integers(spec.sweep_file, "dimension", dimensions);
+  for (double d : dimensions)
+    if (d != 2.0 && d != 3.0) bad(spec.sweep_file, fmt::format("dimension = {}: allowed 2 or 3", d));
+  require_integers(spec.sweep_file, "particles", particle_counts);
   const auto packings = optional_axis("packing_fraction", base.system.packing_fraction);
   const auto widths = optional_axis("width", base.potential.width);
   for (double dimension : dimensions)
@@ -173,7 +220,7 @@ void add_points(SweepSpec& spec, const toml::table& root, const Case& base,
               point.name = fmt::format("{:04d}_D{}_N{}_nu{}_w{}_r{}_phi{}", point.index,
                                        point.dimension, point.particles, number_text(packing),
                                        number_text(width), number_text(r), number_text(phi));
-              point.run_case = point_case(base, point, root);  // must be a valid case
+              point.run_case = checked_point_case(spec, base, point, root);
               spec.points.push_back(std::move(point));
             }
 }
@@ -196,6 +243,8 @@ SweepSpec load_sweep(const std::filesystem::path& file, bool quick) {
     if (!(r > 0.0 && r < 1.0))
       bad(file, fmt::format("restitution = {}: each r must be in (0, 1) (a cooling gas)", r));
   const auto phis = number_list(file, *root["phi"].node(), "phi");
+  require_distinct(file, "restitution", restitutions);
+  require_distinct(file, "phi", phis);
   const auto common = common_set(file, root);
   read_run_options(file, root, spec);
   const Case base = load_case(spec.base_case, common);
@@ -205,7 +254,8 @@ SweepSpec load_sweep(const std::filesystem::path& file, bool quick) {
 
 namespace {
 
-// `freecool compare DIR/point.toml` for one point (quiet); returns its exit status.
+// `freecool compare DIR/point.toml` for one point, its output in DIR/compare.log; returns its
+// exit status.
 int run_point(const SweepSpec& spec, const SweepPoint& point, const std::filesystem::path& dir) {
   std::filesystem::create_directories(dir);
   const auto case_file = dir / "point.toml";
@@ -215,29 +265,55 @@ int run_point(const SweepSpec& spec, const SweepPoint& point, const std::filesys
       "--no-report", "--no-stability", "--reuse",
       "--snapshots-per-decade", std::to_string(spec.snapshots_per_decade)};
   if (!spec.hydro) arguments.push_back("--no-hydro");
-  return run_program(arguments, true);
+  return run_program(arguments, dir / "compare.log");
 }
 
-// The points without a comparison.h5. Every rank sees the same file system, so every rank
+// Whether a finished point's comparison.h5 holds the analysis of a hydro run.
+bool has_hydro(const std::filesystem::path& comparison) {
+  return h5::InputFile(comparison).exists("hydro_classification");
+}
+
+// A point to run; `stale`: its folder holds results of another case (the differing keys),
+// removed before it runs.
+struct PendingPoint {
+  const SweepPoint* point;
+  std::string stale;
+};
+
+// The points without a comparison.h5 of the point's case now (the case its compare run
+// resolves: comparison_case.hpp) and, when the sweep runs hydro, with hydro results. Every rank sees the same file system, so every rank
 // derives the same list.
-std::vector<const SweepPoint*> pending_points(const SweepSpec& spec,
-                                              const std::filesystem::path& points_dir,
-                                              SweepOutcome& outcome) {
-  std::vector<const SweepPoint*> pending;
-  for (const auto& point : spec.points)
-    if (std::filesystem::exists(points_dir / point.name / "comparison.h5"))
+std::vector<PendingPoint> pending_points(const SweepSpec& spec,
+                                         const std::filesystem::path& points_dir,
+                                         SweepOutcome& outcome) {
+  std::vector<PendingPoint> pending;
+  for (const auto& point : spec.points) {
+    const auto comparison = points_dir / point.name / "comparison.h5";
+    if (!std::filesystem::exists(comparison)) {
+      pending.push_back({&point, {}});
+      continue;
+    }
+    auto differences = stored_case_differences(
+        comparison, comparison_case(point.run_case, spec.snapshots_per_decade));
+    if (spec.hydro && differences.empty() && !has_hydro(comparison))
+      differences.push_back({"hydro", "false", "true"});
+    if (differences.empty()) {
       ++outcome.finished_before;
-    else
-      pending.push_back(&point);
+      continue;
+    }
+    pending.push_back({&point, describe(differences)});
+  }
   return pending;
 }
 
-// Point i of the pending list on rank i mod size; a failed point leaves failed.txt.
-void run_points_of_rank(const SweepSpec& spec, const std::vector<const SweepPoint*>& pending,
+// Point i of the pending list on rank i mod size; each point's output goes to its
+// compare.log, a failed point leaves failed.txt and has the end of its log printed.
+void run_points_of_rank(const SweepSpec& spec, const std::vector<PendingPoint>& pending,
                         const std::filesystem::path& points_dir, int rank, int size,
                         SweepOutcome& outcome) {
   for (std::size_t i = std::size_t(rank); i < pending.size(); i += std::size_t(size)) {
-    const auto& point = *pending[i];
+    const auto& point = *pending[i].point;
+    if (!pending[i].stale.empty()) std::filesystem::remove_all(points_dir / point.name);
     const auto started = std::chrono::steady_clock::now();
     const int status = run_point(spec, point, points_dir / point.name);
     const double seconds =
@@ -251,6 +327,10 @@ void run_points_of_rank(const SweepSpec& spec, const std::vector<const SweepPoin
     }
     fmt::print("sweep: rank {} point {} {} in {:.1f} s\n", rank, point.name,
                status == 0 ? "done" : fmt::format("FAILED (status {})", status), seconds);
+    if (status != 0) {
+      const auto log = points_dir / point.name / "compare.log";
+      fmt::print("sweep: the last lines of {}:\n{}", log.string(), last_lines(log, 12));
+    }
     std::fflush(stdout);
   }
 }
@@ -364,9 +444,14 @@ SweepOutcome run_sweep(const SweepSpec& spec, const std::filesystem::path& out_d
   outcome.points = spec.points.size();
   const auto pending = pending_points(spec, points_dir, outcome);
   MPI_Barrier(MPI_COMM_WORLD);  // nobody starts before everybody has listed
-  if (rank == 0)
+  if (rank == 0) {
     fmt::print("sweep: {} points, {} finished before, {} to run on {} rank(s)\n",
                outcome.points, outcome.finished_before, pending.size(), size);
+    for (const auto& p : pending)
+      if (!p.stale.empty())
+        fmt::print("sweep: point {} was finished for a different case ({}); running it again\n",
+                   p.point->name, p.stale);
+  }
   std::fflush(stdout);
   run_points_of_rank(spec, pending, points_dir, rank, size, outcome);
   MPI_Barrier(MPI_COMM_WORLD);

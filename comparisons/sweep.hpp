@@ -1,10 +1,13 @@
 // Phase-diagram sweeps (`freecool sweep SWEEP.toml`): a grid over restitution r and step
 // height phi (optionally N, nu, D, well width omega) around a base case; every point is a `freecool compare`
 // run (particles + analysis, hydro optional) in OUT/points/<name>/, on the point's case
-// resolved once and written to OUT/points/<name>/point.toml. Distributed over MPI
+// resolved once and written to OUT/points/<name>/point.toml, its output kept in
+// OUT/points/<name>/compare.log. Every option and every point's case is checked at load,
+// before any point runs. Distributed over MPI
 // ranks (one point per rank at a time, point i of the unfinished list on rank i mod P),
-// resumable (a point whose comparison.h5 exists is finished: that file is committed
-// atomically, so a killed point is simply run again). Rank 0 collects every point's state
+// resumable (a point whose comparison.h5 exists and stores the point's case now is finished:
+// that file is committed atomically, so a killed point is simply run again; one of another
+// case is removed and run again). Rank 0 collects every point's state
 // classes over time into OUT/sweep.h5 and draws the paper's two phase diagrams
 // (comparisons/report/phase_diagram.py): r-phi with the lines phi_c = Gamma*_c(r) T_g at the
 // given T_g, and r-Gamma* with the lines for the given r_c (stability/lines.hpp).
@@ -13,11 +16,12 @@
 //   case = "../demo.toml"             base case, relative to the sweep file
 //   restitution = [0.6, 0.9, 0.99]    phi = [-1e-4, 0.0, 1e-4]
 //   particles = [...]  packing_fraction = [...]  dimension = [...]  width = [...]
+//                                     (particles, dimension: integers; no axis repeats a value)
 //   set = ["run.stop_tau=10"]         --set overrides for every point
 //   hydro = false                     run hydro at every point too
 //   snapshots_per_decade = 5
 //   [diagram] critical_restitution = 0.97 (0: the theory's shear r_c of the base case),
-//             gamma_critical_restitutions = [0.9, 0.6], temperatures = [1e-3, 1e-4, 1e-5]
+//             gamma_critical_restitutions = [0.9, 0.6], temperatures = [1e-3, 1e-4, 1e-5] (> 0)
 //   [quick]   any of the top-level keys above, replacing them under --quick
 #pragma once
 
@@ -50,8 +54,9 @@ struct SweepSpec {
   std::vector<double> temperatures = {1e-3, 1e-4, 1e-5};
 };
 
-// Parses and validates a sweep file (InputError naming the key for bad input); `quick`
-// applies its [quick] table.
+// Parses and validates a sweep file and every point's case, including what compare checks
+// before it runs (InputError naming the key, or the point, for bad input); `quick` applies
+// its [quick] table.
 SweepSpec load_sweep(const std::filesystem::path& file, bool quick);
 
 struct SweepOutcome {

@@ -1,8 +1,8 @@
 // `freecool compare` and `freecool sweep` end to end on small cases: the result files and the
 // report exist and are complete (no NaN, figures embedded), the hydro run started from the
 // coarse-grained particle state follows the particles' T(tau) while the gas is homogeneous,
-// a killed sweep resumes without redoing finished points, and 2 MPI ranks give the same
-// phase diagram as 1.
+// a killed sweep resumes without redoing finished points, 2 MPI ranks give the same phase
+// diagram as 1, and a result of another case is never reused (compare --reuse, sweeps).
 #include <gtest/gtest.h>
 
 #include <signal.h>
@@ -20,6 +20,8 @@
 
 #include "comparisons/classification.hpp"
 #include "core/h5.hpp"
+#include "core/case.hpp"
+#include "small_case.hpp"
 
 namespace fs = std::filesystem;
 
@@ -125,6 +127,41 @@ TEST(CompareCommand, WritesComparisonAndSelfContainedReport) {
   }
   EXPECT_EQ(text.find("NaN"), std::string::npos);
   EXPECT_EQ(text.find(">nan<"), std::string::npos);  // a table cell printed from NaN
+  fs::remove_all(directory);
+}
+
+namespace {
+
+// The case a result file was made from, parsed.
+freecool::Case stored_case(const fs::path& file) {
+  return freecool::parse_case(freecool::h5::InputFile(file).read_string_attribute("case"),
+                              file.string());
+}
+
+}  // namespace
+
+TEST(CompareCommand, ReuseRerunsTheStagesOfAnotherCase) {
+  const auto directory = fresh_directory("compare_reuse");
+  std::ofstream(directory / "small.toml") << small_case_text;
+  const auto compare = [&](const std::string& options) {
+    return shell(executable.string() + " compare " + (directory / "small.toml").string() +
+                 " --no-hydro --no-report --no-stability --snapshots-per-decade 2 --set "
+                 "preparation.equilibration_collisions=5 --out " + (directory / "run").string() +
+                 " " + options + " > " + (directory / "log.txt").string() + " 2>&1");
+  };
+  ASSERT_EQ(compare(""), 0) << read_text(directory / "log.txt");
+  ASSERT_EQ(compare("--reuse --set system.restitution=0.5"), 0) << read_text(directory / "log.txt");
+  const auto log = read_text(directory / "log.txt");
+  for (const char* file : {"theory.h5", "particles.h5"}) {
+    EXPECT_NE(log.find(std::string("not reusing ") + file), std::string::npos) << log;
+    EXPECT_EQ(stored_case(directory / "run" / file).system.restitution, 0.5) << file;
+  }
+  EXPECT_NE(log.find("system.restitution was 0.9, is now 0.5"), std::string::npos) << log;
+  EXPECT_EQ(stored_case(directory / "run" / "comparison.h5").system.restitution, 0.5);
+  // The same case again: everything is reused.
+  ASSERT_EQ(compare("--reuse --set system.restitution=0.5"), 0) << read_text(directory / "log.txt");
+  EXPECT_NE(read_text(directory / "log.txt").find("particles: reusing particles.h5"),
+            std::string::npos);
   fs::remove_all(directory);
 }
 
@@ -242,6 +279,90 @@ TEST(SweepCommand, KilledSweepResumesAndTwoRanksGiveTheSameDiagram) {
   const auto two = read_sweep(directory / "two" / "sweep.h5");
   EXPECT_EQ(two.dominant, reference.dominant);
   EXPECT_EQ(two.states, reference.states);
+  fs::remove_all(directory);
+}
+
+namespace {
+
+// Writes DIR/sweep.toml (on DIR/base.toml, the small case, with `rest` appended) and runs
+// it into DIR/out, its output in DIR/log.txt; returns the exit status.
+int sweep_small_case(const fs::path& directory, const std::string& rest) {
+  std::ofstream(directory / "base.toml") << small_case_text;
+  std::ofstream(directory / "sweep.toml")
+      << "case = \"base.toml\"\nphi = [0.0]\nsnapshots_per_decade = 2\n" << rest;
+  return shell(executable.string() + " sweep " + (directory / "sweep.toml").string() +
+               " --no-draw --out " + (directory / "out").string() + " > " +
+               (directory / "log.txt").string() + " 2>&1");
+}
+
+}  // namespace
+
+TEST(SweepCommand, ReuseRedoesThePointsOfAnotherCase) {
+  const auto directory = fresh_directory("sweep_reuse");
+  const auto sweep = [&](const std::string& set) {
+    return sweep_small_case(directory, "restitution = [0.8, 0.9]\nset = [\"preparation."
+                                       "equilibration_collisions=5\", " + set + "]\n");
+  };
+  ASSERT_EQ(sweep("\"run.stop_tau=1\""), 0) << read_text(directory / "log.txt");
+  ASSERT_EQ(sweep("\"run.stop_tau=0.5\", \"preparation.seed=7\""), 0)
+      << read_text(directory / "log.txt");
+  const auto log = read_text(directory / "log.txt");
+  EXPECT_NE(log.find("0 finished before"), std::string::npos) << log;
+  EXPECT_NE(log.find("preparation.seed was 1, is now 7"), std::string::npos) << log;
+  EXPECT_NE(log.find("run.stop_tau was 1, is now 0.5"), std::string::npos) << log;
+  // Every point's result is of the new case, and sweep.h5 shows it.
+  freecool::h5::InputFile collected(directory / "out" / "sweep.h5");
+  const auto points = collected.open_group("points");
+  for (const auto& name : points.read_strings("name")) {
+    const auto c = stored_case(directory / "out" / "points" / name / "comparison.h5");
+    EXPECT_EQ(c.preparation.seed, 7u) << name;
+    EXPECT_EQ(c.run.stop_tau, 0.5) << name;
+    const auto tau = points.open_group(name).read_doubles("tau");
+    ASSERT_FALSE(tau.empty());
+    EXPECT_LE(tau.back(), 0.5) << name;
+  }
+  // The same sweep again: both points are finished.
+  ASSERT_EQ(sweep("\"run.stop_tau=0.5\", \"preparation.seed=7\""), 0);
+  EXPECT_NE(read_text(directory / "log.txt").find("2 finished before"), std::string::npos);
+  fs::remove_all(directory);
+}
+
+// A point finished without hydro is not finished for a sweep that runs hydro.
+TEST(SweepCommand, ReuseRedoesAPointWithoutTheHydroItNowNeeds) {
+  const auto directory = fresh_directory("sweep_reuse_hydro");
+  const auto sweep = [&](const std::string& hydro) {
+    return sweep_small_case(directory, "restitution = [0.9]\nset = [\"preparation.equilibration_"
+                                       "collisions=5\", \"run.stop_tau=0.5\", \"hydro.cells=8\"]\n"
+                                       "hydro = " + hydro + "\n");
+  };
+  ASSERT_EQ(sweep("false"), 0) << read_text(directory / "log.txt");
+  ASSERT_EQ(sweep("true"), 0) << read_text(directory / "log.txt");
+  const auto log = read_text(directory / "log.txt");
+  EXPECT_NE(log.find("hydro was false, is now true"), std::string::npos) << log;
+  freecool::h5::InputFile comparison(directory / "out" / "points" /
+                                     "0000_D2_N400_nu0.05_w1.5_r0.9_phi0" / "comparison.h5");
+  EXPECT_TRUE(comparison.exists("hydro_classification"));
+  fs::remove_all(directory);
+}
+
+// A point whose compare run fails keeps its output in its folder, and the sweep shows its end.
+// The failing run is a stand-in executable ($FREECOOL_EXECUTABLE), so nothing is computed.
+TEST(SweepCommand, AFailedPointKeepsItsLogAndShowsItsEnd) {
+  const auto directory = fresh_directory("sweep_failed_point");
+  std::ofstream(directory / "base.toml") << small_case_text;
+  std::ofstream(directory / "sweep.toml") << "case = \"base.toml\"\nrestitution = [0.9]\nphi = [0.0]\n";
+  std::ofstream(directory / "failing") << "#!/bin/sh\necho starting\necho 'the reason it failed' >&2\nexit 1\n";
+  fs::permissions(directory / "failing", fs::perms::owner_all);
+  EXPECT_EQ(shell("FREECOOL_EXECUTABLE=" + (directory / "failing").string() + " " +
+                  executable.string() + " sweep " + (directory / "sweep.toml").string() +
+                  " --no-draw --out " + (directory / "out").string() + " > " +
+                  (directory / "log.txt").string() + " 2>&1"),
+            1);
+  const auto log = read_text(directory / "log.txt");
+  EXPECT_NE(log.find("FAILED (status 1)"), std::string::npos) << log;
+  EXPECT_NE(log.find("the reason it failed"), std::string::npos) << log;
+  const auto point_log = directory / "out" / "points" / "0000_D2_N400_nu0.05_w1.5_r0.9_phi0" / "compare.log";
+  EXPECT_EQ(read_text(point_log), "starting\nthe reason it failed\n");
   fs::remove_all(directory);
 }
 
