@@ -3,12 +3,16 @@
 #include "core/h5.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <fmt/format.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
+#include <fstream>
 #include <ctime>
 #include <system_error>
 #include <utility>
@@ -53,6 +57,75 @@ void write_attribute_raw(hid_t object, const std::string& name, hid_t type, hid_
   Handle attribute(check(H5Acreate2(object, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT),
                          "H5Acreate " + name));
   check(H5Awrite(attribute.id(), type, data), "H5Awrite " + name);
+}
+
+std::string os_error() { return std::strerror(errno); }
+
+// A temporary name is only ever created anew (O_EXCL), never written through a link someone
+// planted there: a regular file under it is what a killed run left (removed; the run lock of
+// the folder keeps other runs out), anything else is refused.
+void refuse_unless_regular(const std::filesystem::path& partial, const struct stat& status) {
+  if (!S_ISREG(status.st_mode))
+    throw Error(fmt::format("{} is {}; freecool writes no result through it: remove it",
+                            partial.string(),
+                            S_ISLNK(status.st_mode) ? "a symbolic link" : "no regular file"));
+}
+
+void remove_stale_partial(const std::filesystem::path& partial) {
+  struct stat status {};
+  if (::lstat(partial.c_str(), &status) != 0) return;
+  refuse_unless_regular(partial, status);
+  if (::unlink(partial.c_str()) != 0)
+    throw Error(fmt::format("cannot remove the stale {}: {}", partial.string(), os_error()));
+}
+
+int create_exclusively(const std::filesystem::path& path) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
+  if (fd < 0) throw Error(fmt::format("cannot create {}: {}", path.string(), os_error()));
+  return fd;
+}
+
+void write_all(int fd, const std::filesystem::path& path, std::string_view bytes) {
+  std::size_t written = 0;
+  while (written < bytes.size()) {
+    const auto n = ::write(fd, bytes.data() + written, bytes.size() - written);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const std::string error = n < 0 ? os_error() : "nothing written";
+      ::close(fd);
+      throw Error(fmt::format("write to {} failed: {}", path.string(), error));
+    }
+    written += std::size_t(n);
+  }
+}
+
+// A copy of `from` created exclusively under `to`.
+void copy_exclusively(const std::filesystem::path& from, const std::filesystem::path& to) {
+  std::ifstream in(from, std::ios::binary);
+  if (!in) throw Error(fmt::format("cannot read {}: {}", from.string(), os_error()));
+  const int fd = create_exclusively(to);
+  std::vector<char> buffer(1 << 20);
+  while (in) {
+    in.read(buffer.data(), std::streamsize(buffer.size()));
+    write_all(fd, to, std::string_view(buffer.data(), std::size_t(in.gcount())));
+  }
+  const bool failed = in.bad();
+  ::close(fd);
+  if (failed) throw Error(fmt::format("cannot read {}", from.string()));
+}
+
+// The file HDF5 opened is the regular file under `path`, not one a link led to.
+void require_opened_regular_file(hid_t file, const std::filesystem::path& path) {
+  void* handle = nullptr;
+  struct stat opened {}, named {};
+  const bool same =
+      H5Fget_vfd_handle(file, H5P_DEFAULT, &handle) >= 0 && handle &&
+      ::fstat(*static_cast<int*>(handle), &opened) == 0 && ::lstat(path.c_str(), &named) == 0 &&
+      S_ISREG(named.st_mode) && opened.st_dev == named.st_dev && opened.st_ino == named.st_ino;
+  if (!same)
+    throw Error(fmt::format("{} is no regular file of its own (a link?); freecool writes no "
+                            "result through it: remove it",
+                            path.string()));
 }
 
 Handle simple_space(std::initializer_list<hsize_t> dims) {
@@ -365,9 +438,11 @@ File File::create(const std::filesystem::path& path, const std::string& case_tex
                   Partial partial) {
   File file(path, partial);
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
+  remove_stale_partial(file.partial_path_);
   file.handle_ = Handle(check(
-      H5Fcreate(file.partial_path_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT),
-      "H5Fcreate " + file.partial_path_.string()));
+      H5Fcreate(file.partial_path_.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, H5P_DEFAULT),
+      "H5Fcreate (exclusive) " + file.partial_path_.string()));
+  file.owns_partial_ = true;
   file.attribute("case", case_text);
   file.attribute("freecool_version", std::string(freecool::version));
   file.attribute("created", now_iso8601());
@@ -377,14 +452,19 @@ File File::create(const std::filesystem::path& path, const std::string& case_tex
 File File::reopen(const std::filesystem::path& path, const std::string& case_text,
                   Partial partial) {
   File file(path, partial);
-  if (!std::filesystem::exists(file.partial_path_)) {
+  struct stat status {};
+  if (::lstat(file.partial_path_.c_str(), &status) != 0) {
     if (!std::filesystem::exists(path))
       throw Error(fmt::format("HDF5: neither {} nor {} exists", file.partial_path_.string(),
                               path.string()));
-    std::filesystem::copy_file(path, file.partial_path_);
+    copy_exclusively(path, file.partial_path_);
+  } else {
+    refuse_unless_regular(file.partial_path_, status);
   }
   file.handle_ = Handle(check(H5Fopen(file.partial_path_.c_str(), H5F_ACC_RDWR, H5P_DEFAULT),
                               "H5Fopen " + file.partial_path_.string()));
+  require_opened_regular_file(file.id(), file.partial_path_);
+  file.owns_partial_ = true;
   file.attribute("case", case_text);
   file.attribute("freecool_version", std::string(freecool::version));
   return file;
@@ -395,10 +475,11 @@ File::File(File&& other) noexcept
       final_path_(std::exchange(other.final_path_, {})),
       partial_path_(std::exchange(other.partial_path_, {})),
       committed_(other.committed_),
+      owns_partial_(std::exchange(other.owns_partial_, false)),
       partial_(other.partial_) {}
 
 File::~File() {
-  if (committed_ || partial_path_.empty() || partial_ == Partial::keep) return;
+  if (committed_ || !owns_partial_ || partial_ == Partial::keep) return;
   handle_.close();
   std::error_code ignored;
   std::filesystem::remove(partial_path_, ignored);
@@ -420,7 +501,12 @@ void File::commit() {
 }
 
 InputFile::InputFile(const std::filesystem::path& path) {
-  if (!std::filesystem::exists(path)) throw Error("HDF5: no such file " + path.string());
+  if (const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC); fd < 0)
+    throw Error(fmt::format("HDF5: cannot open {}: {}", path.string(), os_error()));
+  else
+    ::close(fd);
+  if (std::filesystem::is_directory(path))
+    throw Error(fmt::format("HDF5: cannot open {}: it is a directory", path.string()));
   handle_ = Handle(check(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT),
                          "H5Fopen " + path.string()));
 }
@@ -429,17 +515,9 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view b
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
   auto partial = path;
   partial += ".partial";
-  const int fd = ::open(partial.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  if (fd < 0) throw Error("cannot write " + partial.string());
-  std::size_t written = 0;
-  while (written < bytes.size()) {
-    const auto n = ::write(fd, bytes.data() + written, bytes.size() - written);
-    if (n <= 0) {
-      ::close(fd);
-      throw Error("write failed: " + partial.string());
-    }
-    written += std::size_t(n);
-  }
+  remove_stale_partial(partial);
+  const int fd = create_exclusively(partial);
+  write_all(fd, partial, bytes);
   ::fsync(fd);
   ::close(fd);
   std::filesystem::rename(partial, path);

@@ -117,14 +117,16 @@ class Group {
 class File : public Group {
  public:
   enum class Partial { remove, keep };
-  // Writes the provenance attributes: case (TOML text), freecool_version, created.
+  // Writes the provenance attributes: case (TOML text), freecool_version, created. The
+  // partial file is created exclusively (O_EXCL): a stale regular one is removed first, a
+  // symbolic link (or anything but a regular file) under that name is refused (Error).
   static File create(const std::filesystem::path& path, const std::string& case_text,
                      Partial partial = Partial::remove);
   // Opens `<path>.partial` to continue writing it; if there is none but `path` exists (a
   // committed result that a resumed run extends), continues a copy of `path` under the
   // partial name, leaving `path` in place until commit(). The case and freecool_version
   // attributes become those of the run that continues it (created stays). Throws Error if
-  // neither file exists.
+  // neither file exists, or if the partial name is a link (never opened through).
   static File reopen(const std::filesystem::path& path, const std::string& case_text,
                      Partial partial = Partial::keep);
   File(File&& other) noexcept;
@@ -138,6 +140,7 @@ class File : public Group {
   File(const std::filesystem::path& path, Partial partial);
   std::filesystem::path final_path_, partial_path_;
   bool committed_ = false;
+  bool owns_partial_ = false;  // the partial file is this object's (created or opened by it)
   Partial partial_ = Partial::remove;
 };
 
@@ -147,7 +150,8 @@ class InputFile : public Group {
   explicit InputFile(const std::filesystem::path& path);
 };
 
-// Writes bytes to `path` atomically (temporary file, fsync, rename): checkpoints, XDMF.
+// Writes bytes to `path` atomically (temporary file `<path>.partial` created exclusively as
+// File::create does, fsync, rename): checkpoints, XDMF.
 void write_file_atomically(const std::filesystem::path& path, std::string_view bytes);
 
 }  // namespace freecool::h5

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 #include <stdexcept>
 
 #include "core/h5.hpp"
@@ -109,4 +110,79 @@ TEST(H5, AtomicTextFile) {
   EXPECT_TRUE(fs::exists(path));
   EXPECT_FALSE(fs::exists(path.string() + ".partial"));
   EXPECT_EQ(fs::file_size(path), 7u);
+}
+
+namespace {
+// A victim file and a symbolic link to it planted under `path`.partial.
+fs::path plant_partial_link(const fs::path& path) {
+  const auto victim = scratch("victim_of_" + path.filename().string());
+  std::ofstream(victim) << "precious";
+  fs::remove(path.string() + ".partial");
+  fs::create_symlink(victim, path.string() + ".partial");
+  return victim;
+}
+
+std::string text_of(const fs::path& path) {
+  std::ifstream in(path);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+}  // namespace
+
+TEST(H5, CreateNeverWritesThroughASymlinkedPartialName) {
+  const auto path = scratch("linked.h5");
+  const auto victim = plant_partial_link(path);
+  EXPECT_THROW(h5::File::create(path, "case", h5::File::Partial::keep), h5::Error);
+  EXPECT_THROW(h5::File::create(path, "case"), h5::Error);
+  EXPECT_EQ(text_of(victim), "precious");
+  EXPECT_TRUE(fs::is_symlink(path.string() + ".partial"));  // reported, not removed
+}
+
+TEST(H5, ReopenRefusesASymlinkedPartialName) {
+  const auto path = scratch("linked_reopen.h5");
+  const auto victim = scratch("victim_reopen.h5");
+  { h5::File::create(victim, "case", h5::File::Partial::keep); }  // an HDF5 victim
+  const auto victim_partial = victim.string() + ".partial";
+  const auto size = fs::file_size(victim_partial);
+  fs::remove(path.string() + ".partial");
+  fs::create_symlink(victim_partial, path.string() + ".partial");
+  EXPECT_THROW(h5::File::reopen(path, "other case"), h5::Error);
+  EXPECT_EQ(fs::file_size(victim_partial), size);
+  EXPECT_EQ(h5::InputFile(victim_partial).read_string_attribute("case"), "case");
+}
+
+TEST(H5, CreateReplacesAStalePartialFileOfAKilledRun) {
+  const auto path = scratch("stale.h5");
+  std::ofstream(path.string() + ".partial") << "left by a killed run";
+  auto file = h5::File::create(path, "case");
+  file.commit();
+  EXPECT_EQ(h5::InputFile(path).read_string_attribute("case"), "case");
+}
+
+TEST(H5, AtomicWriteNeverWritesThroughASymlinkedPartialName) {
+  const auto path = scratch("linked.checkpoint");
+  const auto victim = plant_partial_link(path);
+  EXPECT_THROW(h5::write_file_atomically(path, "checkpoint bytes"), h5::Error);
+  EXPECT_EQ(text_of(victim), "precious");
+  EXPECT_FALSE(fs::exists(path));
+  fs::remove(path.string() + ".partial");
+  std::ofstream(path.string() + ".partial") << "stale";  // a killed writer's leftover
+  h5::write_file_atomically(path, "checkpoint bytes");
+  EXPECT_EQ(text_of(path), "checkpoint bytes");
+}
+
+TEST(H5, OpeningADirectoryOrMissingFileSaysWhich) {
+  const auto dir = scratch("a_directory.h5");
+  fs::create_directories(dir);
+  try {
+    h5::InputFile{dir};
+    ADD_FAILURE() << "a directory opened as an HDF5 file";
+  } catch (const h5::Error& error) {
+    EXPECT_NE(std::string(error.what()).find("directory"), std::string::npos) << error.what();
+  }
+  try {
+    h5::InputFile{scratch("never_there.h5")};
+    ADD_FAILURE() << "a missing file opened";
+  } catch (const h5::Error& error) {
+    EXPECT_NE(std::string(error.what()).find("No such file"), std::string::npos) << error.what();
+  }
 }
