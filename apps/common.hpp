@@ -25,10 +25,19 @@ struct CaseCommandOptions {
 // Adds CASE, --out and --set to a subcommand.
 void add_case_options(CLI::App& command, CaseCommandOptions& options);
 
-// Loads and validates the case (throws InputError).
+// Loads and validates the case (throws InputError, naming the OS error of an unreadable file).
 Case load_case(const CaseCommandOptions& options);
 
-// The run folder (created if needed): --out, or runs/<case stem>/ (core/run_directory.hpp).
-std::filesystem::path run_directory(const CaseCommandOptions& options, const Case& run_case);
+enum class FolderLock { take, none };
+
+// The run folder: --out, or runs/<case stem>/ (core/run_directory.hpp), created if needed and
+// locked for the rest of the process (core/run_lock.hpp), which also shows it writable before
+// any work starts. Throws InputError (exit 2) naming the folder and the OS error, or the
+// run that holds the folder. FolderLock::none: created only (hydro under MPI locks on rank 0).
+std::filesystem::path run_directory(const CaseCommandOptions& options, const Case& run_case,
+                                    FolderLock lock = FolderLock::take);
+
+// Locks `directory` for the rest of the process (see run_directory).
+void lock_run_directory(const std::filesystem::path& directory);
 
 }  // namespace freecool::apps

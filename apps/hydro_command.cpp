@@ -3,6 +3,8 @@
 // DIR/hydro.h5 (+ DIR/hydro.xdmf). Runs under `mpirun -n P` as well.
 #include <fmt/core.h>
 
+#include <mpi.h>
+
 #include <memory>
 
 #include "apps/common.hpp"
@@ -17,13 +19,30 @@ struct HydroCommandOptions {
   std::vector<std::string> petsc_args;
 };
 
+// Rank 0 locks the run folder for all ranks; a refusal reaches every rank.
+void lock_on_rank_zero(const std::filesystem::path& directory) {
+  int ok = 1;
+  std::string message;
+  if (hydro::world_rank() == 0) {
+    try {
+      lock_run_directory(directory);
+    } catch (const InputError& error) {
+      ok = 0;
+      message = error.what();
+    }
+  }
+  MPI_Bcast(&ok, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  if (!ok) throw InputError(hydro::world_rank() == 0 ? message : "run folder refused on rank 0");
+}
+
 void run_hydro_command(const HydroCommandOptions& options) {
   const Case run_case = load_case(options.common);
   hydro::RunOptions run_options;
-  run_options.out_dir = run_directory(options.common, run_case);
+  run_options.out_dir = run_directory(options.common, run_case, FolderLock::none);
   run_options.petsc_args = options.petsc_args;
   run_options.resume = options.resume;
   hydro::ensure_petsc_initialized(options.petsc_args);
+  lock_on_rank_zero(run_options.out_dir);
   const auto summary = hydro::run_hydro(run_case, run_options);
   if (hydro::world_rank() != 0) return;
   const auto& s = summary.timeseries;

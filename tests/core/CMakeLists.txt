@@ -3,6 +3,7 @@ freecool_test(core_geometry_test SOURCES geometry_test.cpp LIBS freecool_core)
 freecool_test(core_case_identity_test SOURCES case_identity_test.cpp LIBS freecool_core)
 freecool_test(core_time_series_test SOURCES time_series_test.cpp LIBS freecool_core)
 find_package(EXPAT REQUIRED)  # parses the XDMF the writer makes (Debian libexpat1-dev)
+freecool_test(core_run_lock_test SOURCES run_lock_test.cpp LIBS freecool_core)
 freecool_test(core_xdmf_test SOURCES xdmf_test.cpp LIBS freecool_core EXPAT::EXPAT)
 freecool_test(core_time_series_broadcast_test SOURCES time_series_broadcast_test.cpp
               LIBS freecool_core)
