@@ -17,6 +17,7 @@
 #include <ctime>
 #include <fstream>
 #include <sstream>
+#include <system_error>
 #include <thread>
 #include <utility>
 
@@ -133,6 +134,11 @@ std::string LockHolder::describe() const {
 }
 
 std::optional<RunLock> RunLock::take(const std::filesystem::path& dir, LockHolder& busy) {
+  std::error_code error;
+  std::filesystem::create_directories(dir, error);
+  if (error)
+    throw InputError(fmt::format("output folder '{}': cannot be created: {}", dir.string(),
+                                 error.message()));
   const auto path = dir / run_lock_name;
   const Attempt attempt = attempt_lock(dir, path);
   if (attempt.busy) {

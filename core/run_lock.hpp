@@ -21,7 +21,7 @@ struct LockHolder {
 };
 
 // Held by a live process for as long as the object lives; released (the file removed) by the
-// destructor or release(). Rules of acquire(dir):
+// destructor or release(). acquire(dir) creates the folder if needed. Its rules:
 // - free: taken. A file left by a holder on this host that died without releasing it (kill -9)
 //   is taken over with a note on stderr.
 // - held by an ancestor process on this host (compare runs its stages, sweep its points, as

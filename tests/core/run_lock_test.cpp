@@ -93,7 +93,7 @@ TEST(RunLock, LockOfAHolderKilledBySigkillIsTakenOver) {
 }
 
 TEST(RunLock, ReleaseRemovesTheLockFileAndFreesTheFolder) {
-  const auto dir = scratch("released");
+  const auto dir = scratch("released") / "made_by_the_lock";
   {
     auto lock = RunLock::acquire(dir);
     EXPECT_TRUE(fs::exists(dir / freecool::run_lock_name));
