@@ -20,6 +20,7 @@
 #include "comparisons/stage_runner.hpp"
 #include "comparisons/stored_case.hpp"
 #include "core/run_directory.hpp"
+#include "core/run_lock.hpp"
 
 #ifndef FREECOOL_REPORT_DIR
 #define FREECOOL_REPORT_DIR ""
@@ -254,6 +255,7 @@ CompareSummary summary_of(const Comparison& comparison, const ComparisonResults&
 
 CompareSummary run_comparison(const CompareOptions& options) {
   const auto started = Clock::now();
+  const RunLock lock = RunLock::acquire(run_directory(options.out_dir, options.user_case.name));
   const Comparison comparison = start(options);
   const auto theory = run_theory(comparison);
   if (options.run_stability) run_stability(comparison);

@@ -23,6 +23,7 @@
 #include "comparisons/stored_case.hpp"
 #include "core/case.hpp"
 #include "core/h5.hpp"
+#include "core/run_lock.hpp"
 #include "stability/lines.hpp"
 #include "stability/linear.hpp"
 
@@ -306,6 +307,12 @@ std::vector<PendingPoint> pending_points(const SweepSpec& spec,
   return pending;
 }
 
+// Everything in a point folder but its lock: the results of another case.
+void remove_results(const std::filesystem::path& dir) {
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+    if (entry.path().filename() != run_lock_name) std::filesystem::remove_all(entry.path());
+}
+
 // Point i of the pending list on rank i mod size; each point's output goes to its
 // compare.log, a failed point leaves failed.txt and has the end of its log printed.
 void run_points_of_rank(const SweepSpec& spec, const std::vector<PendingPoint>& pending,
@@ -313,9 +320,18 @@ void run_points_of_rank(const SweepSpec& spec, const std::vector<PendingPoint>& 
                         SweepOutcome& outcome) {
   for (std::size_t i = std::size_t(rank); i < pending.size(); i += std::size_t(size)) {
     const auto& point = *pending[i].point;
-    if (!pending[i].stale.empty()) std::filesystem::remove_all(points_dir / point.name);
+    const auto dir = points_dir / point.name;
+    // Each point folder is locked on its own, so independent tasks can share one sweep.
+    const auto lock = RunLock::try_acquire(dir);
+    if (!lock) {
+      ++outcome.failed_here;
+      fmt::print("sweep: rank {} point {} skipped: another freecool run holds {}\n", rank,
+                 point.name, (dir / run_lock_name).string());
+      continue;
+    }
+    if (!pending[i].stale.empty()) remove_results(dir);
     const auto started = std::chrono::steady_clock::now();
-    const int status = run_point(spec, point, points_dir / point.name);
+    const int status = run_point(spec, point, dir);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     if (status == 0) {
