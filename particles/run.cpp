@@ -10,7 +10,6 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
-#include <fstream>
 #include <optional>
 
 #include "core/case_identity.hpp"
@@ -21,6 +20,7 @@
 #include "core/snapshots.hpp"
 #include "core/time_series.hpp"
 #include "core/xdmf.hpp"
+#include "particles/checkpoint_file.hpp"
 #include "particles/preparation.hpp"
 
 namespace freecool::particles {
@@ -96,9 +96,11 @@ struct RunState {
   double preparation_seconds = 0.0;
   std::int64_t events_at_session_start = 0, collisions_at_session_start = 0;
   InvariantReport invariants;
+  std::size_t series_rows = 0;            // rows of the partial result file (on resume)
 };
 
-constexpr std::string_view checkpoint_magic = "freecool particles checkpoint v3\n";
+// The format line of the sealed checkpoint file (checkpoint_file.hpp).
+constexpr std::string_view checkpoint_magic = "freecool particles checkpoint v4\n";
 
 constexpr std::string_view snapshots_group = "snapshots";
 
@@ -423,7 +425,6 @@ class ParticleRun {
 
   void write_checkpoint(double session) {
     BinaryWriter w;
-    w.put_string(std::string(checkpoint_magic));
     w.put(std::int32_t(D));
     w.put_string(case_.text);
     engine_->save(w);
@@ -438,19 +439,25 @@ class ParticleRun {
     w.put(state_.wall_seconds + session);
     w.put(state_.preparation_seconds);
     w.put(state_.invariants);
-    h5::write_file_atomically(checkpoint_path_, w.bytes());
+    h5::write_file_atomically(checkpoint_path_, seal_checkpoint(checkpoint_magic, w.bytes()));
   }
 
+  // The checkpoint's checksum is verified before anything is parsed; a payload that passes
+  // it but does not parse (a file written by a different build) is bad input as well.
   void restore() {
-    std::ifstream in(checkpoint_path_, std::ios::binary);
-    if (!in)
-      throw InputError(fmt::format("--resume: no checkpoint '{}' (run without --resume first)",
-                                   checkpoint_path_.string()));
-    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    BinaryReader r(std::move(bytes));
-    if (r.get_string() != checkpoint_magic)
-      throw InputError(fmt::format("--resume: '{}' is not a freecool particles checkpoint",
-                                   checkpoint_path_.string()));
+    BinaryReader r(open_checkpoint(checkpoint_path_, checkpoint_magic, "--resume"));
+    try {
+      restore_from(r);
+    } catch (const InputError&) {
+      throw;
+    } catch (const std::exception& error) {
+      throw InputError(fmt::format("--resume: corrupt checkpoint {} ({})",
+                                   checkpoint_path_.string(), error.what()));
+    }
+    reopen_result_file(state_.series_rows, state_.snapshots.size());
+  }
+
+  void restore_from(BinaryReader& r) {
     if (r.get<std::int32_t>() != D)
       throw InputError("--resume: the checkpoint has a different system.dimension");
     const Case saved = parse_case(r.get_string(), "checkpoint");
@@ -470,7 +477,7 @@ class ParticleRun {
     state_.wall_seconds = r.get<double>();
     state_.preparation_seconds = r.get<double>();
     state_.invariants = r.get<InvariantReport>();
-    reopen_result_file(std::size_t(rows), std::size_t(count));
+    state_.series_rows = std::size_t(rows);
   }
 
   void write_result(double session) {
