@@ -7,6 +7,7 @@
 #include <cstdlib>
 
 #include "apps/common.hpp"
+#include "particles/preparation.hpp"
 #include "particles/run.hpp"
 
 namespace freecool::apps {
@@ -22,12 +23,15 @@ struct ParticlesOptions {
 
 void run_particles_command(const ParticlesOptions& options) {
   const Case run_case = load_case(options.common);
+  particles::EngineTuning tuning;
+  tuning.cell_side = options.cell_side;
+  tuning.neighbour_skin = options.neighbour_skin;
+  particles::validate_engine_tuning(run_case, tuning);
   const auto directory = run_directory(options.common, run_case);
   particles::RunOptions run_options;
   run_options.resume = options.resume;
   run_options.progress = !options.quiet;
-  run_options.tuning.cell_side = options.cell_side;
-  run_options.tuning.neighbour_skin = options.neighbour_skin;
+  run_options.tuning = tuning;
   const auto summary = particles::run_particles(run_case, directory, run_options);
   if (summary.interrupted) {
     fmt::print(stderr, "freecool particles: {} received; checkpoint written to {}; continue with "

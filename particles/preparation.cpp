@@ -3,6 +3,7 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -98,9 +99,35 @@ void validate_particle_case(const Case& run_case) {
                        s.packing_fraction);
 }
 
+void validate_engine_tuning(const Case& run_case, const EngineTuning& tuning) {
+  const auto& s = run_case.system;
+  const double side = kinetic::box_side(s.dimension, double(s.particles), s.packing_fraction);
+  const double range = run_case.potential.phi != 0.0 ? run_case.potential.width : 1.0;
+  // The engine needs at least 3 cells across the box: cells of the requested side (raised to
+  // the range), in list mode cells of range + skin.
+  const std::string box = fmt::format("the box of this case (side {:.6g} diameters, interaction "
+                                      "range {:.6g})", side, range);
+  if (tuning.cell_side > 0.0 && std::floor(side / std::max(tuning.cell_side, range)) < 3.0)
+    throw InputError(fmt::format(
+        "--cell-side = {:g}: the engine needs 3 cells across {}; allowed: 0 (automatic) or up to "
+        "{:.6g} (values below the range are raised to it)",
+        tuning.cell_side, box, side / 3.0));
+  const double largest_skin = side / 3.0 - range;
+  if (tuning.neighbour_skin > 0.0 && std::floor(side / (range + tuning.neighbour_skin)) < 3.0)
+    throw InputError(
+        largest_skin > 0.0
+            ? fmt::format("--neighbour-skin = {:g}: neighbour lists need 3 cells of side range + "
+                          "skin across {}; allowed: 0 (cells only) or a skin in (0, {:.6g}]",
+                          tuning.neighbour_skin, box, largest_skin)
+            : fmt::format("--neighbour-skin = {:g}: {} is too small for neighbour lists (3 cells "
+                          "of side range + skin); allowed: 0 (cells only)",
+                          tuning.neighbour_skin, box));
+}
+
 template <int D>
 Engine<D> prepare_engine(const Case& run_case, const EngineTuning& tuning) {
   validate_particle_case(run_case);
+  validate_engine_tuning(run_case, tuning);
   EngineParameters parameters = engine_parameters(run_case, tuning);
   const auto positions = lattice_positions(D, run_case.system.particles, parameters.box_side);
   const auto velocities =

@@ -25,6 +25,10 @@ std::vector<double> random_velocities(int dimension, std::int64_t particles, std
 // Validates the geometry of a case for the engine (throws InputError naming the key).
 void validate_particle_case(const Case& run_case);
 
+// Validates the layout tuning (--cell-side, --neighbour-skin) against the box of the case: the
+// engine needs 3 cells across it (throws InputError naming the option, value and range).
+void validate_engine_tuning(const Case& run_case, const EngineTuning& tuning);
+
 // The whole preparation: lattice, velocities, elastic equilibration (r = 1, potential on) for
 // preparation.equilibration_collisions collisions per particle (2 x core collisions / N), then
 // T_g = 1, t = 0, counters cleared and the case's restitution switched on.

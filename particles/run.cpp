@@ -137,9 +137,10 @@ class ParticleRun {
         snapshot_taus_(sorted_snapshot_taus(c)) {}
 
   RunSummary run() {
+    validate_particle_case(case_);
+    validate_engine_tuning(case_, options_.tuning);
     std::filesystem::create_directories(out_);
     checkpoint_path_ = out_ / "particles.checkpoint";
-    validate_particle_case(case_);
     if (options_.resume) {
       restore();
     } else {

@@ -15,3 +15,4 @@ freecool_test(particles_cell_grid_test SOURCES cell_grid_test.cpp LIBS freecool_
 freecool_test(particles_renumbering_test SOURCES renumbering_test.cpp LIBS freecool_particles)
 freecool_test(particles_crc32c_test SOURCES crc32c_test.cpp LIBS freecool_particles)
 freecool_test(particles_checkpoint_integrity_test SOURCES checkpoint_integrity_test.cpp LIBS freecool_particles)
+freecool_test(particles_engine_tuning_limits_test SOURCES engine_tuning_limits_test.cpp LIBS freecool_particles)
