@@ -124,8 +124,45 @@ void validate_engine_tuning(const Case& run_case, const EngineTuning& tuning) {
                           tuning.neighbour_skin, box));
 }
 
+namespace {
+// Why an equilibration may not finish: it counts core collisions, which a high shoulder makes
+// rare (a pair passes it with probability ~ exp(-phi) at T = 1).
+std::string why_preparation_may_not_finish(const Case& run_case) {
+  const double phi = run_case.potential.phi;
+  if (phi >= 3.0)
+    return fmt::format(
+        "equilibration counts core collisions, which a shoulder of potential.phi = {} T0 makes "
+        "rare (at T = 1 a pair passes it with probability ~ exp(-{}) = {:.2g}), so it may take "
+        "very long or never relax: lower potential.phi or preparation.equilibration_collisions",
+        phi, phi, std::exp(-phi));
+  return "raise run.stop_wall_seconds or lower preparation.equilibration_collisions";
+}
+
 template <int D>
-Engine<D> prepare_engine(const Case& run_case, const EngineTuning& tuning) {
+void equilibrate(Engine<D>& engine, const Case& run_case, const PreparationControl& control) {
+  const double wanted = run_case.preparation.equilibration_collisions;
+  const double particles = double(run_case.system.particles);
+  AdvanceLimits limits;
+  limits.core_collisions = std::int64_t(std::ceil(0.5 * wanted * particles));
+  limits.max_queue_pops = 1 << 15;  // batches only; the trajectory does not depend on them
+  while (engine.advance(limits) == AdvanceResult::budget_spent) {
+    if (!control) continue;
+    const PreparationProgress progress{2.0 * double(engine.counts().core) / particles, wanted,
+                                       engine.counts().events()};
+    const std::string reason = control(progress);
+    if (!reason.empty())
+      throw PreparationStopped(fmt::format(
+          "preparation did not finish ({}): {:.4g} of {} equilibration collisions per particle "
+          "after {} events; nothing was written. It may not finish: {}",
+          reason, progress.collisions_per_particle, wanted, progress.events,
+          why_preparation_may_not_finish(run_case)));
+  }
+}
+}  // namespace
+
+template <int D>
+Engine<D> prepare_engine(const Case& run_case, const EngineTuning& tuning,
+                         const PreparationControl& control) {
   validate_particle_case(run_case);
   validate_engine_tuning(run_case, tuning);
   EngineParameters parameters = engine_parameters(run_case, tuning);
@@ -135,20 +172,13 @@ Engine<D> prepare_engine(const Case& run_case, const EngineTuning& tuning) {
   const double restitution = parameters.restitution;
   parameters.restitution = 1.0;  // equilibration is elastic, with the potential on
   Engine<D> engine(parameters, positions, velocities);
-  const double collisions_per_particle = run_case.preparation.equilibration_collisions;
-  if (collisions_per_particle > 0.0) {
-    AdvanceLimits limits;
-    limits.core_collisions = std::int64_t(
-        std::ceil(0.5 * collisions_per_particle * double(run_case.system.particles)));
-    while (engine.advance(limits) == AdvanceResult::budget_spent) {
-    }
-  }
+  if (run_case.preparation.equilibration_collisions > 0.0) equilibrate(engine, run_case, control);
   engine.set_restitution(restitution);
   engine.restart_clock(1.0);
   return engine;
 }
 
-template Engine<2> prepare_engine<2>(const Case&, const EngineTuning&);
-template Engine<3> prepare_engine<3>(const Case&, const EngineTuning&);
+template Engine<2> prepare_engine<2>(const Case&, const EngineTuning&, const PreparationControl&);
+template Engine<3> prepare_engine<3>(const Case&, const EngineTuning&, const PreparationControl&);
 
 }  // namespace freecool::particles

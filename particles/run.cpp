@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
+#include <memory>
 #include <optional>
 
 #include "core/case_identity.hpp"
@@ -141,11 +142,13 @@ class ParticleRun {
     validate_engine_tuning(case_, options_.tuning);
     std::filesystem::create_directories(out_);
     checkpoint_path_ = out_ / "particles.checkpoint";
+    SignalGuard signals(options_.handle_signals);  // preparation and cooling
     if (options_.resume) {
       restore();
     } else {
       const auto start = std::chrono::steady_clock::now();
-      engine_ = std::make_unique<Engine<D>>(prepare_engine<D>(case_, options_.tuning));
+      engine_ = std::make_unique<Engine<D>>(
+          prepare_engine<D>(case_, options_.tuning, preparation_control(start)));
       state_.preparation_seconds = seconds_since(start);
       create_result_file();
       if (!case_.dissipative())
@@ -158,6 +161,30 @@ class ParticleRun {
   }
 
  private:
+  // Progress of the equilibration, and its stop on SIGINT/SIGTERM or at run.stop_wall_seconds
+  // (which bounds the preparation on its own as well as the cooling).
+  PreparationControl preparation_control(std::chrono::steady_clock::time_point start) {
+    return [this, start, progress = std::make_shared<ProgressLine>()](
+               const PreparationProgress& p) -> std::string {
+      if (pending_signal != 0) return pending_signal == SIGINT ? "SIGINT" : "SIGTERM";
+      const double seconds = seconds_since(start);
+      const auto& limit = case_.run.stop_wall_seconds;
+      if (limit && seconds >= *limit) {
+        const double rate = p.collisions_per_particle / seconds;
+        const double rest = rate > 0.0 ? (p.wanted - p.collisions_per_particle) / rate : never;
+        return fmt::format("run.stop_wall_seconds = {} reached; at this rate it needs {} more",
+                           *limit, format_duration(rest));
+      }
+      if (options_.progress)
+        progress->update(fmt::format(
+            "particles: preparing, {:.4g} of {} equilibration collisions/particle  {:.2f}M "
+            "events/s  {:.0f} s",
+            p.collisions_per_particle, p.wanted, double(p.events) / std::max(seconds, 1e-9) / 1e6,
+            seconds));
+      return "";
+    };
+  }
+
   static double seconds_since(std::chrono::steady_clock::time_point t) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
   }
@@ -265,7 +292,6 @@ class ParticleRun {
   }
 
   RunSummary cool() {
-    SignalGuard signals(options_.handle_signals);
     ProgressLine progress;
     const auto session_start = std::chrono::steady_clock::now();
     auto last_checkpoint = session_start;

@@ -16,3 +16,4 @@ freecool_test(particles_renumbering_test SOURCES renumbering_test.cpp LIBS freec
 freecool_test(particles_crc32c_test SOURCES crc32c_test.cpp LIBS freecool_particles)
 freecool_test(particles_checkpoint_integrity_test SOURCES checkpoint_integrity_test.cpp LIBS freecool_particles)
 freecool_test(particles_engine_tuning_limits_test SOURCES engine_tuning_limits_test.cpp LIBS freecool_particles)
+freecool_test(particles_run_stops_test SOURCES run_stops_test.cpp LIBS freecool_particles)
