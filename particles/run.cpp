@@ -378,6 +378,7 @@ class ParticleRun {
         stop_reason = pending_signal == SIGINT ? "SIGINT" : "SIGTERM";
         break;
       }
+      check_for_stall();
       if (stop.stop_wall_seconds && state_.wall_seconds + session >= *stop.stop_wall_seconds) {
         stop_reason = "stop_wall_seconds";
         break;
@@ -425,6 +426,43 @@ class ParticleRun {
     return summary;
   }
 
+  // A stall: stall_events_per_particle x N events during which neither the time nor T moved
+  // by a relative stall_tolerance (inelastic collapse: ever more collisions at a fixed time).
+  // The run stops; its samples so far stay in the partial result file.
+  static constexpr double stall_events_per_particle = 1000.0;
+  static constexpr double stall_tolerance = 1e-9;
+
+  void check_for_stall() {
+    const std::int64_t events = engine_->counts().events();
+    const double time = engine_->current_time();
+    auto moved = [](double now, double then) {
+      return std::abs(now - then) > stall_tolerance * std::max(std::abs(now), std::abs(then));
+    };
+    // T (a sum over the particles) only once the time stands still.
+    if (!stall_mark_ || moved(time, stall_mark_->time)) {
+      stall_mark_ = StallMark{events, time, std::nullopt};
+      return;
+    }
+    const double temperature = engine_->granular_temperature();
+    if (!stall_mark_->temperature) stall_mark_->temperature = temperature;
+    if (moved(temperature, *stall_mark_->temperature)) {
+      stall_mark_ = StallMark{events, time, temperature};
+      return;
+    }
+    if (double(events - stall_mark_->events) < stall_events_per_particle * particles()) return;
+    const bool collapse = case_.dissipative() && case_.run.tc == 0.0;
+    throw std::runtime_error(fmt::format(
+        "the run stalled at tau {:.6g} (time {:.6g}, T {:.6g}): {} events without progress in "
+        "time or temperature. Likely cause: {}. The {} samples so far are in {}, kept under "
+        "the partial name: the run did not reach its stop condition, so it is no result",
+        tau_of(time), time, temperature, events - stall_mark_->events,
+        collapse ? fmt::format("inelastic collapse (system.restitution = {} with run.tc = 0); "
+                               "set run.tc > 0 (the TC model)", case_.system.restitution)
+                 : fmt::format("inelastic collapse or a numerical trap (run.tc = {}); raise "
+                               "run.tc", case_.run.tc),
+        series_file_.rows(), (out_ / "particles.h5.partial").string()));
+  }
+
   std::string progress_text(double session, bool final) const {
     const auto& n = engine_->counts();
     const double rate = double(n.events() - state_.events_at_session_start) / std::max(session, 1e-9);
@@ -435,7 +473,8 @@ class ParticleRun {
     double eta = never;
     const auto& stop = case_.run;
     auto consider = [&](double target_c) {
-      if (collision_rate > 0) eta = std::min(eta, std::max(0.0, target_c - C) / collision_rate);
+      // A target the Haff estimate puts behind us gives no ETA (a stalled run, "?").
+      if (collision_rate > 0 && target_c > C) eta = std::min(eta, (target_c - C) / collision_rate);
     };
     if (stop.stop_collisions_per_particle) consider(*stop.stop_collisions_per_particle);
     if (case_.dissipative() && stop.stop_tau)  // Haff: C = (2D/(1-r^2)) ln(1 + tau)
@@ -548,6 +587,12 @@ class ParticleRun {
   std::vector<double> snapshot_taus_;
   std::unique_ptr<Engine<D>> engine_;
   RunState state_;
+  struct StallMark {
+    std::int64_t events;
+    double time;
+    std::optional<double> temperature;
+  };
+  std::optional<StallMark> stall_mark_;  // when the time or T last moved
   std::optional<h5::File> file_;  // DIR/particles.h5.partial while the run goes
   output::SeriesAppender<Series> series_file_;
 };

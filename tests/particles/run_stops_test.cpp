@@ -1,6 +1,7 @@
 // Runs that would never end are stopped: a preparation that cannot equilibrate (a high
 // shoulder) at run.stop_wall_seconds and on SIGTERM, with a message saying why it may not
-// finish.
+// finish; a cooling run in inelastic collapse (events at a frozen time) by stall detection,
+// its samples so far kept in the partial result file.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -10,6 +11,7 @@
 #include <iterator>
 #include <string>
 
+#include "core/h5.hpp"
 #include "particles/preparation.hpp"
 #include "particles/run.hpp"
 
@@ -90,6 +92,32 @@ TEST(PreparationStop, SigtermEndsThePreparation) {
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 1);
   EXPECT_NE(read_all(dir / "err").find("preparation did not finish (SIGTERM)"), std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST(StallDetection, InelasticCollapseStopsTheRunNamingTheCauseAndKeepsTheSamples) {
+  const auto dir = scratch("stall");
+  const Case c = parse_case(
+      "[system]\ndimension = 2\nparticles = 100\npacking_fraction = 0.1\nrestitution = 0.1\n"
+      "[preparation]\nequilibration_collisions = 2\n[run]\nstop_tau = 100\ntc = 0\n"
+      "[output]\nsamples_per_decade = 20\n",
+      "test");
+  RunOptions options;
+  options.progress = false;
+  options.handle_signals = false;
+  try {
+    run_particles(c, dir, options);
+    FAIL() << "the collapsing run was not stopped";
+  } catch (const std::runtime_error& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find("stalled"), std::string::npos) << message;
+    EXPECT_NE(message.find("inelastic collapse"), std::string::npos) << message;
+    EXPECT_NE(message.find("run.tc > 0"), std::string::npos) << message;
+  }
+  EXPECT_FALSE(fs::exists(dir / "particles.h5"));
+  ASSERT_TRUE(fs::exists(dir / "particles.h5.partial"));
+  h5::InputFile file(dir / "particles.h5.partial");
+  EXPECT_GT(file.open_group("timeseries").read_doubles("tau").size(), 1u);
   fs::remove_all(dir);
 }
 
