@@ -10,7 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
-#include <fstream>
+#include <memory>
 #include <optional>
 
 #include "core/case_identity.hpp"
@@ -21,6 +21,7 @@
 #include "core/snapshots.hpp"
 #include "core/time_series.hpp"
 #include "core/xdmf.hpp"
+#include "particles/checkpoint_file.hpp"
 #include "particles/preparation.hpp"
 
 namespace freecool::particles {
@@ -96,9 +97,11 @@ struct RunState {
   double preparation_seconds = 0.0;
   std::int64_t events_at_session_start = 0, collisions_at_session_start = 0;
   InvariantReport invariants;
+  std::size_t series_rows = 0;            // rows of the partial result file (on resume)
 };
 
-constexpr std::string_view checkpoint_magic = "freecool particles checkpoint v3\n";
+// The format line of the sealed checkpoint file (checkpoint_file.hpp).
+constexpr std::string_view checkpoint_magic = "freecool particles checkpoint v4\n";
 
 constexpr std::string_view snapshots_group = "snapshots";
 
@@ -135,14 +138,17 @@ class ParticleRun {
         snapshot_taus_(sorted_snapshot_taus(c)) {}
 
   RunSummary run() {
+    validate_particle_case(case_);
+    validate_engine_tuning(case_, options_.tuning);
     std::filesystem::create_directories(out_);
     checkpoint_path_ = out_ / "particles.checkpoint";
-    validate_particle_case(case_);
+    SignalGuard signals(options_.handle_signals);  // preparation and cooling
     if (options_.resume) {
       restore();
     } else {
       const auto start = std::chrono::steady_clock::now();
-      engine_ = std::make_unique<Engine<D>>(prepare_engine<D>(case_, options_.tuning));
+      engine_ = std::make_unique<Engine<D>>(
+          prepare_engine<D>(case_, options_.tuning, preparation_control(start)));
       state_.preparation_seconds = seconds_since(start);
       create_result_file();
       if (!case_.dissipative())
@@ -155,6 +161,30 @@ class ParticleRun {
   }
 
  private:
+  // Progress of the equilibration, and its stop on SIGINT/SIGTERM or at run.stop_wall_seconds
+  // (which bounds the preparation on its own as well as the cooling).
+  PreparationControl preparation_control(std::chrono::steady_clock::time_point start) {
+    return [this, start, progress = std::make_shared<ProgressLine>()](
+               const PreparationProgress& p) -> std::string {
+      if (pending_signal != 0) return pending_signal == SIGINT ? "SIGINT" : "SIGTERM";
+      const double seconds = seconds_since(start);
+      const auto& limit = case_.run.stop_wall_seconds;
+      if (limit && seconds >= *limit) {
+        const double rate = p.collisions_per_particle / seconds;
+        const double rest = rate > 0.0 ? (p.wanted - p.collisions_per_particle) / rate : never;
+        return fmt::format("run.stop_wall_seconds = {} reached; at this rate it needs {} more",
+                           *limit, format_duration(rest));
+      }
+      if (options_.progress)
+        progress->update(fmt::format(
+            "particles: preparing, {:.4g} of {} equilibration collisions/particle  {:.2f}M "
+            "events/s  {:.0f} s",
+            p.collisions_per_particle, p.wanted, double(p.events) / std::max(seconds, 1e-9) / 1e6,
+            seconds));
+      return "";
+    };
+  }
+
   static double seconds_since(std::chrono::steady_clock::time_point t) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
   }
@@ -262,7 +292,6 @@ class ParticleRun {
   }
 
   RunSummary cool() {
-    SignalGuard signals(options_.handle_signals);
     ProgressLine progress;
     const auto session_start = std::chrono::steady_clock::now();
     auto last_checkpoint = session_start;
@@ -349,6 +378,7 @@ class ParticleRun {
         stop_reason = pending_signal == SIGINT ? "SIGINT" : "SIGTERM";
         break;
       }
+      check_for_stall();
       if (stop.stop_wall_seconds && state_.wall_seconds + session >= *stop.stop_wall_seconds) {
         stop_reason = "stop_wall_seconds";
         break;
@@ -396,6 +426,43 @@ class ParticleRun {
     return summary;
   }
 
+  // A stall: stall_events_per_particle x N events during which neither the time nor T moved
+  // by a relative stall_tolerance (inelastic collapse: ever more collisions at a fixed time).
+  // The run stops; its samples so far stay in the partial result file.
+  static constexpr double stall_events_per_particle = 1000.0;
+  static constexpr double stall_tolerance = 1e-9;
+
+  void check_for_stall() {
+    const std::int64_t events = engine_->counts().events();
+    const double time = engine_->current_time();
+    auto moved = [](double now, double then) {
+      return std::abs(now - then) > stall_tolerance * std::max(std::abs(now), std::abs(then));
+    };
+    // T (a sum over the particles) only once the time stands still.
+    if (!stall_mark_ || moved(time, stall_mark_->time)) {
+      stall_mark_ = StallMark{events, time, std::nullopt};
+      return;
+    }
+    const double temperature = engine_->granular_temperature();
+    if (!stall_mark_->temperature) stall_mark_->temperature = temperature;
+    if (moved(temperature, *stall_mark_->temperature)) {
+      stall_mark_ = StallMark{events, time, temperature};
+      return;
+    }
+    if (double(events - stall_mark_->events) < stall_events_per_particle * particles()) return;
+    const bool collapse = case_.dissipative() && case_.run.tc == 0.0;
+    throw std::runtime_error(fmt::format(
+        "the run stalled at tau {:.6g} (time {:.6g}, T {:.6g}): {} events without progress in "
+        "time or temperature. Likely cause: {}. The {} samples so far are in {}, kept under "
+        "the partial name: the run did not reach its stop condition, so it is no result",
+        tau_of(time), time, temperature, events - stall_mark_->events,
+        collapse ? fmt::format("inelastic collapse (system.restitution = {} with run.tc = 0); "
+                               "set run.tc > 0 (the TC model)", case_.system.restitution)
+                 : fmt::format("inelastic collapse or a numerical trap (run.tc = {}); raise "
+                               "run.tc", case_.run.tc),
+        series_file_.rows(), (out_ / "particles.h5.partial").string()));
+  }
+
   std::string progress_text(double session, bool final) const {
     const auto& n = engine_->counts();
     const double rate = double(n.events() - state_.events_at_session_start) / std::max(session, 1e-9);
@@ -406,7 +473,8 @@ class ParticleRun {
     double eta = never;
     const auto& stop = case_.run;
     auto consider = [&](double target_c) {
-      if (collision_rate > 0) eta = std::min(eta, std::max(0.0, target_c - C) / collision_rate);
+      // A target the Haff estimate puts behind us gives no ETA (a stalled run, "?").
+      if (collision_rate > 0 && target_c > C) eta = std::min(eta, (target_c - C) / collision_rate);
     };
     if (stop.stop_collisions_per_particle) consider(*stop.stop_collisions_per_particle);
     if (case_.dissipative() && stop.stop_tau)  // Haff: C = (2D/(1-r^2)) ln(1 + tau)
@@ -423,7 +491,6 @@ class ParticleRun {
 
   void write_checkpoint(double session) {
     BinaryWriter w;
-    w.put_string(std::string(checkpoint_magic));
     w.put(std::int32_t(D));
     w.put_string(case_.text);
     engine_->save(w);
@@ -438,19 +505,25 @@ class ParticleRun {
     w.put(state_.wall_seconds + session);
     w.put(state_.preparation_seconds);
     w.put(state_.invariants);
-    h5::write_file_atomically(checkpoint_path_, w.bytes());
+    h5::write_file_atomically(checkpoint_path_, seal_checkpoint(checkpoint_magic, w.bytes()));
   }
 
+  // The checkpoint's checksum is verified before anything is parsed; a payload that passes
+  // it but does not parse (a file written by a different build) is bad input as well.
   void restore() {
-    std::ifstream in(checkpoint_path_, std::ios::binary);
-    if (!in)
-      throw InputError(fmt::format("--resume: no checkpoint '{}' (run without --resume first)",
-                                   checkpoint_path_.string()));
-    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    BinaryReader r(std::move(bytes));
-    if (r.get_string() != checkpoint_magic)
-      throw InputError(fmt::format("--resume: '{}' is not a freecool particles checkpoint",
-                                   checkpoint_path_.string()));
+    BinaryReader r(open_checkpoint(checkpoint_path_, checkpoint_magic, "--resume"));
+    try {
+      restore_from(r);
+    } catch (const InputError&) {
+      throw;
+    } catch (const std::exception& error) {
+      throw InputError(fmt::format("--resume: corrupt checkpoint {} ({})",
+                                   checkpoint_path_.string(), error.what()));
+    }
+    reopen_result_file(state_.series_rows, state_.snapshots.size());
+  }
+
+  void restore_from(BinaryReader& r) {
     if (r.get<std::int32_t>() != D)
       throw InputError("--resume: the checkpoint has a different system.dimension");
     const Case saved = parse_case(r.get_string(), "checkpoint");
@@ -470,7 +543,7 @@ class ParticleRun {
     state_.wall_seconds = r.get<double>();
     state_.preparation_seconds = r.get<double>();
     state_.invariants = r.get<InvariantReport>();
-    reopen_result_file(std::size_t(rows), std::size_t(count));
+    state_.series_rows = std::size_t(rows);
   }
 
   void write_result(double session) {
@@ -514,6 +587,12 @@ class ParticleRun {
   std::vector<double> snapshot_taus_;
   std::unique_ptr<Engine<D>> engine_;
   RunState state_;
+  struct StallMark {
+    std::int64_t events;
+    double time;
+    std::optional<double> temperature;
+  };
+  std::optional<StallMark> stall_mark_;  // when the time or T last moved
   std::optional<h5::File> file_;  // DIR/particles.h5.partial while the run goes
   output::SeriesAppender<Series> series_file_;
 };
