@@ -3,6 +3,7 @@
 // determinism (same seed, same trajectory), bit-identical resume and periodic checkpoints,
 // bad input (InputError / exit status 2) and SIGINT (checkpoint, then --resume completes).
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -20,9 +21,18 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path scratch_path(const std::string& name) {
-  return fs::temp_directory_path() / "freecool_particles_tests" / name;
+// Per process: two test processes (or two checkouts testing at once) never share a folder.
+fs::path scratch_root() {
+  return fs::temp_directory_path() / ("freecool_particles_tests_" + std::to_string(::getpid()));
 }
+
+fs::path scratch_path(const std::string& name) { return scratch_root() / name; }
+
+// The process's scratch folder goes when its tests end.
+struct RemoveScratch : ::testing::Environment {
+  void TearDown() override { fs::remove_all(scratch_root()); }
+};
+const auto* const remove_scratch = ::testing::AddGlobalTestEnvironment(new RemoveScratch);
 
 fs::path scratch(const std::string& name) {  // emptied
   const fs::path dir = scratch_path(name);
