@@ -1,17 +1,88 @@
-// The hydro checkpoint (see checkpoint.hpp): HDF5 through core/h5, read on rank 0 and
-// broadcast over PETSC_COMM_WORLD.
+// The hydro checkpoint (see checkpoint.hpp): HDF5 through core/h5, sealed by a CRC-32C
+// (Boost.CRC) of the whole file, read on rank 0 and broadcast over PETSC_COMM_WORLD.
 #include "hydro/checkpoint.hpp"
 
+#include <fcntl.h>
 #include <petscsys.h>
+#include <unistd.h>
 
+#include <boost/crc.hpp>
 #include <fmt/format.h>
 
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <string_view>
 #include <type_traits>
 
 #include "core/case_identity.hpp"
 #include "core/h5.hpp"
 
 namespace freecool::hydro {
+
+namespace {
+
+// Version of the checkpoint's content (the named scalars and the sealing below).
+constexpr std::int64_t checkpoint_format = 2;
+
+// The seal after the HDF5 bytes (HDF5 ignores bytes past its end of file): an 8-byte tag and
+// the CRC-32C of every byte before the seal (4 bytes, little endian). Checked before HDF5
+// parses anything, so no damaged byte reaches the HDF5 reader.
+constexpr std::string_view seal_tag = "FCCRC32C";
+constexpr std::size_t seal_size = seal_tag.size() + 4;
+
+std::uint32_t crc32c(std::string_view bytes) {
+  boost::crc_optimal<32, 0x1EDC6F41, 0xFFFFFFFF, 0xFFFFFFFF, true, true> crc;
+  crc.process_bytes(bytes.data(), bytes.size());
+  return crc.checksum();
+}
+
+std::string seal_of(std::string_view bytes) {
+  const std::uint32_t crc = crc32c(bytes);
+  std::string seal(seal_tag);
+  for (int b = 0; b < 4; ++b) seal.push_back(char((crc >> (8 * b)) & 0xFF));
+  return seal;
+}
+
+std::string read_all(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (!in.eof() && in.fail()) throw std::runtime_error("cannot read " + path.string());
+  return bytes;
+}
+
+std::string corrupt(const std::filesystem::path& path, const std::string& why) {
+  return fmt::format("--resume: corrupt checkpoint {} ({}); remove it and run without --resume",
+                     path.string(), why);
+}
+
+// Throws InputError unless the file ends with the seal of its other bytes.
+void require_seal(const std::filesystem::path& path) {
+  const std::string bytes = read_all(path);
+  if (bytes.size() < seal_size ||
+      std::string_view(bytes).substr(bytes.size() - seal_size, seal_tag.size()) != seal_tag)
+    throw InputError(corrupt(path, "no checksum: cut short, or not a freecool checkpoint"));
+  const std::string_view body = std::string_view(bytes).substr(0, bytes.size() - seal_size);
+  if (seal_of(body) != std::string_view(bytes).substr(bytes.size() - seal_size))
+    throw InputError(corrupt(path, "CRC-32C mismatch"));
+}
+
+// Appends the seal to `unsealed` and renames it to `path` (fsync first).
+void seal_and_commit(const std::filesystem::path& unsealed, const std::filesystem::path& path) {
+  const std::string seal = seal_of(read_all(unsealed));
+  const int fd = ::open(unsealed.c_str(), O_WRONLY | O_APPEND | O_NOFOLLOW);
+  if (fd < 0 || ::write(fd, seal.data(), seal.size()) != ssize_t(seal.size()) || ::fsync(fd) != 0) {
+    const int error = errno;
+    if (fd >= 0) ::close(fd);
+    throw std::runtime_error(fmt::format("writing the checkpoint {} failed: {}",
+                                         unsealed.string(), std::strerror(error)));
+  }
+  ::close(fd);
+  std::filesystem::rename(unsealed, path);
+}
+
+}  // namespace
 
 std::filesystem::path checkpoint_path(const std::filesystem::path& out_dir) {
   return out_dir / "hydro.checkpoint.h5";
@@ -20,14 +91,18 @@ std::filesystem::path checkpoint_path(const std::filesystem::path& out_dir) {
 void write_checkpoint(const std::filesystem::path& path, const std::string& case_text,
                       std::array<int, 3> cells, const CheckpointScalars& scalars,
                       const std::vector<double>& state) {
-  auto file = h5::File::create(path, case_text);
+  auto unsealed = path;
+  unsealed += ".unsealed";
+  auto file = h5::File::create(unsealed, case_text);
   file.write("state", state);
+  file.attribute("checkpoint_format", checkpoint_format);
   file.attribute("time", scalars.time);
   file.attribute("steps", scalars.steps);
   file.attribute("rejected_steps", scalars.rejected_steps);
   file.attribute("energy_dissipated", scalars.energy_dissipated);
   file.attribute("sink_total", scalars.sink_total);
   file.attribute("collisions_per_particle", scalars.collisions_per_particle);
+  file.attribute("step_shrink", scalars.step_shrink);
   file.attribute("next_target", scalars.next_target);
   file.attribute("snapshot_counter", scalars.snapshot_counter);
   file.attribute("samples", scalars.samples);
@@ -35,23 +110,21 @@ void write_checkpoint(const std::filesystem::path& path, const std::string& case
   file.attribute("cells", std::vector<double>{double(cells[0]), double(cells[1]),
                                               double(cells[2])});
   file.commit();
+  seal_and_commit(unsealed, path);
 }
 
-Checkpoint read_checkpoint(const std::filesystem::path& path, const Case& run_case,
-                           std::array<int, 3> cells) {
-  if (!std::filesystem::exists(path))
-    throw InputError(fmt::format("--resume: no checkpoint {} (run without --resume)",
-                                 path.string()));
+namespace {
+
+// Reads a sealed checkpoint; throws InputError("corrupt ...") if HDF5 cannot read a part.
+Checkpoint read_parts(const std::filesystem::path& path, std::string& case_text,
+                      std::vector<double>& cells) {
+  Checkpoint checkpoint;
   try {
     h5::InputFile file(path);
-    const Case saved = parse_case(file.read_string_attribute("case"), path.string());
-    require_same_physics(saved, run_case, ResultKind::hydro, "--resume",
-                         fmt::format("checkpoint {}", path.string()));
-    const auto saved_cells = file.read_doubles_attribute("cells");
-    if (saved_cells.size() != 3 || int(saved_cells[0]) != cells[0] ||
-        int(saved_cells[1]) != cells[1] || int(saved_cells[2]) != cells[2])
-      throw InputError(fmt::format("--resume: checkpoint {} has another grid", path.string()));
-    Checkpoint checkpoint;
+    if (file.read_integer_attribute("checkpoint_format") != checkpoint_format)
+      throw InputError(corrupt(path, "unknown checkpoint_format"));
+    case_text = file.read_string_attribute("case");
+    cells = file.read_doubles_attribute("cells");
     checkpoint.state = file.read_doubles("state");
     auto& s = checkpoint.scalars;
     s.time = file.read_double_attribute("time");
@@ -60,15 +133,47 @@ Checkpoint read_checkpoint(const std::filesystem::path& path, const Case& run_ca
     s.energy_dissipated = file.read_double_attribute("energy_dissipated");
     s.sink_total = file.read_double_attribute("sink_total");
     s.collisions_per_particle = file.read_double_attribute("collisions_per_particle");
+    s.step_shrink = file.read_double_attribute("step_shrink");
     s.next_target = file.read_integer_attribute("next_target");
     s.snapshot_counter = file.read_integer_attribute("snapshot_counter");
     s.samples = file.read_integer_attribute("samples");
     s.wall_seconds = file.read_double_attribute("wall_seconds");
-    return checkpoint;
   } catch (const h5::Error& error) {
-    throw InputError(fmt::format("--resume: checkpoint {} is unreadable: {}", path.string(),
-                                 error.what()));
+    throw InputError(corrupt(path, error.what()));
   }
+  return checkpoint;
+}
+
+}  // namespace
+
+Checkpoint read_checkpoint(const std::filesystem::path& path, const Case& run_case,
+                           std::array<int, 3> cells) {
+  std::error_code error;
+  const auto status = std::filesystem::status(path, error);
+  if (!std::filesystem::exists(status))
+    throw InputError(fmt::format("--resume: no checkpoint {} (run without --resume)",
+                                 path.string()));
+  if (!std::filesystem::is_regular_file(status))
+    throw InputError(fmt::format("--resume: checkpoint {} is not a regular file", path.string()));
+  if (::access(path.c_str(), R_OK) != 0)
+    throw InputError(fmt::format("--resume: checkpoint {} cannot be read: {}", path.string(),
+                                 std::strerror(errno)));
+  require_seal(path);
+  std::string case_text;
+  std::vector<double> saved_cells;
+  Checkpoint checkpoint = read_parts(path, case_text, saved_cells);
+  const Case saved = parse_case(case_text, path.string());
+  require_same_physics(saved, run_case, ResultKind::hydro, "--resume",
+                       fmt::format("checkpoint {}", path.string()));
+  if (saved_cells.size() != 3 || int(saved_cells[0]) != cells[0] ||
+      int(saved_cells[1]) != cells[1] || int(saved_cells[2]) != cells[2])
+    throw InputError(fmt::format("--resume: checkpoint {} has another grid", path.string()));
+  const std::size_t dofs = std::size_t(cells[0]) * std::size_t(cells[1]) *
+                           std::size_t(cells[2]) * std::size_t(run_case.system.dimension + 2);
+  if (checkpoint.state.size() != dofs)
+    throw InputError(corrupt(path, fmt::format("state has {} values, the grid needs {}",
+                                               checkpoint.state.size(), dofs)));
+  return checkpoint;
 }
 
 Checkpoint load_checkpoint(const std::filesystem::path& path, const Case& run_case,

@@ -24,6 +24,7 @@ struct CheckpointScalars {
   double energy_dissipated = 0.0;
   double sink_total = 0.0;
   double collisions_per_particle = 0.0;
+  double step_shrink = 1.0;           // < 1 while the step grows back after rejections
   std::int64_t next_target = 0;  // index into the clock of the run that wrote it
   std::int64_t snapshot_counter = 0;  // snapshots taken, /fields/0000 .. in the result file
   std::int64_t samples = 0;           // rows of /timeseries in the result file
@@ -37,13 +38,16 @@ struct Checkpoint {
 
 std::filesystem::path checkpoint_path(const std::filesystem::path& out_dir);
 
-// Serial (rank 0). Writes the file under a temporary name and commits it.
+// Serial (rank 0). Writes the file under a temporary name, appends the seal (after the HDF5
+// bytes, which HDF5 ignores) and renames it to `path`.
 void write_checkpoint(const std::filesystem::path& path, const std::string& case_text,
                       std::array<int, 3> cells, const CheckpointScalars& scalars,
                       const std::vector<double>& state);
 
 // Serial (rank 0). Reads a checkpoint for `run_case` on a grid of `cells`; throws InputError
-// if the file is missing or unreadable, or belongs to other physics or another grid.
+// if the file is missing or unreadable, corrupt ("corrupt checkpoint FILE": its seal, a
+// CRC-32C of the whole file, is missing or does not match; checked before HDF5 reads it), or
+// belongs to other physics or another grid.
 Checkpoint read_checkpoint(const std::filesystem::path& path, const Case& run_case,
                            std::array<int, 3> cells);
 
