@@ -1,8 +1,11 @@
 // `freecool hydro CASE [--out DIR] [--set K=V]... [--resume] [-- PETSC_OPTIONS...]`: the PETSc
 // finite-volume granular hydrodynamics of hydro/solver.hpp (physics.md section 5), written to
 // DIR/hydro.h5 (+ DIR/hydro.xdmf). Runs under `mpirun -n P` as well.
+// SIGINT/SIGTERM write DIR/hydro.checkpoint.h5 and exit with 128 + the signal number.
 #include <fmt/core.h>
 
+#include <csignal>
+#include <cstdlib>
 #include <memory>
 
 #include "apps/common.hpp"
@@ -23,8 +26,15 @@ void run_hydro_command(const HydroCommandOptions& options) {
   run_options.out_dir = run_directory(options.common, run_case);
   run_options.petsc_args = options.petsc_args;
   run_options.resume = options.resume;
+  run_options.handle_signals = true;
   hydro::ensure_petsc_initialized(options.petsc_args);
   const auto summary = hydro::run_hydro(run_case, run_options);
+  if (summary.interrupted) {
+    if (hydro::world_rank() == 0)
+      fmt::print(stderr, "freecool hydro: {} received; checkpoint written to {}; continue with "
+                         "--resume\n", summary.stop_reason, summary.checkpoint_file.string());
+    std::exit(summary.stop_reason == "SIGINT" ? 128 + SIGINT : 128 + SIGTERM);
+  }
   if (hydro::world_rank() != 0) return;
   const auto& s = summary.timeseries;
   fmt::print("hydro: D = {}, nu = {}, r = {}, phi = {}, {} cells per direction, {} MPI rank(s)\n",

@@ -5,8 +5,14 @@
 
 #include <fmt/format.h>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
+#include <cmath>
+#include <cstring>
 #include <optional>
 #include <stdexcept>
 
@@ -21,6 +27,7 @@
 #include "hydro/right_hand_side.hpp"
 #include "hydro/sample_clock.hpp"
 #include "hydro/sampling.hpp"
+#include "hydro/stop_signals.hpp"
 #include "hydro/step_control.hpp"
 
 namespace freecool::hydro {
@@ -59,6 +66,51 @@ std::array<int, 3> requested_cells(const Case& run_case, const RunOptions& optio
   return cells;
 }
 
+// Collective: rank 0 makes the folder and creates (exclusively) and removes a file in it, so a
+// read-only or full folder is found before the run, not at its end. Throws InputError.
+void require_writable_folder(const std::filesystem::path& folder) {
+  std::string message;
+  if (world_rank() == 0) {
+    std::error_code error;
+    std::filesystem::create_directories(folder, error);
+    if (error) {
+      message = fmt::format("output folder {}: cannot be created: {}", folder.string(),
+                            error.message());
+    } else {
+      const auto probe = folder / fmt::format(".freecool_write_test_{}", ::getpid());
+      const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW, 0600);
+      if (fd < 0) {
+        message = fmt::format("output folder {} is not writable: {}", folder.string(),
+                              std::strerror(errno));
+      } else {
+        ::close(fd);
+        ::unlink(probe.c_str());
+      }
+    }
+  }
+  int failed = message.empty() ? 0 : 1;
+  MPI_Bcast(&failed, 1, MPI_INT, 0, PETSC_COMM_WORLD);
+  if (failed) throw InputError(world_rank() == 0 ? message : "the output folder is not writable");
+}
+
+// Why an initial state can be inadmissible: a random field of M unit-RMS modes reaches
+// sqrt(2M) times its RMS at worst, so A < 1/sqrt(2M) is admissible for every seed and grid
+// (M = 24 in 2D, 128 in 3D); a single mode needs A < 1.
+std::string inadmissible_start_message(const Case& run_case) {
+  const auto& hydro = run_case.hydro;
+  std::string bound = "a fields file must hold admissible values";
+  if (hydro.initial == "random") {
+    const auto modes = random_modes(run_case.system.dimension, 1, 0).size();
+    bound = fmt::format("admissible for every seed: < 1/sqrt(2 x {} modes) = {:.4g}", modes,
+                        1.0 / std::sqrt(2.0 * double(modes)));
+  } else if (hydro.initial == "mode") {
+    bound = "admissible: < 1, with nu0 (1 + A) < 0.999";
+  }
+  return fmt::format("hydro.perturbation = {} (hydro.initial = \"{}\"): the initial state has a "
+                     "cell with non-positive density or temperature (or nu >= 0.999); {}",
+                     hydro.perturbation, hydro.initial, bound);
+}
+
 class Solver {
  public:
   Solver(const Case& run_case, const RunOptions& options);
@@ -73,6 +125,7 @@ class Solver {
                   std::int64_t steps_before) const;
   void record_sample(bool snapshot);
   bool checkpoint_wanted() const;
+  bool interrupted_ = false;  // stopped by SIGINT/SIGTERM
   void write_checkpoint();
   void resume();
   void write_results(const std::string& stop_reason);
@@ -139,6 +192,7 @@ void Solver::write_checkpoint() {
   scalars.energy_dissipated = s.energy_dissipated;
   scalars.sink_total = s.sink_total;
   scalars.collisions_per_particle = s.collisions;
+  scalars.step_shrink = s.step_shrink;
   scalars.next_target = std::int64_t(next_target_);
   scalars.snapshot_counter = sampler_.snapshot_counter;
   scalars.samples = std::int64_t(sampler_.series.size());
@@ -162,6 +216,7 @@ void Solver::resume() {
   s.energy_dissipated = scalars.energy_dissipated;
   s.sink_total = scalars.sink_total;
   s.collisions = scalars.collisions_per_particle;
+  s.step_shrink = scalars.step_shrink;
   // The clock may differ (other run.* / output.* keys): continue at the first later sample,
   // not at the checkpoint's next_target.
   next_target_ = 0;
@@ -180,9 +235,7 @@ void Solver::start() {
       results_.emplace(ResultFile::create(options_.out_dir, run_case_));
   }
   const Inspection first = stepper_.inspect(stepper_.solution(), false, nullptr, false);
-  if (!first.admissible)
-    throw InputError("hydro: the initial state has a non-positive density or temperature "
-                     "(hydro.perturbation too large?)");
+  if (!first.admissible) throw InputError(inadmissible_start_message(run_case_));
   StepState& s = stepper_.state();
   s.max_rate = first.max_rate;
   if (!options_.resume) s.sink_total = first.sink_total;
@@ -196,17 +249,21 @@ void Solver::start() {
 const char* Solver::reached_stop() const {
   const auto& stop = run_case_.run;
   const StepState& s = stepper_.state();
-  const bool reached[3] = {
+  const int signal = pending_stop_signal();
+  const bool reached[5] = {
+      signal == SIGINT,
+      signal == SIGTERM,
       stop.stop_temperature && s.mean_temperature <= *stop.stop_temperature,
       stop.stop_collisions_per_particle && run_case_.dissipative() &&
           s.collisions >= *stop.stop_collisions_per_particle,
       stop.stop_wall_seconds && wall_seconds() >= *stop.stop_wall_seconds};
-  double flags[3] = {reached[0] ? 1.0 : 0.0, reached[1] ? 1.0 : 0.0, reached[2] ? 1.0 : 0.0};
-  // Rank 0 decides (wall clocks differ between ranks).
-  MPI_Bcast(flags, 3, MPI_DOUBLE, 0, PETSC_COMM_WORLD);
-  const char* names[3] = {"stop_temperature", "stop_collisions_per_particle",
-                          "stop_wall_seconds"};
-  for (int q = 0; q < 3; ++q)
+  double flags[5];
+  for (int q = 0; q < 5; ++q) flags[q] = reached[q] ? 1.0 : 0.0;
+  // Rank 0 decides (wall clocks and signals differ between ranks).
+  MPI_Bcast(flags, 5, MPI_DOUBLE, 0, PETSC_COMM_WORLD);
+  const char* names[5] = {"SIGINT", "SIGTERM", "stop_temperature",
+                          "stop_collisions_per_particle", "stop_wall_seconds"};
+  for (int q = 0; q < 5; ++q)
     if (flags[q] != 0.0) return names[q];
   if (options_.max_steps > 0 && s.steps >= options_.max_steps) return "max_steps";
   return nullptr;
@@ -230,6 +287,9 @@ std::string Solver::step_to_the_end() {
           break;
         }
       }
+      // A signal: the checkpoint holds the state after this step, and no off-clock sample is
+      // taken, so a resumed run continues exactly as the uninterrupted run would.
+      if (interrupted_ = is_signal_stop(stop_reason); interrupted_) break;
       record_sample(stopped || target.snapshot || next_target_ + 1 == targets_.size());
       if (!stopped) ++next_target_;
     }
@@ -271,6 +331,12 @@ void Solver::write_results(const std::string& stop_reason) {
 }
 
 void Solver::finish(const std::string& stop_reason) {
+  if (interrupted_) {
+    // hydro.h5.partial keeps the samples so far (flushed with each one) for the resume.
+    if (options_.write_files) write_checkpoint();
+    results_.reset();
+    return;
+  }
   write_results(stop_reason);
   const bool clock_finished = next_target_ >= targets_.size();
   if (options_.write_files && !clock_finished) {
@@ -297,7 +363,9 @@ Summary Solver::summary(const std::string& stop_reason, double stepping_seconds,
       grid_.total_cells() * double(s.steps - steps_before) / stepping_seconds;
   summary.ranks = ranks_;
   summary.stop_reason = stop_reason;
-  if (options_.write_files) summary.result_file = options_.out_dir / "hydro.h5";
+  summary.interrupted = interrupted_;
+  if (options_.write_files && interrupted_) summary.checkpoint_file = checkpoint_path(options_.out_dir);
+  if (options_.write_files && !interrupted_) summary.result_file = options_.out_dir / "hydro.h5";
   summary.timeseries = sampler_.series;
   const auto natural = grid_.gather_natural(stepper_.solution());
   if (rank_ == 0) summary.final_fields = fields_from_natural(grid_, gas_, natural);
@@ -318,8 +386,9 @@ Summary Solver::run() {
 
 Summary run_hydro(const Case& run_case, const RunOptions& options) {
   ensure_petsc_initialized();
-  if (options.write_files) std::filesystem::create_directories(options.out_dir);
+  if (options.write_files) require_writable_folder(options.out_dir);
   OptionsScope scope(options.petsc_args);
+  StopSignals signals(options.handle_signals);
   Solver solver(run_case, options);
   return solver.run();
 }

@@ -62,6 +62,9 @@ struct RunOptions {
   bool resume = false;                    // continue from out_dir/hydro.checkpoint.h5
   bool write_files = true;                // false: only the returned Summary (tests)
   bool progress = true;                   // progress line on stderr (rank 0)
+  // SIGINT/SIGTERM: finish the step, write the checkpoint, return with interrupted = true
+  // (the command sets it; off by default so that library callers keep the default action).
+  bool handle_signals = false;
   // Per-direction cells (0: hydro.cells). Lets tests run quasi-1D grids such as 64 x 4.
   std::array<int, 3> cells{0, 0, 0};
   // For initial = "mode", density: the longitudinal eigenvector to start from, relative to
@@ -82,8 +85,10 @@ struct Summary {
   double stepping_seconds = 0.0;          // wall time of the step loop (no set-up, no output)
   double cell_updates_per_second = 0.0;   // cells x steps / stepping_seconds (all ranks)
   int ranks = 1;
-  std::string stop_reason;
-  std::filesystem::path result_file;      // empty when write_files = false
+  std::string stop_reason;                // "SIGINT" / "SIGTERM" when interrupted
+  bool interrupted = false;               // by a signal: only the checkpoint was written
+  std::filesystem::path result_file;      // empty when write_files = false or interrupted
+  std::filesystem::path checkpoint_file;  // when interrupted
   Timeseries timeseries;                  // on every rank
   Fields final_fields;                    // rank 0 only (empty elsewhere)
 };

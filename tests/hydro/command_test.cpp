@@ -1,16 +1,24 @@
 // `freecool hydro` end to end: bad input exits with status 2 and names the problem; two MPI
 // ranks give the serial fields to 1e-10; a run stopped early and resumed from its checkpoint
 // ends where the uninterrupted run ends; fields read back from a file (hydro.initial_file)
-// restart the same evolution; hydro.h5 carries the interface.md names.
+// restart the same evolution; hydro.h5 carries the interface.md names; SIGTERM/SIGINT leave
+// a checkpoint (exit 128 + signal) from which the run ends bit-identical to an uninterrupted
+// one; a read-only output folder is exit 2 before any step.
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "core/h5.hpp"
@@ -219,6 +227,115 @@ TEST(HydroCommand, FieldsFromAFileRestartTheSameEvolution) {
       << read_text(dir / "log2");
   EXPECT_LT(final_field_difference(dir / "original" / "hydro.h5", dir / "restarted" / "hydro.h5"),
             1e-12);
+}
+
+}  // namespace
+
+namespace {
+
+// Every dataset under /timeseries and /fields of two hydro.h5 files, bit for bit.
+void expect_same_results(const fs::path& a, const fs::path& b) {
+  freecool::h5::InputFile fa(a), fb(b);
+  const auto ta = fa.open_group("timeseries"), tb = fb.open_group("timeseries");
+  ASSERT_EQ(ta.children(), tb.children());
+  for (const auto& name : ta.children())
+    EXPECT_EQ(ta.read_doubles(name), tb.read_doubles(name)) << "timeseries/" << name;
+  const auto ga = fa.open_group("fields"), gb = fb.open_group("fields");
+  ASSERT_EQ(ga.children(), gb.children());
+  for (const auto& snapshot : ga.children()) {
+    const auto sa = ga.open_group(snapshot), sb = gb.open_group(snapshot);
+    EXPECT_EQ(sa.read_double_attribute("tau"), sb.read_double_attribute("tau")) << snapshot;
+    for (const char* name : {"packing_fraction", "velocity", "granular_temperature"})
+      EXPECT_EQ(sa.read_doubles(name), sb.read_doubles(name)) << snapshot << "/" << name;
+  }
+}
+
+// Starts `command` (through the shell, `exec`ed so that the pid is the command's), waits
+// until `ready` exists plus `delay`, sends `signal`, and returns the exit status.
+int signal_when_ready(const std::string& command, const fs::path& ready, int signal,
+                      std::chrono::milliseconds delay) {
+  const pid_t child = fork();
+  if (child == 0) {
+    execl("/bin/sh", "sh", "-c", ("exec " + command).c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!fs::exists(ready) && std::chrono::steady_clock::now() < give_up)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  std::this_thread::sleep_for(delay);
+  kill(child, signal);
+  int status = 0;
+  waitpid(child, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 1000 + WTERMSIG(status);
+}
+
+TEST(HydroCommand, SignalledRunLeavesACheckpointAndResumesBitIdentically) {
+  for (int signal : {SIGTERM, SIGINT}) {
+    const auto dir = scratch("signal" + std::to_string(signal));
+    const auto case_file = write_case(dir, "");
+    const std::string set = "--set run.stop_tau=20 --set hydro.cells=48";
+    ASSERT_EQ(run(hydro(case_file, dir / "whole", set), dir / "log1"), 0)
+        << read_text(dir / "log1");
+    const auto log = dir / "log2";
+    const int status = signal_when_ready(hydro(case_file, dir / "parts", set) + " > " +
+                                             log.string() + " 2>&1",
+                                         dir / "parts" / "hydro.h5.partial", signal,
+                                         std::chrono::milliseconds(300));
+    ASSERT_EQ(status, 128 + signal) << read_text(log);
+    EXPECT_NE(read_text(log).find("checkpoint written"), std::string::npos) << read_text(log);
+    ASSERT_TRUE(fs::exists(dir / "parts" / "hydro.checkpoint.h5")) << read_text(log);
+    EXPECT_FALSE(fs::exists(dir / "parts" / "hydro.h5"));
+    ASSERT_EQ(run(hydro(case_file, dir / "parts", set + " --resume"), dir / "log3"), 0)
+        << read_text(dir / "log3");
+    expect_same_results(dir / "whole" / "hydro.h5", dir / "parts" / "hydro.h5");
+    EXPECT_FALSE(fs::exists(dir / "parts" / "hydro.checkpoint.h5"));
+  }
+}
+
+TEST(HydroCommand, TooLargePerturbationNamesTheValueAndTheAdmissibleBound) {
+  const auto dir = scratch("perturbation");
+  const auto case_file = write_case(dir, "");
+  EXPECT_EQ(run(hydro(case_file, dir / "o", "--set hydro.perturbation=0.45"), dir / "log"), 2)
+      << read_text(dir / "log");
+  const auto text = read_text(dir / "log");
+  // 2D, |m| <= 4: 24 modes; the worst sum of unit-RMS modes is sqrt(2 x 24) times the RMS.
+  EXPECT_NE(text.find("hydro.perturbation = 0.45"), std::string::npos) << text;
+  EXPECT_NE(text.find("1/sqrt(2 x 24 modes) = 0.1443"), std::string::npos) << text;
+}
+
+bool can_create_a_file(const fs::path& folder) {
+  const auto probe = folder / ("probe_" + std::to_string(getpid()));
+  const int fd = open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0600);
+  if (fd < 0) return false;
+  close(fd);
+  unlink(probe.c_str());
+  return true;
+}
+
+TEST(HydroCommand, ReadOnlyOutputFolderExitsTwoBeforeTheRun) {
+  const auto dir = scratch("readonly");
+  const auto case_file = write_case(dir, "");
+  fs::path folder = dir / "locked";
+  fs::create_directories(folder);
+  fs::permissions(folder, fs::perms::owner_read | fs::perms::owner_exec);
+  if (can_create_a_file(folder)) folder = "/sys";  // root writes anywhere but there
+  ASSERT_FALSE(can_create_a_file(folder)) << "no read-only folder to test with";
+  const auto started = std::chrono::steady_clock::now();
+  // A long run: found at once, not after the run.
+  EXPECT_EQ(run(hydro(case_file, folder, "--set run.stop_tau=1000 --set hydro.cells=256"),
+                dir / "log"),
+            2)
+      << read_text(dir / "log");
+  EXPECT_LT(std::chrono::steady_clock::now() - started, std::chrono::seconds(30));
+  const auto text = read_text(dir / "log");
+  EXPECT_NE(text.find("output folder " + folder.string() + " is not writable"),
+            std::string::npos)
+      << text;
+  EXPECT_TRUE(text.find("denied") != std::string::npos ||
+              text.find("not permitted") != std::string::npos ||
+              text.find("Read-only") != std::string::npos)
+      << text;
+  fs::permissions(dir / "locked", fs::perms::owner_all);
 }
 
 }  // namespace
