@@ -1,10 +1,12 @@
 // `freecool hydro CASE [--out DIR] [--set K=V]... [--resume] [-- PETSC_OPTIONS...]`: the PETSc
 // finite-volume granular hydrodynamics of hydro/solver.hpp (physics.md section 5), written to
 // DIR/hydro.h5 (+ DIR/hydro.xdmf). Runs under `mpirun -n P` as well.
-// SIGINT/SIGTERM write DIR/hydro.checkpoint.h5 and exit with 128 + the signal number.
+// SIGINT/SIGTERM write DIR/hydro.checkpoint.h5 and exit with 128 + the signal number; a
+// failed write (full disk) exits with 1 and the OS error, the last checkpoint kept.
 #include <fmt/core.h>
 
 #include <csignal>
+#include <cstdio>
 #include <cstdlib>
 #include <memory>
 
@@ -28,7 +30,15 @@ void run_hydro_command(const HydroCommandOptions& options) {
   run_options.resume = options.resume;
   run_options.handle_signals = true;
   hydro::ensure_petsc_initialized(options.petsc_args);
-  const auto summary = hydro::run_hydro(run_case, run_options);
+  hydro::Summary summary;
+  try {
+    summary = hydro::run_hydro(run_case, run_options);
+  } catch (const hydro::WriteError& error) {
+    // Ends without HDF5's at-exit clean-up, which can crash on the file that failed.
+    if (hydro::world_rank() == 0) fmt::print(stderr, "freecool: run failed: {}\n", error.what());
+    std::fflush(nullptr);
+    std::_Exit(1);
+  }
   if (summary.interrupted) {
     if (hydro::world_rank() == 0)
       fmt::print(stderr, "freecool hydro: {} received; checkpoint written to {}; continue with "

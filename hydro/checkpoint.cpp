@@ -18,6 +18,7 @@
 
 #include "core/case_identity.hpp"
 #include "core/h5.hpp"
+#include "hydro/write_failure.hpp"
 
 namespace freecool::hydro {
 
@@ -88,12 +89,28 @@ std::filesystem::path checkpoint_path(const std::filesystem::path& out_dir) {
   return out_dir / "hydro.checkpoint.h5";
 }
 
+static void write_parts(h5::File& file, std::array<int, 3> cells, const CheckpointScalars& scalars,
+                 const std::vector<double>& state);
+
 void write_checkpoint(const std::filesystem::path& path, const std::string& case_text,
                       std::array<int, 3> cells, const CheckpointScalars& scalars,
                       const std::vector<double>& state) {
   auto unsealed = path;
   unsealed += ".unsealed";
   auto file = h5::File::create(unsealed, case_text);
+  try {
+    write_parts(file, cells, scalars, state);
+  } catch (const h5::Error&) {
+    keep_open_until_exit(std::move(file));
+    std::error_code ignored;
+    std::filesystem::remove(unsealed.string() + ".partial", ignored);
+    throw;
+  }
+  seal_and_commit(unsealed, path);
+}
+
+static void write_parts(h5::File& file, std::array<int, 3> cells, const CheckpointScalars& scalars,
+                 const std::vector<double>& state) {
   file.write("state", state);
   file.attribute("checkpoint_format", checkpoint_format);
   file.attribute("time", scalars.time);
@@ -110,7 +127,6 @@ void write_checkpoint(const std::filesystem::path& path, const std::string& case
   file.attribute("cells", std::vector<double>{double(cells[0]), double(cells[1]),
                                               double(cells[2])});
   file.commit();
-  seal_and_commit(unsealed, path);
 }
 
 namespace {

@@ -7,6 +7,7 @@
 
 #include "core/h5.hpp"
 #include "core/snapshots.hpp"
+#include "hydro/write_failure.hpp"
 
 namespace freecool::hydro {
 
@@ -114,6 +115,11 @@ void ResultFile::finish(const Grid& grid, const SolverReport& report) {
   h5::write_file_atomically(out_dir_ / "hydro.xdmf",
                             xdmf_text("hydro.h5", snapshot_times_, grid.dimension(), grid.cells(),
                                       grid.cell_size(), case_->dissipative()));
+}
+
+void ResultFile::abandon() {
+  if (file_) keep_open_until_exit(std::move(*file_));
+  file_.reset();
 }
 
 std::optional<ResultFile> reopen_results(const std::filesystem::path& out_dir,

@@ -45,6 +45,8 @@ class ResultFile {
   void add_snapshot(const Snapshot& snapshot);
   std::size_t samples() const { return series_.rows(); }
   void finish(const Grid& grid, const SolverReport& report);
+  // After a failed write: the file stays open until exit, never closed (write_failure.hpp).
+  void abandon();
 
  private:
   ResultFile(const std::filesystem::path& out_dir, const Case& run_case, h5::File file);

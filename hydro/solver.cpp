@@ -28,6 +28,7 @@
 #include "hydro/sample_clock.hpp"
 #include "hydro/sampling.hpp"
 #include "hydro/stop_signals.hpp"
+#include "hydro/write_failure.hpp"
 #include "hydro/step_control.hpp"
 
 namespace freecool::hydro {
@@ -126,7 +127,11 @@ class Solver {
   void record_sample(bool snapshot);
   bool checkpoint_wanted() const;
   bool interrupted_ = false;  // stopped by SIGINT/SIGTERM
+  // Collective: runs `write` on rank 0; a failure ends the run on every rank (WriteError).
+  template <typename Write>
+  void collective_write(const std::filesystem::path& file, Write&& write);
   void write_checkpoint();
+  void write_checkpoint_on_rank0(const std::vector<double>& natural);
   void resume();
   void write_results(const std::string& stop_reason);
   std::string progress_text() const;
@@ -165,14 +170,38 @@ Solver::Solver(const Case& run_case, const RunOptions& options)
       sampler_(grid_, gas_),
       targets_(sample_clock(run_case, options.extra_sample_taus)) {}
 
+template <typename Write>
+void Solver::collective_write(const std::filesystem::path& file, Write&& write) {
+  std::string message;
+  if (rank_ == 0) {
+    WriteErrorCapture capture;
+    try {
+      write();
+    } catch (const std::runtime_error& error) {
+      if (dynamic_cast<const InputError*>(&error)) throw;
+      message = capture.error(file, error).what();
+      if (results_) results_->abandon();
+      results_.reset();
+      const auto checkpoint = checkpoint_path(options_.out_dir);
+      if (std::filesystem::exists(checkpoint))
+        message += fmt::format("; the last checkpoint {} is kept", checkpoint.string());
+    }
+  }
+  int failed = message.empty() ? 0 : 1;
+  MPI_Bcast(&failed, 1, MPI_INT, 0, PETSC_COMM_WORLD);
+  if (failed) throw WriteError(rank_ == 0 ? message : "writing the output failed on rank 0");
+}
+
 void Solver::record_sample(bool snapshot) {
   const double time = stepper_.state().time;
   sampler_.record(stepper_.solution(), time, tau_of(run_case_, time),
                   stepper_.state().energy_dissipated, snapshot && options_.write_files);
-  if (!results_) return;
-  results_->append(sampler_.series);
-  for (const Snapshot& taken : sampler_.snapshots) results_->add_snapshot(taken);
-  sampler_.snapshots.clear();  // in the file now
+  collective_write(options_.out_dir / "hydro.h5.partial", [&] {
+    if (!results_) return;
+    results_->append(sampler_.series);
+    for (const Snapshot& taken : sampler_.snapshots) results_->add_snapshot(taken);
+    sampler_.snapshots.clear();  // in the file now
+  });
 }
 
 bool Solver::checkpoint_wanted() const {
@@ -180,10 +209,7 @@ bool Solver::checkpoint_wanted() const {
          seconds_since(last_checkpoint_) >= run_case_.run.checkpoint_wall_seconds;
 }
 
-void Solver::write_checkpoint() {
-  const auto natural = grid_.gather_natural(stepper_.solution());
-  last_checkpoint_ = Clock::now();
-  if (rank_ != 0) return;
+void Solver::write_checkpoint_on_rank0(const std::vector<double>& natural) {
   const StepState& s = stepper_.state();
   CheckpointScalars scalars;
   scalars.time = s.time;
@@ -199,6 +225,14 @@ void Solver::write_checkpoint() {
   scalars.wall_seconds = wall_before_ + std::chrono::duration<double>(last_checkpoint_ - start_).count();
   hydro::write_checkpoint(checkpoint_path(options_.out_dir), run_case_.text, grid_.cells(),
                           scalars, natural);
+}
+
+void Solver::write_checkpoint() {
+  // Every rank takes part in the gather and in the decision on a failed write.
+  const auto natural = grid_.gather_natural(stepper_.solution());
+  last_checkpoint_ = Clock::now();
+  collective_write(checkpoint_path(options_.out_dir),
+                   [&] { write_checkpoint_on_rank0(natural); });
 }
 
 void Solver::resume() {
@@ -231,8 +265,9 @@ void Solver::start() {
     resume();
   } else {
     set_initial_state(run_case_, options_, grid_, gas_, stepper_.solution());
-    if (rank_ == 0 && options_.write_files)
-      results_.emplace(ResultFile::create(options_.out_dir, run_case_));
+    collective_write(options_.out_dir / "hydro.h5.partial", [&] {
+      if (options_.write_files) results_.emplace(ResultFile::create(options_.out_dir, run_case_));
+    });
   }
   const Inspection first = stepper_.inspect(stepper_.solution(), false, nullptr, false);
   if (!first.admissible) throw InputError(inadmissible_start_message(run_case_));
@@ -294,7 +329,8 @@ std::string Solver::step_to_the_end() {
       if (!stopped) ++next_target_;
     }
   } catch (const std::runtime_error& error) {
-    if (dynamic_cast<const InputError*>(&error)) throw;
+    if (dynamic_cast<const InputError*>(&error) || dynamic_cast<const WriteError*>(&error))
+      throw;
     // A failed run still leaves its (finite) samples behind, then reports the failure.
     if (options_.progress && rank_ == 0) progress.finish(progress_text());
     write_results(std::string("failed: ") + error.what());
@@ -314,7 +350,7 @@ std::string Solver::progress_text() const {
 }
 
 void Solver::write_results(const std::string& stop_reason) {
-  if (!results_) return;
+  if (!options_.write_files) return;
   const StepState& s = stepper_.state();
   SolverReport report;
   report.ts_type = stepper_.ts_type();
@@ -326,8 +362,11 @@ void Solver::write_results(const std::string& stop_reason) {
   report.mpi_ranks = ranks_;
   report.stop_reason = stop_reason;
   report.wall_seconds = wall_seconds();
-  results_->finish(grid_, report);
-  results_.reset();
+  collective_write(options_.out_dir / "hydro.h5", [&] {
+    if (!results_) return;
+    results_->finish(grid_, report);
+    results_.reset();
+  });
 }
 
 void Solver::finish(const std::string& stop_reason) {

@@ -20,6 +20,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -93,6 +94,13 @@ struct Summary {
   Fields final_fields;                    // rank 0 only (empty elsewhere)
 };
 
+// A write of the run's output failed (full disk, ...): the message names the file, the OS
+// error and the HDF5 call; the last checkpoint is kept. HDF5 1.10 may crash in its own
+// at-exit clean-up of the failed file, so a program should end without it (std::_Exit).
+struct WriteError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 // Runs the case's hydrodynamics to its stop condition (run.stop_tau, stop_temperature,
 // stop_collisions_per_particle, stop_wall_seconds). Collective over PETSC_COMM_WORLD.
 // Checkpoints (out_dir/hydro.checkpoint.h5) are written every run.checkpoint_wall_seconds and
@@ -100,7 +108,8 @@ struct Summary {
 // time, max_steps), so `resume` can continue such a run, possibly with other run.* keys; the
 // physics keys (system, potential, seed, hydro) must be the same. A finished run removes it.
 // Throws InputError for bad input (exit 2), std::runtime_error for a failed run (exit 1),
-// e.g. a positivity loss that halving the step 30 times does not cure.
+// e.g. a positivity loss that halving the step 30 times does not cure, WriteError (exit 1) for
+// failed output on every rank.
 Summary run_hydro(const Case& run_case, const RunOptions& options);
 
 // Reads a fields file (datasets packing_fraction, velocity, granular_temperature, natural

@@ -3,7 +3,8 @@
 // ends where the uninterrupted run ends; fields read back from a file (hydro.initial_file)
 // restart the same evolution; hydro.h5 carries the interface.md names; SIGTERM/SIGINT leave
 // a checkpoint (exit 128 + signal) from which the run ends bit-identical to an uninterrupted
-// one; a read-only output folder is exit 2 before any step.
+// one; a read-only output folder is exit 2 before any step; a full disk (simulated by
+// fail_writes_preload.c) is exit 1 naming the OS error, no crash, the last checkpoint kept.
 #include <gtest/gtest.h>
 
 #include <fcntl.h>
@@ -301,6 +302,32 @@ TEST(HydroCommand, TooLargePerturbationNamesTheValueAndTheAdmissibleBound) {
   // 2D, |m| <= 4: 24 modes; the worst sum of unit-RMS modes is sqrt(2 x 24) times the RMS.
   EXPECT_NE(text.find("hydro.perturbation = 0.45"), std::string::npos) << text;
   EXPECT_NE(text.find("1/sqrt(2 x 24 modes) = 0.1443"), std::string::npos) << text;
+}
+
+TEST(HydroCommand, FullDiskEndsWithTheOsErrorAndKeepsTheCheckpoint) {
+  const auto dir = scratch("full");
+  const auto case_file = write_case(dir, "");
+  const std::string set = "--set run.checkpoint_wall_seconds=0.01";
+  // Small limits fail the first result writes, larger ones a later checkpoint.
+  for (long long limit : {3000LL, 60000LL, 300000LL}) {
+    const auto out = dir / ("out" + std::to_string(limit));
+    fs::create_directories(out);
+    const std::string environment =
+        std::string("LD_PRELOAD=") + FREECOOL_FAIL_WRITES_LIBRARY + " FREECOOL_FAIL_WRITES_UNDER=" +
+        out.string() + " FREECOOL_FAIL_WRITES_AFTER_BYTES=" + std::to_string(limit) + " ";
+    const auto log = dir / ("log" + std::to_string(limit));
+    EXPECT_EQ(run(environment + hydro(case_file, out, set), log), 1) << read_text(log);
+    const auto text = read_text(log);
+    EXPECT_NE(text.find("failed: No space left on device"), std::string::npos) << text;
+    EXPECT_EQ(text.find("Segmentation"), std::string::npos) << text;
+    EXPECT_FALSE(fs::exists(out / "hydro.h5"));
+    for (const auto& entry : fs::directory_iterator(out))  // no half-written checkpoint left
+      EXPECT_EQ(entry.path().string().find("checkpoint.h5."), std::string::npos) << entry.path();
+    if (text.find("is kept") == std::string::npos) continue;
+    // A checkpoint written before the disk filled up: the run continues from it.
+    ASSERT_EQ(run(hydro(case_file, out, "--resume"), dir / "resume"), 0)
+        << read_text(dir / "resume");
+  }
 }
 
 bool can_create_a_file(const fs::path& folder) {
