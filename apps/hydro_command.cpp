@@ -1,10 +1,15 @@
 // `freecool hydro CASE [--out DIR] [--set K=V]... [--resume] [-- PETSC_OPTIONS...]`: the PETSc
 // finite-volume granular hydrodynamics of hydro/solver.hpp (physics.md section 5), written to
 // DIR/hydro.h5 (+ DIR/hydro.xdmf). Runs under `mpirun -n P` as well.
+// SIGINT/SIGTERM write DIR/hydro.checkpoint.h5 and exit with 128 + the signal number; a
+// failed write (full disk) exits with 1 and the OS error, the last checkpoint kept.
 #include <fmt/core.h>
 
 #include <mpi.h>
 
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
 #include <memory>
 
 #include "apps/common.hpp"
@@ -41,9 +46,24 @@ void run_hydro_command(const HydroCommandOptions& options) {
   run_options.out_dir = run_directory(options.common, run_case, FolderLock::none);
   run_options.petsc_args = options.petsc_args;
   run_options.resume = options.resume;
+  run_options.handle_signals = true;
   hydro::ensure_petsc_initialized(options.petsc_args);
   lock_on_rank_zero(run_options.out_dir);
-  const auto summary = hydro::run_hydro(run_case, run_options);
+  hydro::Summary summary;
+  try {
+    summary = hydro::run_hydro(run_case, run_options);
+  } catch (const hydro::WriteError& error) {
+    // Ends without HDF5's at-exit clean-up, which can crash on the file that failed.
+    if (hydro::world_rank() == 0) fmt::print(stderr, "freecool: run failed: {}\n", error.what());
+    std::fflush(nullptr);
+    std::_Exit(1);
+  }
+  if (summary.interrupted) {
+    if (hydro::world_rank() == 0)
+      fmt::print(stderr, "freecool hydro: {} received; checkpoint written to {}; continue with "
+                         "--resume\n", summary.stop_reason, summary.checkpoint_file.string());
+    std::exit(summary.stop_reason == "SIGINT" ? 128 + SIGINT : 128 + SIGTERM);
+  }
   if (hydro::world_rank() != 0) return;
   const auto& s = summary.timeseries;
   fmt::print("hydro: D = {}, nu = {}, r = {}, phi = {}, {} cells per direction, {} MPI rank(s)\n",

@@ -20,6 +20,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -62,6 +63,9 @@ struct RunOptions {
   bool resume = false;                    // continue from out_dir/hydro.checkpoint.h5
   bool write_files = true;                // false: only the returned Summary (tests)
   bool progress = true;                   // progress line on stderr (rank 0)
+  // SIGINT/SIGTERM: finish the step, write the checkpoint, return with interrupted = true
+  // (the command sets it; off by default so that library callers keep the default action).
+  bool handle_signals = false;
   // Per-direction cells (0: hydro.cells). Lets tests run quasi-1D grids such as 64 x 4.
   std::array<int, 3> cells{0, 0, 0};
   // For initial = "mode", density: the longitudinal eigenvector to start from, relative to
@@ -82,10 +86,19 @@ struct Summary {
   double stepping_seconds = 0.0;          // wall time of the step loop (no set-up, no output)
   double cell_updates_per_second = 0.0;   // cells x steps / stepping_seconds (all ranks)
   int ranks = 1;
-  std::string stop_reason;
-  std::filesystem::path result_file;      // empty when write_files = false
+  std::string stop_reason;                // "SIGINT" / "SIGTERM" when interrupted
+  bool interrupted = false;               // by a signal: only the checkpoint was written
+  std::filesystem::path result_file;      // empty when write_files = false or interrupted
+  std::filesystem::path checkpoint_file;  // when interrupted
   Timeseries timeseries;                  // on every rank
   Fields final_fields;                    // rank 0 only (empty elsewhere)
+};
+
+// A write of the run's output failed (full disk, ...): the message names the file, the OS
+// error and the HDF5 call; the last checkpoint is kept. HDF5 1.10 may crash in its own
+// at-exit clean-up of the failed file, so a program should end without it (std::_Exit).
+struct WriteError : std::runtime_error {
+  using std::runtime_error::runtime_error;
 };
 
 // Runs the case's hydrodynamics to its stop condition (run.stop_tau, stop_temperature,
@@ -95,7 +108,8 @@ struct Summary {
 // time, max_steps), so `resume` can continue such a run, possibly with other run.* keys; the
 // physics keys (system, potential, seed, hydro) must be the same. A finished run removes it.
 // Throws InputError for bad input (exit 2), std::runtime_error for a failed run (exit 1),
-// e.g. a positivity loss that halving the step 30 times does not cure.
+// e.g. a positivity loss that halving the step 30 times does not cure, WriteError (exit 1) for
+// failed output on every rank.
 Summary run_hydro(const Case& run_case, const RunOptions& options);
 
 // Reads a fields file (datasets packing_fraction, velocity, granular_temperature, natural
