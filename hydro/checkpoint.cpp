@@ -6,7 +6,6 @@
 #include <petscsys.h>
 #include <unistd.h>
 
-#include <boost/crc.hpp>
 #include <fmt/format.h>
 
 #include <cerrno>
@@ -17,6 +16,7 @@
 #include <type_traits>
 
 #include "core/case_identity.hpp"
+#include "core/crc32c.hpp"
 #include "core/h5.hpp"
 #include "hydro/write_failure.hpp"
 
@@ -32,12 +32,6 @@ constexpr std::int64_t checkpoint_format = 2;
 // parses anything, so no damaged byte reaches the HDF5 reader.
 constexpr std::string_view seal_tag = "FCCRC32C";
 constexpr std::size_t seal_size = seal_tag.size() + 4;
-
-std::uint32_t crc32c(std::string_view bytes) {
-  boost::crc_optimal<32, 0x1EDC6F41, 0xFFFFFFFF, 0xFFFFFFFF, true, true> crc;
-  crc.process_bytes(bytes.data(), bytes.size());
-  return crc.checksum();
-}
 
 std::string seal_of(std::string_view bytes) {
   const std::uint32_t crc = crc32c(bytes);

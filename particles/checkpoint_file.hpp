@@ -1,5 +1,5 @@
 // Checkpoint files sealed with a checksum: a format line, the payload's length and its
-// CRC-32C (crc32c.hpp), then the payload. Opening one checks all three before anything is
+// CRC-32C (core/crc32c.hpp), then the payload. Opening one checks all three before anything is
 // parsed, so a truncated, garbled or foreign file is refused instead of resumed from.
 #pragma once
 
@@ -15,7 +15,7 @@
 #include <string_view>
 
 #include "core/case.hpp"
-#include "particles/crc32c.hpp"
+#include "core/crc32c.hpp"
 
 namespace freecool::particles {
 

@@ -13,6 +13,7 @@ packages=(
   libsundials-dev                              # theory, stability: CVODE, KINSOL, ARKODE 6.4
   libhdf5-openmpi-dev                          # results: parallel HDF5 1.10
   libfftw3-dev libeigen3-dev                   # structure factors; eigenvalues
+  libboost-dev                                 # Boost.CRC: the checkpoints' CRC-32C
   libtomlplusplus-dev libcli11-dev libfmt-dev  # case files, command line, formatting
   libgtest-dev libexpat1-dev                   # tests (expat parses the XDMF written)
   python3-matplotlib python3-h5py              # report figures (/usr/bin/python3)

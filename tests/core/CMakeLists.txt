@@ -11,3 +11,4 @@ add_test(NAME TimeSeriesBroadcast.OnTwoRanks
          COMMAND ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe ${MPIEXEC_NUMPROC_FLAG} 2
                  $<TARGET_FILE:core_time_series_broadcast_test>)
 set_tests_properties(TimeSeriesBroadcast.OnTwoRanks PROPERTIES LABELS core)
+freecool_test(core_crc32c_test SOURCES crc32c_test.cpp LIBS freecool_core)

@@ -355,8 +355,10 @@ TEST(HydroCommand, ReadOnlyOutputFolderExitsTwoBeforeTheRun) {
       << read_text(dir / "log");
   EXPECT_LT(std::chrono::steady_clock::now() - started, std::chrono::seconds(30));
   const auto text = read_text(dir / "log");
-  EXPECT_NE(text.find("output folder " + folder.string() + " is not writable"),
-            std::string::npos)
+  // The run folder's lock (created first) or the hydro's own check names the folder.
+  EXPECT_TRUE(text.find("run folder '" + folder.string() + "'") != std::string::npos ||
+              text.find("output folder " + folder.string() + " is not writable") !=
+                  std::string::npos)
       << text;
   EXPECT_TRUE(text.find("denied") != std::string::npos ||
               text.find("not permitted") != std::string::npos ||

@@ -13,7 +13,6 @@ target_compile_options(particles_pair_events_vector_test PRIVATE -ffp-contract=o
 freecool_test(particles_calendar_queue_test SOURCES calendar_queue_test.cpp LIBS freecool_particles)
 freecool_test(particles_cell_grid_test SOURCES cell_grid_test.cpp LIBS freecool_particles)
 freecool_test(particles_renumbering_test SOURCES renumbering_test.cpp LIBS freecool_particles)
-freecool_test(particles_crc32c_test SOURCES crc32c_test.cpp LIBS freecool_particles)
 freecool_test(particles_checkpoint_integrity_test SOURCES checkpoint_integrity_test.cpp LIBS freecool_particles)
 freecool_test(particles_engine_tuning_limits_test SOURCES engine_tuning_limits_test.cpp LIBS freecool_particles)
 freecool_test(particles_run_stops_test SOURCES run_stops_test.cpp LIBS freecool_particles)

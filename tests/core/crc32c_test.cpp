@@ -1,13 +1,13 @@
-// CRC-32C (particles/crc32c.hpp) against its published check value and its defining
-// properties: the bitwise polynomial division it tabulates, and continuation over parts.
+// CRC-32C (core/crc32c.hpp, Boost.CRC) against its published check value and its defining
+// properties: the bitwise polynomial division it computes, and continuation over parts.
 #include <gtest/gtest.h>
 
 #include <cstdint>
 #include <string>
 
-#include "particles/crc32c.hpp"
+#include "core/crc32c.hpp"
 
-namespace freecool::particles {
+namespace freecool {
 namespace {
 
 // The definition, bit by bit (no table): reflected CRC with polynomial 0x82F63B78.
@@ -22,7 +22,6 @@ std::uint32_t bitwise_crc32c(const std::string& bytes) {
 
 TEST(Crc32c, MatchesThePublishedCheckValue) {
   EXPECT_EQ(crc32c("123456789"), 0xE3069283u);
-  static_assert(crc32c("123456789") == 0xE3069283u);
   EXPECT_EQ(crc32c(""), 0u);
 }
 
@@ -48,4 +47,4 @@ TEST(Crc32c, TableAgreesWithTheBitwiseDefinitionAndContinuesOverParts) {
 }
 
 }  // namespace
-}  // namespace freecool::particles
+}  // namespace freecool
