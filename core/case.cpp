@@ -127,6 +127,16 @@ std::vector<KeySpec> make_schema() {
        "(0 disables)",
        [](const Value& v) { return v.number >= 0.0 && v.number <= 1.0; },
        [](Case& c, const Value& v) { c.run.tc = v.number; }});
+  add({"run.tc_units", Kind::String, "\"time\"", false, "\"time\" or \"collision_time\"",
+       "units of run.tc: the time unit d sqrt(m/T0), or the current mean collision time "
+       "(Enskog, at the current T_g of the whole system)",
+       [](const Value& v) { return v.text == "time" || v.text == "collision_time"; },
+       [](Case& c, const Value& v) { c.run.tc_units = v.text; }});
+  add({"run.elastic_speed", Kind::Float, "0.0", false, "0 <= speed <= 1",
+       "a core collision whose normal relative speed is below this many sqrt(T_g/m) is "
+       "elastic (T_g of the whole system; 0 disables)",
+       [](const Value& v) { return v.number >= 0.0 && v.number <= 1.0; },
+       [](Case& c, const Value& v) { c.run.elastic_speed = v.number; }});
   add({"run.checkpoint_wall_seconds", Kind::Float, "300.0", false, "seconds > 0",
        "wall-clock interval between checkpoints", positive,
        [](Case& c, const Value& v) { c.run.checkpoint_wall_seconds = v.number; }});

@@ -49,6 +49,8 @@ const std::vector<PhysicsKey>& table() {
       {"preparation.equilibration_collisions",
        [](const Case& c) { return text(c.preparation.equilibration_collisions); }, true, false},
       {"run.tc", [](const Case& c) { return text(c.run.tc); }, true, false},
+      {"run.tc_units", [](const Case& c) { return text(c.run.tc_units); }, true, false},
+      {"run.elastic_speed", [](const Case& c) { return text(c.run.elastic_speed); }, true, false},
       {"output.samples_per_decade", [](const Case& c) { return text(c.output.samples_per_decade); },
        true, false},
       {"output.first_tau", [](const Case& c) { return text(c.output.first_tau); }, true, false},

@@ -68,7 +68,7 @@ Engine<D>::Engine(const EngineParameters& parameters, std::span<const double> po
   for (std::int32_t i = 0; i < count_; ++i) original_id_[i] = i;
   velocity_scale_ = 1.0;
   internal_phi_ = parameters_.phi;
-  internal_tc_ = parameters_.tc;
+  internal_tc_ = physical_tc();
   partners_ = PairLists<std::uint8_t>(count_, 4, "partners inside the step");
   // Step states from the geometry.
   if (has_step_) {
@@ -111,6 +111,22 @@ void Engine<D>::set_interaction() {
   width2_ = parameters_.width * parameters_.width;
   const double range = has_step_ ? parameters_.width : 1.0;
   range2_ = range * range;
+  // The TC time in collision times, tc u / sqrt(T_int) with T_int = S / (D N) (see the header).
+  const double tc_time = parameters_.tc * parameters_.collision_time_unit;
+  tc_collision2_ = tc_time * tc_time * double(D) * double(count_);
+  elastic_speed2_ = parameters_.elastic_speed * parameters_.elastic_speed / (double(D) * double(count_));
+}
+
+template <int D>
+bool Engine<D>::made_elastic(std::int32_t i, std::int32_t j, double normal_velocity) {
+  if (internal_tc_ > 0.0 && (now_ - last_core(i) < internal_tc_ || now_ - last_core(j) < internal_tc_))
+    return true;
+  if (tc_collision2_ > 0.0) {
+    const double since = now_ - std::max(last_core(i), last_core(j));
+    if (since * since * internal_sum_v2_ < tc_collision2_) return true;
+  }
+  return elastic_speed2_ > 0.0 &&
+         normal_velocity * normal_velocity < elastic_speed2_ * internal_sum_v2_;
 }
 
 template <int D>
@@ -219,8 +235,7 @@ void Engine<D>::handle_pair_event(std::int32_t i) {
   switch (ps.pair_kind) {
     case PairEventKind::core: {
       double restitution = parameters_.restitution;
-      if (internal_tc_ > 0.0 && restitution < 1.0 &&
-          (now_ - last_core(i) < internal_tc_ || now_ - last_core(j) < internal_tc_)) {
+      if (restitution < 1.0 && made_elastic(i, j, normal_velocity)) {
         restitution = 1.0;
         elastic_by_tc = true;
       }
@@ -312,6 +327,10 @@ void Engine<D>::handle_pair_event(std::int32_t i) {
     default: break;
   }
   if (result.toggles_state) set_inside(i, j, ps.pair_kind == PairEventKind::step_inward);
+  if (pair_event_hook_) [[unlikely]]
+    pair_event_hook_(pair_event_context_,
+                     {original_id_[i], original_id_[j], result.outcome, elastic_by_tc,
+                      time_offset_ + now_ / velocity_scale_, normal_velocity * velocity_scale_});
   ++p.counter;
   ++q.counter;
   ps.pair_time = never;
@@ -408,7 +427,7 @@ void Engine<D>::maintenance() {
     for (std::int32_t i = 0; i < count_; ++i) last_core(i) /= lambda;
     velocity_scale_ /= lambda;
     internal_phi_ = parameters_.phi / (velocity_scale_ * velocity_scale_);
-    internal_tc_ = parameters_.tc * velocity_scale_;
+    internal_tc_ = physical_tc() * velocity_scale_;
     internal_sum_v2_ = 0.0;
     for (const Particle& p : particles_)
       for (int d = 0; d < D; ++d) internal_sum_v2_ += p.velocity[d] * p.velocity[d];
@@ -473,7 +492,7 @@ void Engine<D>::restart_clock(double temperature) {
   velocity_scale_ = 1.0;
   time_offset_ = 0.0;
   internal_phi_ = parameters_.phi;
-  internal_tc_ = parameters_.tc;
+  internal_tc_ = physical_tc();
   internal_sum_v2_ = 0.0;
   for (const Particle& p : particles_)
     for (int d = 0; d < D; ++d) internal_sum_v2_ += p.velocity[d] * p.velocity[d];

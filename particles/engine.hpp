@@ -42,7 +42,12 @@ struct EngineParameters : EngineTuning {
   double restitution = 1.0; // r of core collisions (normal component)
   double phi = 0.0;         // step height in units of T0 (< 0 well, > 0 shoulder, 0 hard)
   double width = 1.5;       // omega, step radius in diameters (> 1)
-  double tc = 0.0;          // TC-model time in true time units (0 disables)
+  // The treatment of inelastic collapse (physics.md section 1): a core collision is made
+  // elastic when either particle had a core collision less than tc ago (the TC model; 0
+  // disables), or when its normal relative speed is below elastic_speed sqrt(T_g) (0 disables).
+  double tc = 0.0;          // in true time units, or with collision_time_unit > 0 in units of
+  double collision_time_unit = 0.0;  // the current mean collision time unit / sqrt(T_g)
+  double elastic_speed = 0.0;
 };
 
 // Events processed, by kind. `events()` counts the ones that happened physically plus cell
@@ -72,6 +77,18 @@ struct AdvanceLimits {
 };
 
 enum class AdvanceResult { time_reached, collisions_reached, temperature_reached, budget_spent };
+
+// One pair event as seen by a diagnostic hook (Engine::set_pair_event_hook): the particles by
+// input index, the true time, the normal velocity before the event (true units, < 0
+// approaching) and whether the TC model made a core collision elastic.
+struct PairEventRecord {
+  std::int32_t i, j;
+  PairOutcome outcome;
+  bool made_elastic;
+  double true_time;
+  double normal_velocity;
+};
+using PairEventHook = void (*)(void* context, const PairEventRecord& event);
 
 // Result of the invariant checker (tests and --check runs).
 struct InvariantReport {
@@ -139,6 +156,11 @@ class Engine {
   double neighbour_skin() const { return lists_ ? skin_ : 0.0; }
   int cells_per_side() const { return grid_.cells_per_side(); }
   std::size_t bytes() const;  // memory held by the engine
+  // Diagnostics: `hook(context, event)` after every pair event (nullptr: none). Not saved.
+  void set_pair_event_hook(PairEventHook hook, void* context) {
+    pair_event_hook_ = hook;
+    pair_event_context_ = context;
+  }
 
  private:
   using Particle = ParticleRecord<D>;
@@ -147,6 +169,10 @@ class Engine {
   // engine.cpp: construction, the event loop, its handlers, maintenance.
   void build_cells();
   void set_interaction();  // has_step_, width2_, range2_ from the parameters
+  // Whether the core collision of i and j at now_ with this normal velocity is made elastic
+  // (EngineParameters: tc, collision_time_unit, elastic_speed).
+  bool made_elastic(std::int32_t i, std::int32_t j, double normal_velocity);
+  double physical_tc() const { return parameters_.collision_time_unit > 0.0 ? 0.0 : parameters_.tc; }
   void rebuild_all_events();
   void advance_particle(Particle& p) const;  // to now_
   std::array<double, D> position_now(const Particle& p) const;
@@ -290,6 +316,11 @@ class Engine {
   double time_offset_ = 0.0;
   double internal_phi_ = 0.0;
   double internal_tc_ = 0.0;
+  // Scale-free forms of the thresholds: with S = internal_sum_v2_ = D N T_int, the TC time in
+  // collision times is tc_int^2 = tc_collision2_ / S, and the slow-collision threshold is
+  // v_n^2 < elastic_speed2_ S.
+  double tc_collision2_ = 0.0;
+  double elastic_speed2_ = 0.0;
   double internal_sum_v2_ = 0.0;  // sum of v_internal^2, updated per event, exact at maintenance
   std::int64_t pops_since_maintenance_ = 0;
   EventCounts counts_at_maintenance_;  // the window over which the layout is judged
@@ -303,6 +334,8 @@ class Engine {
 
   double dissipated_ = 0.0;  // true units, cumulative
   EventCounts counts_;
+  PairEventHook pair_event_hook_ = nullptr;
+  void* pair_event_context_ = nullptr;
 };
 
 }  // namespace freecool::particles

@@ -10,9 +10,9 @@
 namespace freecool::particles {
 
 namespace {
-// The format tag, "FCE8". Any change to the table (or to the queue's and the pair lists' own
+// The format tag, "FCE9". Any change to the table (or to the queue's and the pair lists' own
 // fields, or to a saved record's layout) takes the next tag.
-constexpr std::uint32_t checkpoint_format = 0x46434538;
+constexpr std::uint32_t checkpoint_format = 0x46434539;
 
 struct CheckpointWriter {
   static constexpr bool loading = false;

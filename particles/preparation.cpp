@@ -22,6 +22,10 @@ EngineParameters engine_parameters(const Case& run_case, const EngineTuning& tun
   p.phi = run_case.potential.phi;
   p.width = run_case.potential.width;
   p.tc = run_case.run.tc;
+  if (run_case.run.tc_units == "collision_time")
+    p.collision_time_unit =
+        kinetic::enskog_time(run_case.system.dimension, run_case.system.packing_fraction, 1.0);
+  p.elastic_speed = run_case.run.elastic_speed;
   p.cell_side = tuning.cell_side;
   p.neighbour_skin = tuning.neighbour_skin;
   return p;

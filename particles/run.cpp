@@ -450,7 +450,8 @@ class ParticleRun {
       return;
     }
     if (double(events - stall_mark_->events) < stall_events_per_particle * particles()) return;
-    const bool collapse = case_.dissipative() && case_.run.tc == 0.0;
+    const bool collapse =
+        case_.dissipative() && case_.run.tc == 0.0 && case_.run.elastic_speed == 0.0;
     throw std::runtime_error(fmt::format(
         "the run stalled at tau {:.6g} (time {:.6g}, T {:.6g}): {} events without progress in "
         "time or temperature. Likely cause: {}. The {} samples so far are in {}, kept under "
