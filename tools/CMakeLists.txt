@@ -35,3 +35,7 @@ if(FREECOOL_AB_REVISION)
   add_executable(ab_engine ab_engine.cpp)
   target_link_libraries(ab_engine PRIVATE freecool_particles freecool_ab_old_engine fmt::fmt)
 endif()
+
+# Where the events of a clustering run go (docs/collapse.md).
+add_executable(collapse_probe collapse_probe.cpp)
+target_link_libraries(collapse_probe PRIVATE freecool_particles freecool_comparisons fmt::fmt)
