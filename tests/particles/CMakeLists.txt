@@ -1,7 +1,8 @@
 # Tests of the event-driven engine: two-body events, equilibrium physics against Henderson /
 # Carnahan-Starling / Enskog / B2, conservation laws, homogeneous cooling, runs and the CLI;
 # and the engine's mechanisms on their own: the vector prediction against predict_pair, the
-# calendar queue against a sorted reference, the cell grid against brute force, renumbering.
+# calendar queue against a sorted reference, the cell grid against brute force, renumbering;
+# inelastic collapse of three disks and the TC model against an exact 1D reference.
 freecool_test(particles_pair_events_test SOURCES pair_events_test.cpp LIBS freecool_particles)
 freecool_test(particles_equilibrium_test SOURCES equilibrium_test.cpp LIBS freecool_particles)
 freecool_test(particles_cooling_test SOURCES cooling_test.cpp LIBS freecool_particles freecool_stability)
@@ -16,3 +17,4 @@ freecool_test(particles_renumbering_test SOURCES renumbering_test.cpp LIBS freec
 freecool_test(particles_checkpoint_integrity_test SOURCES checkpoint_integrity_test.cpp LIBS freecool_particles)
 freecool_test(particles_engine_tuning_limits_test SOURCES engine_tuning_limits_test.cpp LIBS freecool_particles)
 freecool_test(particles_run_stops_test SOURCES run_stops_test.cpp LIBS freecool_particles)
+freecool_test(particles_collapse_test SOURCES collapse_test.cpp LIBS freecool_particles)
