@@ -2,7 +2,7 @@
 // events/s (all kinds, cell crossings included), core collisions/s and bytes/particle, each
 // the median of several repeats after a warm-up from an equilibrated state (collisions/s also
 // with the range over the repeats: on a shared host the spread is part of the figure).
-// Usage: bench_particles [all | table | a | b | c | d | custom D N nu r phi width [cell_side]]
+// Usage: bench_particles [all | table | a | b | c | d | f | custom D N nu r phi width [cell_side]]
 //        [--repeats K] [--collisions C (per particle, per repeat)] [--skin S (neighbour lists;
 //        0 cells only)] [--tau T (time a cooling run to tau T)]
 //        [--seed S (preparation seed, default 7)]
@@ -193,6 +193,10 @@ int main(int argc, char** argv) {
   if (which == "all" || which == "d")
     for (std::int64_t n : {1000, 10000, 100000, 1000000})
       cases.push_back({fmt::format("(d) 2D HD nu=0.1 N={}", n), 2, n, 0.1, 1.0, 0.0, 1.5});
+  // Dense elastic disks: liquid (0.5), near the liquid-hexatic transition (0.7) and solid (0.8).
+  if (which == "all" || which == "f")
+    for (double nu : {0.5, 0.7, 0.8})
+      cases.push_back({fmt::format("(f) 2D HD N=6400 nu={} elastic", nu), 2, 6400, nu, 1.0, 0.0, 1.5});
   if (cases.empty()) {
     fmt::print(stderr, "unknown selection '{}'\n", which);
     return 2;
@@ -204,7 +208,12 @@ int main(int argc, char** argv) {
     // Fewer repeats for the big systems, so the whole benchmark stays within minutes.
     const int k = b.particles >= 1000000 ? std::min(repeats, 3) : repeats;
     const double c = b.particles >= 1000000 ? std::min(collisions, 5.0) : collisions;
-    run(b, b.stop_tau > 0.0 ? std::min(k, 5) : k, c);
+    try {
+      run(b, b.stop_tau > 0.0 ? std::min(k, 5) : k, c);
+    } catch (const InputError& error) {  // a case the preparation cannot start
+      fmt::print("{:<34} not run: {}\n", b.label, error.what());
+      std::fflush(stdout);
+    }
   }
   return 0;
 }
