@@ -1,7 +1,8 @@
 // Inelastic collapse and the TC model (Luding & McNamara, Granular Matter 1, 113 (1998)):
 // three disks in 1D alignment collapse for r < 7 - 4 sqrt(3) (McNamara & Young, Phys. Fluids A
 // 4, 496 (1992)) against an exact 1D reference; the TC model ends the sequence; the energy
-// balance of a dense inelastic system with collisions made elastic, with and without a well.
+// balance of a dense inelastic system with collisions made elastic, with and without a well;
+// tc stays a true time across the engine's velocity rescalings.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -196,8 +197,9 @@ TEST(InelasticCollapse, ThreeDisksAboveThresholdCollideFinitelyOften) {
   }
 }
 
-// Dense inelastic disks on a square lattice (N = 400, nu = 0.3) with uniform random velocities.
-Engine<2> dense_engine(double r, double tc, double phi) {
+// Dense inelastic disks on a square lattice (N = 400, nu = 0.3) with uniform random velocities
+// (T_g = speed^2).
+Engine<2> dense_engine(double r, double tc, double phi, double speed = 1.0) {
   const std::int64_t N = 400;
   const double nu = 0.3;
   EngineParameters parameters;
@@ -206,8 +208,9 @@ Engine<2> dense_engine(double r, double tc, double phi) {
   parameters.tc = tc;
   parameters.phi = phi;
   parameters.width = 1.5;
-  return Engine<2>(parameters, lattice_positions(2, N, parameters.box_side),
-                   random_velocities(2, N, 7));
+  std::vector<double> velocities = random_velocities(2, N, 7);
+  for (double& v : velocities) v *= speed;
+  return Engine<2>(parameters, lattice_positions(2, N, parameters.box_side), velocities);
 }
 
 // Every event changes the energies by round-off, eps ~ 1e-16 of the energy it moves: a pair's
@@ -264,6 +267,51 @@ TEST(EnergyBalanceWithTc, CollisionsMadeElasticDissipateNothing) {
   EXPECT_EQ(n.made_elastic - first.made_elastic, n.core - first.core);
   EXPECT_EQ(engine.energy_dissipated(), dissipated);
   EXPECT_NEAR(engine.kinetic_energy() / kinetic - 1.0, 0.0, 1e-12);
+}
+
+TEST(TcModel, TcIsATrueTimeAcrossVelocityRescalings) {
+  // Copies of one system with velocities 2^-7 and 2^-14 times the unit system's, tc 2^7 and
+  // 2^14 times its tc: scaling by powers of two is exact, so those two runs are the same bit
+  // for bit with times 2^7 apart. Both start far below the engine's range of internal
+  // temperatures, so both rescale their velocities at the same maintenance (after 2^16 queue
+  // operations), by factors 2^7 apart, to the same internal velocities.
+  const double tc = 0.5, a = 0x1.0p-7, b = 0x1.0p-14;
+  auto unit = dense_engine(0.5, tc, 0.0);
+  auto fast = dense_engine(0.5, tc / a, 0.0, a), slow = dense_engine(0.5, tc / b, 0.0, b);
+  AdvanceLimits limits;
+  limits.max_queue_pops = 60'000;  // before the first rescaling
+  EventCounts unit_first, slow_first;
+  for (int phase = 0; phase < 2; ++phase) {
+    unit.advance(limits);
+    fast.advance(limits);
+    slow.advance(limits);
+    EXPECT_EQ(slow.counts().core, fast.counts().core);
+    EXPECT_EQ(slow.counts().made_elastic, fast.counts().made_elastic);
+    EXPECT_EQ(slow.counts().rescales, fast.counts().rescales);
+    EXPECT_EQ(slow.current_time(), fast.current_time() * (a / b));
+    if (phase == 0) {
+      unit_first = unit.counts();
+      slow_first = slow.counts();
+      EXPECT_EQ(slow_first.made_elastic, unit_first.made_elastic);
+    }
+    limits.max_queue_pops = std::numeric_limits<std::int64_t>::max();
+    limits.core_collisions = 100 * 400;
+  }
+  EXPECT_GE(slow.counts().rescales, 1);
+  // After the rescalings tc must still be the same true time in all three: the share of the
+  // collisions made elastic since then stays alike whether or not round-off has made the
+  // realizations differ, and it is smaller than before (the gas has cooled, so in true time
+  // its collisions are rarer), while a wrong internal tc makes nearly all of them elastic.
+  auto share = [](const EventCounts& now, const EventCounts& before) {
+    return double(now.made_elastic - before.made_elastic) / double(now.core - before.core);
+  };
+  const double share_unit = share(unit.counts(), unit_first);
+  const double share_slow = share(slow.counts(), slow_first);
+  EXPECT_GT(share_unit, 0.05);
+  EXPECT_LT(share_unit, double(unit_first.made_elastic) / double(unit_first.core));
+  EXPECT_NEAR(share_slow / share_unit, 1.0, 0.2);
+  std::cout << "made elastic after the first 60000 events: " << share_unit << " (unit speed), "
+            << share_slow << " (speed 2^-14, " << slow.counts().rescales << " rescalings)\n";
 }
 
 }  // namespace
