@@ -2,15 +2,17 @@
 // events/s (all kinds, cell crossings included), core collisions/s and bytes/particle, each
 // the median of several repeats after a warm-up from an equilibrated state (collisions/s also
 // with the range over the repeats: on a shared host the spread is part of the figure).
-// Usage: bench_particles [all | table | a | b | c | d | f | custom D N nu r phi width [cell_side]]
-//        [--repeats K] [--collisions C (per particle, per repeat)] [--skin S (neighbour lists;
-//        0 cells only)] [--tau T (time a cooling run to tau T)]
-//        [--seed S (preparation seed, default 7)]
+// Case (e) cools the paper's clustered point to tau = 1000 and prints each decade instead.
+// Usage: bench_particles [all | table | a | b | c | d | e | f | custom D N nu r phi width
+//        [cell_side]] [--repeats K] [--collisions C (per particle, per repeat)] [--skin S
+//        (neighbour lists; 0 cells only)] [--tau T (time a cooling run to tau T)]
+//        [--seed S (preparation seed, default 7; (e): 1)] [--set key=value (case keys, e.g. run.tc)]
 #include <fmt/core.h>
 
 #include <algorithm>
 #include <chrono>
 #include <ctime>
+#include <optional>
 #include <cstdlib>
 #include <cstring>
 #include <string>
@@ -42,15 +44,51 @@ struct BenchCase {
   double stop_tau = 0.0;  // > 0: time a cooling run to this tau instead of fixed collisions
   double neighbour_skin = -1.0;  // < 0 automatic
   std::uint64_t seed = 7;
+  int equilibration_collisions = 5;
+  bool decades = false;  // case (e): print each decade of tau instead of repeats
 };
+
+std::vector<std::string> case_overrides;  // --set
 
 Case make_case(const BenchCase& b) {
   const std::string text = fmt::format(
       "[system]\ndimension = {}\nparticles = {}\npacking_fraction = {}\nrestitution = {}\n"
-      "[potential]\nphi = {}\nwidth = {}\n[preparation]\nseed = {}\nequilibration_collisions = 5\n"
-      "[run]\nstop_collisions_per_particle = 1.0\ntc = 1e-5\n",
-      b.dimension, b.particles, b.packing_fraction, b.restitution, b.phi, b.width, b.seed);
-  return parse_case(text, b.label);
+      "[potential]\nphi = {}\nwidth = {}\n[preparation]\nseed = {}\nequilibration_collisions = {}\n"
+      "[run]\nstop_collisions_per_particle = 1.0\n",
+      b.dimension, b.particles, b.packing_fraction, b.restitution, b.phi, b.width, b.seed,
+      b.equilibration_collisions);
+  return parse_case(text, b.label, case_overrides);
+}
+
+// Case (e): one cooling run through the decades of tau, each printed with its wall time,
+// events/s, tau per wall second, collisions per particle so far and the share made elastic.
+template <int D>
+void run_decades(const BenchCase& b) {
+  const Case c = make_case(b);
+  Engine<D> engine = prepare_engine<D>(c, EngineTuning{b.cell_side, b.neighbour_skin});
+  fmt::print("{} D={} N={} nu={} r={} phi={} seed={} tc={} ({})\n", b.label, D, b.particles,
+             b.packing_fraction, b.restitution, b.phi, b.seed, c.run.tc, c.run.tc_units);
+  double tau0 = 0.0, total = 0.0;
+  for (double tau1 = 1.0; tau1 <= b.stop_tau * (1 + 1e-12); tau1 *= 10.0) {
+    const EventCounts before = engine.counts();
+    const auto start = std::chrono::steady_clock::now();
+    AdvanceLimits limits;
+    limits.true_time = kinetic::time_from_tau(tau1, D, b.packing_fraction, b.restitution);
+    engine.advance(limits);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    total += wall;
+    const EventCounts& after = engine.counts();
+    const double core = double(after.core - before.core);
+    fmt::print("  tau {:>6g}-{:<6g} {:7.2f} s | events/s {:6.3f}M | tau per wall s {:9.3g} | "
+               "collisions per particle {:9.1f} | made elastic {:5.1f}% | T (1+tau)^2 {:.4g}\n",
+               tau0, tau1, wall, double(after.events() - before.events()) / wall / 1e6,
+               (tau1 - tau0) / wall, 2.0 * double(after.core) / double(b.particles),
+               100.0 * double(after.made_elastic - before.made_elastic) / std::max(1.0, core),
+               engine.granular_temperature() * (1 + tau1) * (1 + tau1));
+    std::fflush(stdout);
+    tau0 = tau1;
+  }
+  fmt::print("  total {:.1f} s to tau {}\n", total, b.stop_tau);
 }
 
 template <int D>
@@ -142,7 +180,9 @@ void run_bench(const BenchCase& b, int repeats, double collisions_per_particle) 
 }
 
 void run(const BenchCase& b, int repeats, double collisions) {
-  if (b.dimension == 2)
+  if (b.decades)
+    b.dimension == 2 ? run_decades<2>(b) : run_decades<3>(b);
+  else if (b.dimension == 2)
     run_bench<2>(b, repeats, collisions);
   else
     run_bench<3>(b, repeats, collisions);
@@ -156,7 +196,7 @@ int main(int argc, char** argv) {
   double collisions = 20.0;
   double skin = -1.0;
   double stop_tau = 0.0;
-  std::uint64_t seed = 7;
+  std::optional<std::uint64_t> seed;  // default: each case's own
   std::vector<std::string> rest;
   for (int k = 2; k < argc; ++k) {
     if (!std::strcmp(argv[k], "--repeats") && k + 1 < argc) repeats = std::atoi(argv[++k]);
@@ -164,6 +204,7 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[k], "--skin") && k + 1 < argc) skin = std::atof(argv[++k]);
     else if (!std::strcmp(argv[k], "--tau") && k + 1 < argc) stop_tau = std::atof(argv[++k]);
     else if (!std::strcmp(argv[k], "--seed") && k + 1 < argc) seed = std::strtoull(argv[++k], nullptr, 10);
+    else if (!std::strcmp(argv[k], "--set") && k + 1 < argc) case_overrides.push_back(argv[++k]);
     else rest.push_back(argv[k]);
   }
   std::vector<BenchCase> cases;
@@ -193,6 +234,14 @@ int main(int argc, char** argv) {
   if (which == "all" || which == "d")
     for (std::int64_t n : {1000, 10000, 100000, 1000000})
       cases.push_back({fmt::format("(d) 2D HD nu=0.1 N={}", n), 2, n, 0.1, 1.0, 0.0, 1.5});
+  // The paper's clustered point (2D, r = 0.6, weak well), prepared as the paper's cases are.
+  if (which == "all" || which == "e") {
+    BenchCase e{"(e) paper 2D r=0.6 well, to tau=1000", 2, 6400, 0.0578, 0.6, -1e-4, 1.5, 0.0, 1000.0};
+    e.equilibration_collisions = 100;
+    e.decades = true;
+    e.seed = 1;
+    cases.push_back(e);
+  }
   // Dense elastic disks: liquid (0.5), near the liquid-hexatic transition (0.7) and solid (0.8).
   if (which == "all" || which == "f")
     for (double nu : {0.5, 0.7, 0.8})
@@ -204,7 +253,7 @@ int main(int argc, char** argv) {
   for (auto& b : cases) {
     if (skin >= 0.0) b.neighbour_skin = skin;
     if (stop_tau > 0.0) b.stop_tau = stop_tau;
-    b.seed = seed;
+    if (seed) b.seed = *seed;
     // Fewer repeats for the big systems, so the whole benchmark stays within minutes.
     const int k = b.particles >= 1000000 ? std::min(repeats, 3) : repeats;
     const double c = b.particles >= 1000000 ? std::min(collisions, 5.0) : collisions;
