@@ -122,16 +122,21 @@ std::vector<KeySpec> make_schema() {
   add({"run.stop_wall_seconds", Kind::Float, "", false, "seconds > 0",
        "stop after this much wall-clock time (a checkpoint is written)", positive,
        [](Case& c, const Value& v) { c.run.stop_wall_seconds = v.number; }});
-  add({"run.tc", Kind::Float, "1e-5", false, "0 <= tc <= 1",
+  add({"run.tc", Kind::Float, "1e-3", false, "0 <= tc <= 1",
        "TC-model time: a core collision is elastic if a partner collided less than tc ago "
-       "(0 disables)",
+       "(in run.tc_units; 0 disables)",
        [](const Value& v) { return v.number >= 0.0 && v.number <= 1.0; },
        [](Case& c, const Value& v) { c.run.tc = v.number; }});
-  add({"run.tc_units", Kind::String, "\"time\"", false, "\"time\" or \"collision_time\"",
+  add({"run.tc_units", Kind::String, "\"collision_time\"", false, "\"time\" or \"collision_time\"",
        "units of run.tc: the time unit d sqrt(m/T0), or the current mean collision time "
        "(Enskog, at the current T_g of the whole system)",
        [](const Value& v) { return v.text == "time" || v.text == "collision_time"; },
        [](Case& c, const Value& v) { c.run.tc_units = v.text; }});
+  add({"run.tc_speed", Kind::Float, "0.0", false, "0 <= speed <= 10",
+       "the TC model acts only on core collisions whose normal relative speed is below this "
+       "many sqrt(T_g/m) (T_g of the whole system; 0: on every core collision)",
+       [](const Value& v) { return v.number >= 0.0 && v.number <= 10.0; },
+       [](Case& c, const Value& v) { c.run.tc_speed = v.number; }});
   add({"run.elastic_speed", Kind::Float, "0.0", false, "0 <= speed <= 1",
        "a core collision whose normal relative speed is below this many sqrt(T_g/m) is "
        "elastic (T_g of the whole system; 0 disables)",

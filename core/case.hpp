@@ -42,8 +42,9 @@ struct RunSpec {
   std::optional<double> stop_collisions_per_particle;
   std::optional<double> stop_temperature;
   std::optional<double> stop_wall_seconds;
-  double tc = 1e-5;                        // run.tc: TC-model time (0 disables)
-  std::string tc_units = "time";           // run.tc_units: "time" or "collision_time"
+  double tc = 1e-3;                        // run.tc: TC-model time (0 disables)
+  std::string tc_units = "collision_time";  // run.tc_units: "collision_time" or "time"
+  double tc_speed = 0.0;                   // run.tc_speed: in units of sqrt(T_g/m)
   double elastic_speed = 0.0;              // run.elastic_speed: in units of sqrt(T_g/m)
   double checkpoint_wall_seconds = 300.0;  // run.checkpoint_wall_seconds
 };

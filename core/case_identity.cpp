@@ -50,6 +50,7 @@ const std::vector<PhysicsKey>& table() {
        [](const Case& c) { return text(c.preparation.equilibration_collisions); }, true, false},
       {"run.tc", [](const Case& c) { return text(c.run.tc); }, true, false},
       {"run.tc_units", [](const Case& c) { return text(c.run.tc_units); }, true, false},
+      {"run.tc_speed", [](const Case& c) { return text(c.run.tc_speed); }, true, false},
       {"run.elastic_speed", [](const Case& c) { return text(c.run.elastic_speed); }, true, false},
       {"output.samples_per_decade", [](const Case& c) { return text(c.output.samples_per_decade); },
        true, false},

@@ -114,19 +114,25 @@ void Engine<D>::set_interaction() {
   // The TC time in collision times, tc u / sqrt(T_int) with T_int = S / (D N) (see the header).
   const double tc_time = parameters_.tc * parameters_.collision_time_unit;
   tc_collision2_ = tc_time * tc_time * double(D) * double(count_);
-  elastic_speed2_ = parameters_.elastic_speed * parameters_.elastic_speed / (double(D) * double(count_));
+  const double per_degree = 1.0 / (double(D) * double(count_));
+  tc_speed2_ = parameters_.tc_speed * parameters_.tc_speed * per_degree;
+  elastic_speed2_ = parameters_.elastic_speed * parameters_.elastic_speed * per_degree;
 }
 
 template <int D>
 bool Engine<D>::made_elastic(std::int32_t i, std::int32_t j, double normal_velocity) {
-  if (internal_tc_ > 0.0 && (now_ - last_core(i) < internal_tc_ || now_ - last_core(j) < internal_tc_))
-    return true;
-  if (tc_collision2_ > 0.0) {
-    const double since = now_ - std::max(last_core(i), last_core(j));
-    if (since * since * internal_sum_v2_ < tc_collision2_) return true;
+  const double v2 = normal_velocity * normal_velocity;
+  if (tc_speed2_ == 0.0 || v2 < tc_speed2_ * internal_sum_v2_) {
+    if (internal_tc_ > 0.0 &&
+        (now_ - last_core(i) < internal_tc_ || now_ - last_core(j) < internal_tc_))
+      return true;
+    if (tc_collision2_ > 0.0) {
+      const double since = now_ - std::max(last_core(i), last_core(j));
+      if (since * since * internal_sum_v2_ < tc_collision2_) return true;
+    }
   }
   return elastic_speed2_ > 0.0 &&
-         normal_velocity * normal_velocity < elastic_speed2_ * internal_sum_v2_;
+         v2 < elastic_speed2_ * internal_sum_v2_;
 }
 
 template <int D>

@@ -44,9 +44,11 @@ struct EngineParameters : EngineTuning {
   double width = 1.5;       // omega, step radius in diameters (> 1)
   // The treatment of inelastic collapse (physics.md section 1): a core collision is made
   // elastic when either particle had a core collision less than tc ago (the TC model; 0
-  // disables), or when its normal relative speed is below elastic_speed sqrt(T_g) (0 disables).
+  // disables; with tc_speed > 0 only collisions slower than tc_speed sqrt(T_g)), or when its
+  // normal relative speed is below elastic_speed sqrt(T_g) (0 disables).
   double tc = 0.0;          // in true time units, or with collision_time_unit > 0 in units of
   double collision_time_unit = 0.0;  // the current mean collision time unit / sqrt(T_g)
+  double tc_speed = 0.0;    // > 0: the TC model acts only below v_n = tc_speed sqrt(T_g)
   double elastic_speed = 0.0;
 };
 
@@ -317,9 +319,10 @@ class Engine {
   double internal_phi_ = 0.0;
   double internal_tc_ = 0.0;
   // Scale-free forms of the thresholds: with S = internal_sum_v2_ = D N T_int, the TC time in
-  // collision times is tc_int^2 = tc_collision2_ / S, and the slow-collision threshold is
-  // v_n^2 < elastic_speed2_ S.
+  // collision times is tc_int^2 = tc_collision2_ / S, and the slow-collision thresholds are
+  // v_n^2 < tc_speed2_ S and v_n^2 < elastic_speed2_ S.
   double tc_collision2_ = 0.0;
+  double tc_speed2_ = 0.0;
   double elastic_speed2_ = 0.0;
   double internal_sum_v2_ = 0.0;  // sum of v_internal^2, updated per event, exact at maintenance
   std::int64_t pops_since_maintenance_ = 0;

@@ -25,6 +25,7 @@ EngineParameters engine_parameters(const Case& run_case, const EngineTuning& tun
   if (run_case.run.tc_units == "collision_time")
     p.collision_time_unit =
         kinetic::enskog_time(run_case.system.dimension, run_case.system.packing_fraction, 1.0);
+  p.tc_speed = run_case.run.tc_speed;
   p.elastic_speed = run_case.run.elastic_speed;
   p.cell_side = tuning.cell_side;
   p.neighbour_skin = tuning.neighbour_skin;

@@ -4,7 +4,8 @@
 # several seeds; each run appends its state at tau = 10, 100 and 1000 to OUT/POINT.jsonl
 # (tools/collapse_probe --summary). Summarise with scripts/collapse_study.py OUT.
 # Usage: scripts/collapse_study.sh OUT [SEEDS] [RUNGS] [POINTS]
-#   SEEDS  e.g. "1 2 3 4 5 6 7 8"; RUNGS e.g. "collision_time:1e-2 collision_time:1e-3 time:1e-2"
+#   SEEDS  e.g. "1 2 3 4 5 6 7 8"; RUNGS UNITS:TC[:TC_SPEED], e.g.
+#          "collision_time:1e-2:0.1 collision_time:1e-3:0.1 time:1e-2"
 #   POINTS among r0.6-well r0.6-hard r0.6-shoulder r0.8-well
 set -euo pipefail
 out=${1:?usage: collapse_study.sh OUT [SEEDS] [RUNGS] [POINTS]}
@@ -23,12 +24,14 @@ for point in $points; do
     *) echo "unknown point $point" >&2; exit 2 ;;
   esac
   for rung in $rungs; do
-    units=${rung%%:*} tc=${rung#*:}
+    IFS=: read -r units tc speed <<< "$rung"
+    speed=${speed:-0}
     for seed in $seeds; do
       # shellcheck disable=SC2086
       "$probe" "$root/cases/paper/clusters-attractive-r0.6.toml" $set_point \
         --set preparation.seed="$seed" --set run.tc_units="\"$units\"" --set run.tc="$tc" \
-        --wall-stop 3000 --summary "$out/$point.jsonl" > "$out/$point-$units-$tc-$seed.log"
+        --set run.tc_speed="$speed" \
+        --wall-stop "${FREECOOL_STUDY_WALL:-3000}" --summary "$out/$point.jsonl" > "$out/$point-$units-$tc-$speed-$seed.log"
     done
   done
 done

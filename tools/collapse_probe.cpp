@@ -161,12 +161,12 @@ void write_summary(const std::string& file, const Case& c, const Engine<D>& engi
   std::FILE* out = std::fopen(file.c_str(), "a");
   if (!out) throw std::runtime_error("cannot open " + file);
   const auto moments = engine.velocity_moments();
-  fmt::print(out, "{{\"seed\": {}, \"tc\": {}, \"tc_units\": \"{}\", \"elastic_speed\": {}, "
+  fmt::print(out, "{{\"seed\": {}, \"tc\": {}, \"tc_units\": \"{}\", \"tc_speed\": {}, \"elastic_speed\": {}, "
              "\"restitution\": {}, \"phi\": {}, \"tau\": {}, \"wall\": {:.2f}, "
              "\"scaled_temperature\": {:.8g}, \"kurtosis_component\": {:.8g}, "
              "\"kurtosis_speed\": {:.8g}, \"collisions\": {}, \"made_elastic\": {}, "
              "\"events\": {}, \"sizes\": [",
-             c.preparation.seed, c.run.tc, c.run.tc_units, c.run.elastic_speed,
+             c.preparation.seed, c.run.tc, c.run.tc_units, c.run.tc_speed, c.run.elastic_speed,
              c.system.restitution, c.potential.phi, tau, wall,
              engine.granular_temperature() * (1 + tau) * (1 + tau), moments.kurtosis_component,
              moments.kurtosis_speed, engine.counts().core, engine.counts().made_elastic,
@@ -186,8 +186,9 @@ void probe(const Case& c, double tau_stop, double wall_stop, const std::string& 
   engine.set_pair_event_hook(on_pair_event, &log);
   const double nu = c.system.packing_fraction, r = c.system.restitution;
   const double phi = c.potential.phi;
-  fmt::print("# N={} nu={} r={} phi={} width={} tc={} ({}) elastic_speed={}\n", n, nu, r, phi,
-             c.potential.width, c.run.tc, c.run.tc_units, c.run.elastic_speed);
+  fmt::print("# N={} nu={} r={} phi={} width={} tc={} ({}) tc_speed={} elastic_speed={}\n", n, nu,
+             r, phi, c.potential.width, c.run.tc, c.run.tc_units, c.run.tc_speed,
+             c.run.elastic_speed);
   fmt::print("# tau_end wall_s Mev/s pairev/s coll/(N tau) in_cl out_cl cl_share elastic% "
              "short<tc% bounce/(N tau) capt+esc/(N tau) cross+list/(N tau) stale/coll cand/scan "
              "lists scans/event noops/event | coll share by nu_loc [<.1 .1-.3 .3-.5 .5-.7 >.7] | min/mean interval "

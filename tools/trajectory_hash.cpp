@@ -43,7 +43,7 @@ void run(const HashCase& h, std::int64_t pops) {
       fmt::format("[system]\ndimension = {}\nparticles = {}\npacking_fraction = {}\n"
                   "restitution = {}\n[potential]\nphi = {}\nwidth = {}\n[preparation]\nseed = 7\n"
                   "equilibration_collisions = 5\n[run]\nstop_collisions_per_particle = 1.0\n"
-                  "tc = 1e-5\n",
+                  "tc = 1e-5\ntc_units = \"time\"\n",
                   h.dimension, h.particles, h.packing_fraction, h.restitution, h.phi, h.width),
       h.label);
   Engine<D> engine = prepare_engine<D>(c);

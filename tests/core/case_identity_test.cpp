@@ -29,6 +29,9 @@ const std::vector<std::pair<std::string, std::string>> changed = {
     {"preparation.seed", "2"},
     {"preparation.equilibration_collisions", "11"},
     {"run.tc", "0"},
+    {"run.tc_units", "\"time\""},
+    {"run.tc_speed", "0.5"},
+    {"run.elastic_speed", "1e-3"},
     {"output.samples_per_decade", "5"},
     {"output.first_tau", "0.02"},
     {"output.elastic_samples", "7"},
@@ -80,7 +83,7 @@ TEST(SamePhysics, EachDifferingPhysicsKeyIsCaughtAndNamedWithBothValues) {
       }
     }
   }
-  EXPECT_EQ(checked, 13 + 14);  // particles: 13 keys; hydro: 7 shared and 7 of [hydro]
+  EXPECT_EQ(checked, 16 + 14);  // particles: 16 keys; hydro: 7 shared and 7 of [hydro]
 }
 
 TEST(SamePhysics, TheParticleAndHydroKeySets) {
