@@ -19,3 +19,4 @@ freecool_test(particles_engine_tuning_limits_test SOURCES engine_tuning_limits_t
 freecool_test(particles_run_stops_test SOURCES run_stops_test.cpp LIBS freecool_particles)
 freecool_test(particles_collapse_test SOURCES collapse_test.cpp LIBS freecool_particles)
 freecool_test(particles_collapse_models_test SOURCES collapse_models_test.cpp LIBS freecool_particles)
+freecool_test(particles_collapse_convergence_test SOURCES collapse_convergence_test.cpp LIBS freecool_particles)
