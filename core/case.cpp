@@ -172,9 +172,12 @@ std::vector<KeySpec> make_schema() {
                 v.text == "file";
        },
        [](Case& c, const Value& v) { c.hydro.initial = v.text; }});
-  add({"hydro.perturbation", Kind::Float, "1e-3", false, "0 <= amplitude <= 0.5",
+  add({"hydro.perturbation", Kind::Float, "1e-3", false,
+       "0 <= A < 1; \"mode\" with mode = \"density\": nu (1 + A) < 0.999; \"random\": "
+       "< 1/sqrt(2M) = 0.144 (2D, M = 24 modes) or 0.0625 (3D, M = 128) for every seed, above "
+       "that only if the drawn field stays positive (checked before the first step)",
        "relative amplitude of the initial perturbation",
-       [](const Value& v) { return v.number >= 0.0 && v.number <= 0.5; },
+       [](const Value& v) { return v.number >= 0.0 && v.number < 1.0; },
        [](Case& c, const Value& v) { c.hydro.perturbation = v.number; }});
   add({"hydro.mode", Kind::String, "\"shear\"", false, "\"shear\" or \"density\"",
        "with initial = \"mode\": the single mode at k_min along x",
@@ -392,6 +395,16 @@ void check_derived(std::string_view source, const Case& c) {
     fail(source, fmt::format("key 'system.restitution' = 1 (elastic): tau and the temperature "
                              "stay constant, so give run.stop_collisions_per_particle or "
                              "run.stop_wall_seconds"));
+  // A single density mode reaches nu0 (1 + A); the hydro's closures end at nu = 0.999.
+  if (c.hydro.initial == "mode" && c.hydro.mode == "density" &&
+      c.system.packing_fraction * (1.0 + c.hydro.perturbation) >= 0.999)
+    fail(source, fmt::format("key 'hydro.perturbation' = {} with hydro.initial = \"mode\", "
+                             "hydro.mode = \"density\": the densest cell has nu0 (1 + A) = {:.4g} "
+                             "(system.packing_fraction = {}); allowed A < {:.4g} "
+                             "(nu0 (1 + A) < 0.999)",
+                             c.hydro.perturbation,
+                             c.system.packing_fraction * (1.0 + c.hydro.perturbation),
+                             c.system.packing_fraction, 0.999 / c.system.packing_fraction - 1.0));
   if (c.hydro.initial == "file") {
     if (c.hydro.initial_file.empty())
       fail(source, "key 'hydro.initial' = \"file\" needs hydro.initial_file (an HDF5 file)");

@@ -143,3 +143,29 @@ TEST(Case, LatticeLimit3D) {
   EXPECT_NEAR(c.lattice_nearest_distance(), std::cbrt(0.74048 / 0.7), 1e-4);
   EXPECT_FALSE(error_of(text, {"system.packing_fraction=0.745"}).empty());
 }
+
+// The admissible hydro.perturbation: a single mode needs A < 1 (and, as a density mode,
+// nu0 (1 + A) < 0.999); the range the schema states is what the initial states admit.
+TEST(CaseValidation, HydroPerturbationRangeIsWhatTheInitialStateAdmits) {
+  const std::vector<std::string> mode = {"hydro.initial=mode", "hydro.mode=density"};
+  auto with = [&](std::vector<std::string> overrides, const std::string& amplitude) {
+    overrides.push_back("hydro.perturbation=" + amplitude);
+    return error_of(minimal, overrides);
+  };
+  // nu0 = 0.0578: 0.8 keeps every cell in (0, 0.999).
+  EXPECT_EQ(with(mode, "0.8"), "");
+  const auto at_one = with(mode, "1.0");
+  EXPECT_NE(at_one.find("hydro.perturbation"), std::string::npos) << at_one;
+  EXPECT_NE(at_one.find("0 <= A < 1"), std::string::npos) << at_one;
+  auto dense = mode;
+  dense.push_back("system.packing_fraction=0.6");
+  const auto too_dense = with(dense, "0.7");
+  EXPECT_NE(too_dense.find("key 'hydro.perturbation' = 0.7"), std::string::npos) << too_dense;
+  EXPECT_NE(too_dense.find("nu0 (1 + A) = 1.02"), std::string::npos) << too_dense;
+  EXPECT_NE(too_dense.find("allowed A < 0.665"), std::string::npos) << too_dense;
+  EXPECT_EQ(with(dense, "0.6"), "");
+  // The stated random bounds are 1/sqrt(2M) for the M = 24 (2D) and 128 (3D) modes.
+  const auto random = with({}, "1.5");
+  EXPECT_NE(random.find("0.144 (2D, M = 24 modes) or 0.0625 (3D, M = 128)"), std::string::npos)
+      << random;
+}
