@@ -4,9 +4,11 @@
 #include <fmt/core.h>
 
 #include <csignal>
+#include <cstdio>
 #include <cstdlib>
 
 #include "apps/common.hpp"
+#include "core/write_failure.hpp"
 #include "particles/preparation.hpp"
 #include "particles/run.hpp"
 
@@ -32,7 +34,15 @@ void run_particles_command(const ParticlesOptions& options) {
   run_options.resume = options.resume;
   run_options.progress = !options.quiet;
   run_options.tuning = tuning;
-  const auto summary = particles::run_particles(run_case, directory, run_options);
+  particles::RunSummary summary;
+  try {
+    summary = particles::run_particles(run_case, directory, run_options);
+  } catch (const WriteError& error) {
+    // Ends without HDF5's at-exit clean-up, which can crash on the file that failed.
+    fmt::print(stderr, "\nfreecool: run failed: {}\n", error.what());
+    std::fflush(nullptr);
+    std::_Exit(1);
+  }
   if (summary.interrupted) {
     fmt::print(stderr, "freecool particles: {} received; checkpoint written to {}; continue with "
                        "--resume\n", summary.stop_reason, summary.checkpoint_file.string());

@@ -517,9 +517,20 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view b
   partial += ".partial";
   remove_stale_partial(partial);
   const int fd = create_exclusively(partial);
-  write_all(fd, partial, bytes);
-  ::fsync(fd);
-  ::close(fd);
+  try {
+    write_all(fd, partial, bytes);
+    // A full disk may show only here (delayed allocation, NFS).
+    if (::fsync(fd) != 0 && errno != EINVAL) {
+      const std::string error = os_error();
+      ::close(fd);
+      throw Error(fmt::format("write to {} failed: {}", partial.string(), error));
+    }
+    if (::close(fd) != 0)
+      throw Error(fmt::format("write to {} failed: {}", partial.string(), os_error()));
+  } catch (...) {
+    ::unlink(partial.c_str());  // a half-written temporary would only fill the disk
+    throw;
+  }
   std::filesystem::rename(partial, path);
 }
 

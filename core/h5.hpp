@@ -151,7 +151,8 @@ class InputFile : public Group {
 };
 
 // Writes bytes to `path` atomically (temporary file `<path>.partial` created exclusively as
-// File::create does, fsync, rename): checkpoints, XDMF.
+// File::create does, fsync, rename): checkpoints, XDMF. A failed write (a full disk) removes
+// the temporary and throws Error naming it and the OS error; `path` stays as it was.
 void write_file_atomically(const std::filesystem::path& path, std::string_view bytes);
 
 }  // namespace freecool::h5

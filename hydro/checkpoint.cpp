@@ -18,7 +18,7 @@
 #include "core/case_identity.hpp"
 #include "core/crc32c.hpp"
 #include "core/h5.hpp"
-#include "hydro/write_failure.hpp"
+#include "core/write_failure.hpp"
 
 namespace freecool::hydro {
 

@@ -7,7 +7,7 @@
 
 #include "core/h5.hpp"
 #include "core/snapshots.hpp"
-#include "hydro/write_failure.hpp"
+#include "core/write_failure.hpp"
 
 namespace freecool::hydro {
 

@@ -28,7 +28,7 @@
 #include "hydro/sample_clock.hpp"
 #include "hydro/sampling.hpp"
 #include "hydro/stop_signals.hpp"
-#include "hydro/write_failure.hpp"
+#include "core/write_failure.hpp"
 #include "hydro/step_control.hpp"
 
 namespace freecool::hydro {

@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "core/case.hpp"
+#include "core/write_failure.hpp"
 
 namespace freecool::hydro {
 
@@ -94,12 +95,8 @@ struct Summary {
   Fields final_fields;                    // rank 0 only (empty elsewhere)
 };
 
-// A write of the run's output failed (full disk, ...): the message names the file, the OS
-// error and the HDF5 call; the last checkpoint is kept. HDF5 1.10 may crash in its own
-// at-exit clean-up of the failed file, so a program should end without it (std::_Exit).
-struct WriteError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+// A write of the run's output failed (core/write_failure.hpp).
+using freecool::WriteError;
 
 // Runs the case's hydrodynamics to its stop condition (run.stop_tau, stop_temperature,
 // stop_collisions_per_particle, stop_wall_seconds). Collective over PETSC_COMM_WORLD.

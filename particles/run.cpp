@@ -20,6 +20,7 @@
 #include "core/progress.hpp"
 #include "core/snapshots.hpp"
 #include "core/time_series.hpp"
+#include "core/write_failure.hpp"
 #include "core/xdmf.hpp"
 #include "particles/checkpoint_file.hpp"
 #include "particles/preparation.hpp"
@@ -227,8 +228,10 @@ class ParticleRun {
     series.collisions.push_back(e.counts().core);
     series.events.push_back(e.counts().events());
     series.collisions_per_particle.push_back(collisions_per_particle());
-    series_file_.append(series);
-    file_->flush();
+    write_result_file([&] {
+      series_file_.append(series);
+      file_->flush();
+    });
     if (options_.check_every_samples > 0 &&
         std::int64_t(series.time.size()) % options_.check_every_samples == 0)
       accumulate_invariants();
@@ -250,24 +253,54 @@ class ParticleRun {
     std::vector<double> position, velocity;
     engine_->positions_at(time, position);
     engine_->velocities(velocity);
-    auto group = output::create_snapshot(*file_, std::string(snapshots_group),
-                                         state_.snapshots.size(), s.time, s.tau);
-    group.write("position", position, std::size_t(case_.system.particles), D);
-    group.write("velocity", velocity, std::size_t(case_.system.particles), D);
-    file_->flush();
+    write_result_file([&] {
+      auto group = output::create_snapshot(*file_, std::string(snapshots_group),
+                                           state_.snapshots.size(), s.time, s.tau);
+      group.write("position", position, std::size_t(case_.system.particles), D);
+      group.write("velocity", velocity, std::size_t(case_.system.particles), D);
+      file_->flush();
+    });
     state_.snapshots.push_back(s);
   }
 
   // The result file under its partial name, written as the run goes: the series' datasets
   // (with their descriptions and the clock) now, samples and snapshots when taken.
   void create_result_file() {
-    file_.emplace(h5::File::create(out_ / "particles.h5", case_.text, h5::File::Partial::keep));
-    auto ts = file_->create_group("timeseries");
-    series_file_ = output::SeriesAppender<Series>::create(ts, series_fields);
-    ts.attribute("clock", case_.dissipative()
-                              ? "log-spaced in tau (output.first_tau, output.samples_per_decade) "
-                                "plus the prepared and the final state"
-                              : "evenly spaced in collisions per particle (output.elastic_samples)");
+    write_result_file([&] {
+      file_.emplace(h5::File::create(out_ / "particles.h5", case_.text, h5::File::Partial::keep));
+      auto ts = file_->create_group("timeseries");
+      series_file_ = output::SeriesAppender<Series>::create(ts, series_fields);
+      ts.attribute("clock", case_.dissipative()
+                                ? "log-spaced in tau (output.first_tau, output.samples_per_decade) "
+                                  "plus the prepared and the final state"
+                                : "evenly spaced in collisions per particle (output.elastic_samples)");
+    });
+  }
+
+  // Runs `write` on the result file. A failure (a full disk, ...) ends the run (WriteError,
+  // exit 1) naming the file and the OS error; the samples so far stay in the partial file and
+  // the last checkpoint is kept, so that a --resume continues once there is room. The failed
+  // file stays open until exit (core/write_failure.hpp).
+  template <typename Write>
+  void write_result_file(Write&& write) {
+    const WriteErrorCapture capture;
+    try {
+      write();
+    } catch (const InputError&) {
+      throw;
+    } catch (const std::runtime_error& error) {
+      const auto partial = out_ / "particles.h5.partial";
+      std::string message = capture.error(partial, error).what();
+      if (file_) {
+        message += fmt::format("; the samples so far stay in {}", partial.string());
+        keep_open_until_exit(std::move(*file_));
+        file_.reset();
+      }
+      if (checkpoint_written_)
+        message += fmt::format("; the last checkpoint {} is kept: continue with --resume once "
+                               "there is room", checkpoint_path_.string());
+      throw WriteError(message);
+    }
   }
 
   // The partial result file as the checkpoint left it: its first `rows` samples and
@@ -385,7 +418,7 @@ class ParticleRun {
       }
       if (std::chrono::duration<double>(std::chrono::steady_clock::now() - last_checkpoint)
               .count() >= stop.checkpoint_wall_seconds) {
-        write_checkpoint(session);
+        periodic_checkpoint(session);
         last_checkpoint = std::chrono::steady_clock::now();
       }
       if (options_.progress) progress.update(progress_text(session, false));
@@ -393,8 +426,19 @@ class ParticleRun {
 
     const double session = seconds_since(session_start);
     // The checkpoint holds the state before the final (off-schedule) sample, so a resumed run
-    // continues exactly as an uninterrupted one would.
-    write_checkpoint(session);
+    // continues exactly as an uninterrupted one would. A finished run whose checkpoint cannot
+    // be written still writes its result; an interrupted one has nothing else to keep.
+    if (interrupted) {
+      try {
+        write_checkpoint(session);
+      } catch (const std::runtime_error& error) {
+        throw WriteError(fmt::format("{}; {}", error.what(),
+                                     checkpoint_written_ ? "the previous checkpoint is kept"
+                                                         : "no checkpoint of this run is left"));
+      }
+    } else {
+      try_checkpoint(session, "the result is written all the same");
+    }
     RunSummary summary;
     summary.checkpoint_file = checkpoint_path_;
     summary.stop_reason = stop_reason;
@@ -489,6 +533,25 @@ class ParticleRun {
                        final ? "done in " : "ETA ", format_duration(final ? session : eta));
   }
 
+  // A periodic checkpoint that cannot be written (a full disk) does not end the run: a
+  // warning names the file and the OS error, the previous checkpoint stays, and the next
+  // checkpoint tries again.
+  void periodic_checkpoint(double session) {
+    try_checkpoint(session, fmt::format("the run goes on and tries again in {} s "
+                                        "(run.checkpoint_wall_seconds)",
+                                        case_.run.checkpoint_wall_seconds));
+  }
+
+  void try_checkpoint(double session, const std::string& consequence) {
+    try {
+      write_checkpoint(session);
+    } catch (const std::runtime_error& error) {
+      if (dynamic_cast<const InputError*>(&error)) throw;
+      fmt::print(stderr, "\nfreecool particles: warning: {}; {}{}\n", error.what(), consequence,
+                 checkpoint_written_ ? "; the previous checkpoint is kept" : "");
+    }
+  }
+
   void write_checkpoint(double session) {
     BinaryWriter w;
     w.put(std::int32_t(D));
@@ -506,6 +569,7 @@ class ParticleRun {
     w.put(state_.preparation_seconds);
     w.put(state_.invariants);
     h5::write_file_atomically(checkpoint_path_, seal_checkpoint(checkpoint_magic, w.bytes()));
+    checkpoint_written_ = true;
   }
 
   // The checkpoint's checksum is verified before anything is parsed; a payload that passes
@@ -514,6 +578,7 @@ class ParticleRun {
     BinaryReader r(open_checkpoint(checkpoint_path_, checkpoint_magic, "--resume"));
     try {
       restore_from(r);
+      checkpoint_written_ = true;
     } catch (const InputError&) {
       throw;
     } catch (const std::exception& error) {
@@ -547,6 +612,11 @@ class ParticleRun {
   }
 
   void write_result(double session) {
+    write_result_file([&] { write_performance(session); file_->commit(); });
+    write_xdmf(out_ / "particles.xdmf", state_.snapshots, case_.system.particles, D);
+  }
+
+  void write_performance(double session) {
     auto& file = *file_;
     const auto& n = engine_->counts();
     auto perf = file.create_group("performance");
@@ -576,8 +646,6 @@ class ParticleRun {
     perf.attribute("cell_side", engine_->cell_side());
     perf.attribute("neighbour_skin", engine_->neighbour_skin());
     perf.attribute("rates_cover", "the last session (a resumed run counts from its resume)");
-    file.commit();
-    write_xdmf(out_ / "particles.xdmf", state_.snapshots, case_.system.particles, D);
   }
 
   const Case& case_;
@@ -593,6 +661,7 @@ class ParticleRun {
     std::optional<double> temperature;
   };
   std::optional<StallMark> stall_mark_;  // when the time or T last moved
+  bool checkpoint_written_ = false;      // DIR/particles.checkpoint holds a state of this run
   std::optional<h5::File> file_;  // DIR/particles.h5.partial while the run goes
   output::SeriesAppender<Series> series_file_;
 };

@@ -17,6 +17,10 @@ function(freecool_test name)
                ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
 endfunction()
 
+# A full disk without mounting one, for the tests of failed writes (LD_PRELOAD).
+add_library(freecool_fail_writes MODULE support/fail_writes_preload.c)
+target_link_libraries(freecool_fail_writes PRIVATE ${CMAKE_DL_LIBS})
+
 foreach(module core cli stability particles hydro comparisons)
   add_subdirectory(${module})
 endforeach()

@@ -12,9 +12,7 @@ foreach(test ${hydro_tests})
   endif()
 endforeach()
 
-# A full disk for the command test without mounting one (fail_writes_preload.c, LD_PRELOAD).
-add_library(freecool_fail_writes MODULE fail_writes_preload.c)
-target_link_libraries(freecool_fail_writes PRIVATE ${CMAKE_DL_LIBS})
+# A full disk for the command test without mounting one (support/fail_writes_preload.c).
 if(TARGET hydro_command_test)
   add_dependencies(hydro_command_test freecool_fail_writes)
   target_compile_definitions(hydro_command_test PRIVATE

@@ -16,3 +16,7 @@ freecool_test(particles_renumbering_test SOURCES renumbering_test.cpp LIBS freec
 freecool_test(particles_checkpoint_integrity_test SOURCES checkpoint_integrity_test.cpp LIBS freecool_particles)
 freecool_test(particles_engine_tuning_limits_test SOURCES engine_tuning_limits_test.cpp LIBS freecool_particles)
 freecool_test(particles_run_stops_test SOURCES run_stops_test.cpp LIBS freecool_particles)
+freecool_test(particles_full_disk_test SOURCES full_disk_test.cpp)
+add_dependencies(particles_full_disk_test freecool_fail_writes)
+target_compile_definitions(particles_full_disk_test PRIVATE
+  FREECOOL_FAIL_WRITES_LIBRARY="$<TARGET_FILE:freecool_fail_writes>")

@@ -18,8 +18,11 @@ struct CommandResult {
   std::string output;  // stdout and stderr
 };
 
-inline CommandResult run_freecool(const std::string& arguments) {
-  const std::string command = std::string(FREECOOL_EXECUTABLE) + " " + arguments + " 2>&1";
+// `ENVIRONMENT freecool ARGUMENTS` through the shell (environment: "NAME=value ..." or "").
+inline CommandResult run_freecool_with(const std::string& environment,
+                                       const std::string& arguments) {
+  const std::string command =
+      environment + " " + std::string(FREECOOL_EXECUTABLE) + " " + arguments + " 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   std::string output;
   std::array<char, 4096> buffer{};
@@ -27,6 +30,10 @@ inline CommandResult run_freecool(const std::string& arguments) {
     output.append(buffer.data(), n);
   const int status = pclose(pipe);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+
+inline CommandResult run_freecool(const std::string& arguments) {
+  return run_freecool_with("", arguments);
 }
 
 inline std::filesystem::path scratch_directory(const std::string& prefix) {

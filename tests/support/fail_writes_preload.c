@@ -1,7 +1,9 @@
 /* A testing aid (LD_PRELOAD): a full disk without mounting one. Writes to regular files below
  * the folder FREECOOL_FAIL_WRITES_UNDER fail with ENOSPC once FREECOOL_FAIL_WRITES_AFTER_BYTES
- * bytes have been written to such files (write, pwrite, pwrite64, writev). Other files (MPI's
- * shared memory, the terminal) are untouched. */
+ * bytes have been written to such files (write, pwrite, pwrite64, writev). If
+ * FREECOOL_FAIL_WRITES_MATCHING is set, only files whose path contains it count and fail (a
+ * disk too full for a checkpoint but not for the samples). Other files (MPI's shared memory,
+ * the terminal) are untouched. */
 #define _GNU_SOURCE
 #include <dlfcn.h>
 #include <errno.h>
@@ -29,6 +31,8 @@ static long long allowed(int fd, size_t count) {
   if (length <= 0) return (long long)count;
   target[length] = '\0';
   if (strncmp(target, under, strlen(under)) != 0) return (long long)count;
+  const char* matching = getenv("FREECOOL_FAIL_WRITES_MATCHING");
+  if (matching && !strstr(target, matching)) return (long long)count;
   const long long room = atoll(limit_text) - written_so_far;
   if (room <= 0) return -1;
   return (long long)count < room ? (long long)count : room;

@@ -1,6 +1,7 @@
-// Output that fails during a hydro run (a full disk, a vanished folder): the failure becomes a
-// WriteError naming the file, the OS error (from HDF5's error stack) and the HDF5 call, and an
-// HDF5 file whose writes failed stays open until exit instead of being closed.
+// Output that fails during a run (a full disk, a vanished folder), for the particles and the
+// hydro alike: the failure becomes a WriteError naming the file, the OS error (from HDF5's
+// error stack, or errno) and the call, and an HDF5 file whose writes failed stays open until
+// exit instead of being closed.
 #pragma once
 
 #include <filesystem>
@@ -8,9 +9,15 @@
 #include <string>
 
 #include "core/h5.hpp"
-#include "hydro/solver.hpp"
 
-namespace freecool::hydro {
+namespace freecool {
+
+// A write of a run's output failed (full disk, ...): the message names the file, the OS error
+// and the call; the last checkpoint is kept (exit 1). HDF5 1.10 may crash in its own at-exit
+// clean-up of the failed file, so a program should end without it (std::_Exit).
+struct WriteError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
 // While alive, records the innermost message of the first failing HDF5 call (where HDF5's
 // file driver puts the OS error, e.g. "No space left on device").
@@ -33,4 +40,4 @@ class WriteErrorCapture {
 // a file left open is closed once, at exit, and fails cleanly.
 void keep_open_until_exit(h5::File&& file);
 
-}  // namespace freecool::hydro
+}  // namespace freecool

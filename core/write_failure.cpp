@@ -1,5 +1,5 @@
-// Failed output of a hydro run (see write_failure.hpp).
-#include "hydro/write_failure.hpp"
+// Failed output of a run (see write_failure.hpp).
+#include "core/write_failure.hpp"
 
 #include <fmt/format.h>
 
@@ -7,7 +7,7 @@
 #include <cstring>
 #include <vector>
 
-namespace freecool::hydro {
+namespace freecool {
 namespace {
 
 thread_local std::string first_failure;  // of the capture alive, empty if none
@@ -58,4 +58,4 @@ void keep_open_until_exit(h5::File&& file) {
   kept->push_back(std::move(file));
 }
 
-}  // namespace freecool::hydro
+}  // namespace freecool
