@@ -21,9 +21,16 @@ struct ParticlesOptions {
   bool quiet = false;
   double cell_side = 0.0;
   double neighbour_skin = -1.0;
+  std::string tuning_given;  // the first of --cell-side, --neighbour-skin given, if any
 };
 
 void run_particles_command(const ParticlesOptions& options) {
+  // A resume continues the checkpoint's cells and lists, so that it stays bit-identical.
+  if (options.resume && !options.tuning_given.empty())
+    throw InputError(fmt::format("{} with --resume: a resumed run keeps the cell side and the "
+                                 "neighbour skin of its checkpoint (a bit-identical resume); "
+                                 "give {} only to a run started afresh",
+                                 options.tuning_given, options.tuning_given));
   const Case run_case = load_case(options.common);
   particles::EngineTuning tuning;
   tuning.cell_side = options.cell_side;
@@ -80,16 +87,20 @@ void register_particles_command(CLI::App& app) {
                     "continue from DIR/particles.checkpoint (bit-identical to an uninterrupted run; "
                     "only run.stop_* may change)");
   command->add_flag("--quiet", options->quiet, "no progress line");
-  command->add_option("--cell-side", options->cell_side,
+  auto* cell_side = command->add_option("--cell-side", options->cell_side,
                       "engine cell side in diameters (default: automatic; never below the "
                       "interaction range)")
       ->check(CLI::NonNegativeNumber);
-  command->add_option("--neighbour-skin", options->neighbour_skin,
+  auto* skin = command->add_option("--neighbour-skin", options->neighbour_skin,
                       "neighbour-list skin in diameters: 0 cells only, > 0 Verlet lists with this "
                       "skin (default: automatic by density, switching to lists when the run "
                       "clusters)")
       ->check(CLI::NonNegativeNumber);
-  command->callback([options] { run_particles_command(*options); });
+  command->callback([options, cell_side, skin] {
+    if (cell_side->count() > 0) options->tuning_given = "--cell-side";
+    else if (skin->count() > 0) options->tuning_given = "--neighbour-skin";
+    run_particles_command(*options);
+  });
 }
 
 }  // namespace freecool::apps

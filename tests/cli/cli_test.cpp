@@ -112,3 +112,23 @@ INSTANTIATE_TEST_SUITE_P(
         Bad{"elastic_theory", valid, "--set system.restitution=1 --set run.stop_collisions_per_particle=5", "system.restitution"},
         Bad{"bad_enum", valid, "--set hydro.initial=wavy", "hydro.initial"}),
     [](const auto& info) { return info.param.description; });
+
+// A resume keeps the checkpoint's cells and lists (bit-identical): engine tuning given with
+// --resume is refused by name instead of being ignored.
+TEST(Cli, EngineTuningWithResumeIsRefusedByName) {
+  const auto out = scratch() / "tuning_resume";
+  fs::remove_all(out);
+  const auto case_file = write_case(
+      "tuning_resume.toml",
+      "[system]\ndimension = 2\nparticles = 100\npacking_fraction = 0.1\nrestitution = 0.9\n"
+      "[preparation]\nequilibration_collisions = 2\n[run]\nstop_tau = 0.5\n");
+  const std::string run = "particles " + case_file.string() + " --quiet --out " + out.string();
+  ASSERT_EQ(run_freecool(run).status, 0);
+  for (const std::string option : {"--neighbour-skin 0.5", "--cell-side 3"}) {
+    const auto r = run_freecool(run + " --resume --set run.stop_tau=1 " + option);
+    EXPECT_EQ(r.status, 2) << option << ": " << r.output;
+    const std::string name = option.substr(0, option.find(' '));
+    EXPECT_NE(r.output.find(name + " with --resume"), std::string::npos) << r.output;
+  }
+  EXPECT_EQ(run_freecool(run + " --resume --set run.stop_tau=1").status, 0);
+}
