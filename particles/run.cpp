@@ -24,6 +24,7 @@
 #include "core/xdmf.hpp"
 #include "particles/checkpoint_file.hpp"
 #include "particles/preparation.hpp"
+#include "particles/run_needs.hpp"
 
 namespace freecool::particles {
 namespace {
@@ -142,6 +143,7 @@ class ParticleRun {
     validate_particle_case(case_);
     validate_engine_tuning(case_, options_.tuning);
     std::filesystem::create_directories(out_);
+    require_run_fits(case_, out_);
     checkpoint_path_ = out_ / "particles.checkpoint";
     SignalGuard signals(options_.handle_signals);  // preparation and cooling
     if (options_.resume) {

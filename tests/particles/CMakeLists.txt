@@ -20,3 +20,4 @@ freecool_test(particles_full_disk_test SOURCES full_disk_test.cpp)
 add_dependencies(particles_full_disk_test freecool_fail_writes)
 target_compile_definitions(particles_full_disk_test PRIVATE
   FREECOOL_FAIL_WRITES_LIBRARY="$<TARGET_FILE:freecool_fail_writes>")
+freecool_test(particles_run_needs_test SOURCES run_needs_test.cpp LIBS freecool_particles)
