@@ -13,6 +13,7 @@
 #include <memory>
 
 #include "apps/common.hpp"
+#include "hydro/petsc_support.hpp"
 #include "hydro/solver.hpp"
 
 namespace freecool::apps {
@@ -24,21 +25,6 @@ struct HydroCommandOptions {
   std::vector<std::string> petsc_args;
 };
 
-// Rank 0 locks the run folder for all ranks; a refusal reaches every rank.
-void lock_on_rank_zero(const std::filesystem::path& directory) {
-  int ok = 1;
-  std::string message;
-  if (hydro::world_rank() == 0) {
-    try {
-      lock_run_directory(directory);
-    } catch (const InputError& error) {
-      ok = 0;
-      message = error.what();
-    }
-  }
-  MPI_Bcast(&ok, 1, MPI_INT, 0, MPI_COMM_WORLD);
-  if (!ok) throw InputError(hydro::world_rank() == 0 ? message : "run folder refused on rank 0");
-}
 
 void run_hydro_command(const HydroCommandOptions& options) {
   const Case run_case = load_case(options.common);
@@ -48,7 +34,9 @@ void run_hydro_command(const HydroCommandOptions& options) {
   run_options.resume = options.resume;
   run_options.handle_signals = true;
   hydro::ensure_petsc_initialized(options.petsc_args);
-  lock_on_rank_zero(run_options.out_dir);
+  // Rank 0 locks the run folder for all ranks; a refusal reaches every rank.
+  hydro::on_rank_zero([&] { lock_run_directory(run_options.out_dir); },
+                      "run folder refused on rank 0");
   hydro::Summary summary;
   try {
     summary = hydro::run_hydro(run_case, run_options);

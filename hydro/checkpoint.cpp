@@ -19,6 +19,7 @@
 #include "core/crc32c.hpp"
 #include "core/h5.hpp"
 #include "core/write_failure.hpp"
+#include "hydro/petsc_support.hpp"
 
 namespace freecool::hydro {
 
@@ -188,21 +189,9 @@ Checkpoint read_checkpoint(const std::filesystem::path& path, const Case& run_ca
 
 Checkpoint load_checkpoint(const std::filesystem::path& path, const Case& run_case,
                            std::array<int, 3> cells) {
-  int rank = 0;
-  MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
   Checkpoint checkpoint;
-  int ok = 1;
-  std::string message;
-  if (rank == 0) {
-    try {
-      checkpoint = read_checkpoint(path, run_case, cells);
-    } catch (const InputError& error) {
-      ok = 0;
-      message = error.what();
-    }
-  }
-  MPI_Bcast(&ok, 1, MPI_INT, 0, PETSC_COMM_WORLD);
-  if (!ok) throw InputError(rank == 0 ? message : "--resume failed on rank 0");
+  on_rank_zero([&] { checkpoint = read_checkpoint(path, run_case, cells); },
+               "--resume failed on rank 0");
   static_assert(std::is_trivially_copyable_v<CheckpointScalars>);
   MPI_Bcast(&checkpoint.scalars, int(sizeof checkpoint.scalars), MPI_BYTE, 0, PETSC_COMM_WORLD);
   return checkpoint;

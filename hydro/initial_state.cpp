@@ -100,25 +100,14 @@ struct InitialFormula {
 void set_state_from_file(const Case& run_case, const Grid& grid, const GranularGas& gas, Vec U) {
   const int dimension = grid.dimension(), dof = grid.dof();
   const double V = gas.particle_volume();
-  int rank = 0;
-  MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
   std::vector<double> natural;
-  int failed = 0;
-  std::string message;
-  if (rank == 0) {
-    try {
-      const Fields f = read_fields(run_case.hydro.initial_file, dimension, grid.cells());
-      natural.resize(f.size() * dof);
-      for (std::size_t c = 0; c < f.size(); ++c)
-        gas.conserved(f.packing_fraction[c] / V, &f.velocity[c * dimension],
-                      f.granular_temperature[c], &natural[c * dof]);
-    } catch (const InputError& error) {
-      failed = 1;
-      message = error.what();
-    }
-  }
-  MPI_Bcast(&failed, 1, MPI_INT, 0, PETSC_COMM_WORLD);
-  if (failed) throw InputError(rank == 0 ? message : "hydro.initial_file cannot be used");
+  on_rank_zero([&] {
+    const Fields f = read_fields(run_case.hydro.initial_file, dimension, grid.cells());
+    natural.resize(f.size() * dof);
+    for (std::size_t c = 0; c < f.size(); ++c)
+      gas.conserved(f.packing_fraction[c] / V, &f.velocity[c * dimension],
+                    f.granular_temperature[c], &natural[c * dof]);
+  }, "hydro.initial_file cannot be used");
   grid.scatter_natural(natural, U);
 }
 

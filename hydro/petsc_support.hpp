@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "core/case.hpp"
+
 namespace freecool::hydro {
 
 // Throws std::runtime_error "PETSc: <what> failed: <PETSc's message>" if code is not 0.
@@ -33,5 +35,25 @@ class OptionsScope {
 
 // The value of string option `name` in the current database, `fallback` if it is not set.
 std::string option_string(const char* name, const char* fallback);
+
+// Collective over PETSC_COMM_WORLD: runs `work` on rank 0 only; an InputError it throws is
+// thrown on every rank, with its message on rank 0 and `elsewhere` on the others.
+template <typename Work>
+void on_rank_zero(Work&& work, const char* elsewhere) {
+  int rank = 0;
+  MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
+  int failed = 0;
+  std::string message;
+  if (rank == 0) {
+    try {
+      work();
+    } catch (const InputError& error) {
+      failed = 1;
+      message = error.what();
+    }
+  }
+  MPI_Bcast(&failed, 1, MPI_INT, 0, PETSC_COMM_WORLD);
+  if (failed) throw InputError(rank == 0 ? message : elsewhere);
+}
 
 }  // namespace freecool::hydro

@@ -8,6 +8,7 @@
 #include "core/h5.hpp"
 #include "core/snapshots.hpp"
 #include "core/write_failure.hpp"
+#include "hydro/petsc_support.hpp"
 
 namespace freecool::hydro {
 
@@ -125,22 +126,11 @@ void ResultFile::abandon() {
 std::optional<ResultFile> reopen_results(const std::filesystem::path& out_dir,
                                          const Case& run_case, std::size_t samples,
                                          std::size_t snapshots, Timeseries& series) {
-  int rank = 0;
-  MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
   std::optional<ResultFile> result;
-  int ok = 1;
-  std::string message;
-  if (rank == 0) {
-    try {
-      result.emplace(ResultFile::reopen(out_dir, run_case, samples, snapshots));
-      series = result->read_series();
-    } catch (const InputError& error) {
-      ok = 0;
-      message = error.what();
-    }
-  }
-  MPI_Bcast(&ok, 1, MPI_INT, 0, PETSC_COMM_WORLD);
-  if (!ok) throw InputError(rank == 0 ? message : "--resume failed on rank 0");
+  on_rank_zero([&] {
+    result.emplace(ResultFile::reopen(out_dir, run_case, samples, snapshots));
+    series = result->read_series();
+  }, "--resume failed on rank 0");
   timeseries_fields().broadcast(series, PETSC_COMM_WORLD, 0);
   return result;
 }
