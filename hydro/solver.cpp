@@ -27,7 +27,7 @@
 #include "hydro/right_hand_side.hpp"
 #include "hydro/sample_clock.hpp"
 #include "hydro/sampling.hpp"
-#include "hydro/stop_signals.hpp"
+#include "core/stop_signals.hpp"
 #include "core/write_failure.hpp"
 #include "hydro/step_control.hpp"
 

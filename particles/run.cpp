@@ -19,6 +19,7 @@
 #include "core/kinetic.hpp"
 #include "core/progress.hpp"
 #include "core/snapshots.hpp"
+#include "core/stop_signals.hpp"
 #include "core/time_series.hpp"
 #include "core/write_failure.hpp"
 #include "core/xdmf.hpp"
@@ -28,34 +29,6 @@
 
 namespace freecool::particles {
 namespace {
-
-volatile std::sig_atomic_t pending_signal = 0;
-extern "C" void on_stop_signal(int signal) { pending_signal = signal; }
-
-// Installs SIGINT/SIGTERM handlers for the run and restores the previous ones afterwards.
-class SignalGuard {
- public:
-  explicit SignalGuard(bool active) : active_(active) {
-    pending_signal = 0;
-    if (!active_) return;
-    struct sigaction action {};
-    action.sa_handler = on_stop_signal;
-    sigemptyset(&action.sa_mask);
-    sigaction(SIGINT, &action, &old_int_);
-    sigaction(SIGTERM, &action, &old_term_);
-  }
-  ~SignalGuard() {
-    if (!active_) return;
-    sigaction(SIGINT, &old_int_, nullptr);
-    sigaction(SIGTERM, &old_term_, nullptr);
-  }
-  SignalGuard(const SignalGuard&) = delete;
-  SignalGuard& operator=(const SignalGuard&) = delete;
-
- private:
-  bool active_;
-  struct sigaction old_int_ {}, old_term_ {};
-};
 
 // One row per sample (interface.md /timeseries).
 struct Series {
@@ -145,7 +118,7 @@ class ParticleRun {
     std::filesystem::create_directories(out_);
     require_run_fits(case_, out_);
     checkpoint_path_ = out_ / "particles.checkpoint";
-    SignalGuard signals(options_.handle_signals);  // preparation and cooling
+    StopSignals signals(options_.handle_signals);  // preparation and cooling
     if (options_.resume) {
       restore();
     } else {
@@ -169,7 +142,8 @@ class ParticleRun {
   PreparationControl preparation_control(std::chrono::steady_clock::time_point start) {
     return [this, start, progress = std::make_shared<ProgressLine>()](
                const PreparationProgress& p) -> std::string {
-      if (pending_signal != 0) return pending_signal == SIGINT ? "SIGINT" : "SIGTERM";
+      if (const int signal = pending_stop_signal(); signal != 0)
+        return signal == SIGINT ? "SIGINT" : "SIGTERM";
       const double seconds = seconds_since(start);
       const auto& limit = case_.run.stop_wall_seconds;
       if (limit && seconds >= *limit) {
@@ -408,9 +382,9 @@ class ParticleRun {
       // Housekeeping between batches of events (at most every 2^15 queue operations, and
       // after every sample: elastic runs may sample more often than that).
       const double session = seconds_since(session_start);
-      if (pending_signal != 0) {
+      if (const int signal = pending_stop_signal(); signal != 0) {
         interrupted = true;
-        stop_reason = pending_signal == SIGINT ? "SIGINT" : "SIGTERM";
+        stop_reason = signal == SIGINT ? "SIGINT" : "SIGTERM";
         break;
       }
       check_for_stall();

@@ -1,11 +1,11 @@
-// SIGINT/SIGTERM handling of the hydro run (see stop_signals.hpp).
-#include "hydro/stop_signals.hpp"
+// SIGINT/SIGTERM handling of a run (see stop_signals.hpp).
+#include "core/stop_signals.hpp"
 
-namespace freecool::hydro {
+namespace freecool {
 namespace {
 
 volatile std::sig_atomic_t pending_signal = 0;
-extern "C" void freecool_hydro_on_stop_signal(int signal) { pending_signal = signal; }
+extern "C" void freecool_on_stop_signal(int signal) { pending_signal = signal; }
 
 }  // namespace
 
@@ -13,7 +13,7 @@ StopSignals::StopSignals(bool active) : active_(active) {
   pending_signal = 0;
   if (!active_) return;
   struct sigaction action {};
-  action.sa_handler = freecool_hydro_on_stop_signal;
+  action.sa_handler = freecool_on_stop_signal;
   sigemptyset(&action.sa_mask);
   sigaction(SIGINT, &action, &old_int_);
   sigaction(SIGTERM, &action, &old_term_);
@@ -31,4 +31,4 @@ bool is_signal_stop(const std::string& stop_reason) {
   return stop_reason == "SIGINT" || stop_reason == "SIGTERM";
 }
 
-}  // namespace freecool::hydro
+}  // namespace freecool

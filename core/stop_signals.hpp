@@ -1,12 +1,12 @@
-// SIGINT/SIGTERM during a hydro run: while a StopSignals guard is active, the signals only
-// record themselves; the step loop reads the record on rank 0 after each step, broadcasts it,
-// and stops with a checkpoint (the particles' convention: exit status 128 + the signal).
+// SIGINT/SIGTERM during a run (particles and hydro): while a StopSignals guard is active, the
+// signals only record themselves; the run reads the record between its steps (the hydro on
+// rank 0, broadcast) and stops with a checkpoint (exit status 128 + the signal).
 #pragma once
 
 #include <csignal>
 #include <string>
 
-namespace freecool::hydro {
+namespace freecool {
 
 // Installs the handlers (when `active`) and restores the previous ones when destroyed.
 class StopSignals {
@@ -27,4 +27,4 @@ int pending_stop_signal();
 // True for the stop reasons "SIGINT" and "SIGTERM".
 bool is_signal_stop(const std::string& stop_reason);
 
-}  // namespace freecool::hydro
+}  // namespace freecool
