@@ -8,6 +8,7 @@
 
 #include "apps/common.hpp"
 #include "core/case.hpp"
+#include "core/stop_signals.hpp"
 #include "core/version.hpp"
 
 namespace freecool::apps {
@@ -35,6 +36,9 @@ int main(int argc, char** argv) {
   } catch (const freecool::InputError& error) {
     fmt::print(stderr, "freecool: error: {}\n", error.what());
     return 2;
+  } catch (const freecool::Interrupted& stop) {
+    fmt::print(stderr, "freecool: stopped: {}\n", stop.what());
+    return 128 + stop.signal;
   } catch (const std::exception& error) {
     fmt::print(stderr, "freecool: run failed: {}\n", error.what());
     return 1;

@@ -88,6 +88,25 @@ bool reusable(const Comparison& comparison, const std::string& stage, const std:
   return false;
 }
 
+// A particle or hydro stage that a signal stopped left its checkpoint and its partial result
+// file; if that file was made from the case the stage runs now, the stage continues from the
+// checkpoint instead of starting again.
+bool resumable(const Comparison& comparison, const std::string& stage, const std::string& result,
+               const std::filesystem::path& case_file) {
+  const std::string checkpoint = stage == "particles" ? "particles.checkpoint"
+                                 : stage == "hydro"   ? "hydro.checkpoint.h5"
+                                                      : "";
+  const auto partial = comparison.file(result + ".partial");
+  if (checkpoint.empty() || !std::filesystem::exists(comparison.file(checkpoint)) ||
+      !std::filesystem::exists(partial))
+    return false;
+  const auto differences = stored_case_differences(partial, load_case(case_file));
+  if (differences.empty()) return true;
+  comparison.say(fmt::format("{}: not resuming from {}, it was made for a different case ({}); "
+                             "running again", stage, checkpoint, describe(differences)));
+  return false;
+}
+
 void run_stage_once(const Comparison& comparison, const std::string& stage,
                     const std::string& result, const std::filesystem::path& case_file,
                     const std::vector<std::string>& extra_args = {}) {
@@ -95,8 +114,13 @@ void run_stage_once(const Comparison& comparison, const std::string& stage,
     comparison.say(fmt::format("{}: reusing {}", stage, result));
     return;
   }
+  std::vector<std::string> arguments = extra_args;
+  if (resumable(comparison, stage, result, case_file)) {
+    comparison.say(fmt::format("{}: resuming the interrupted run from its checkpoint", stage));
+    arguments.insert(arguments.begin(), "--resume");
+  }
   const auto start = Clock::now();
-  run_stage({stage, case_file, comparison.directory, extra_args});
+  run_stage({stage, case_file, comparison.directory, arguments});
   comparison.say(fmt::format("{}: done in {:.1f} s", stage, seconds_since(start)));
 }
 

@@ -3,6 +3,7 @@
 #include "comparisons/stage_runner.hpp"
 
 #include <fcntl.h>
+#include <fmt/format.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -15,6 +16,7 @@
 #include <stdexcept>
 
 #include "core/case.hpp"
+#include "core/stop_signals.hpp"
 
 extern char** environ;
 
@@ -52,18 +54,37 @@ int run_program(const std::vector<std::string>& arguments, const std::filesystem
                                      O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW, 0644);
     posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
   }
+  // SIGINT/SIGTERM while the child runs go on to it (a stage checkpoints and ends), and this
+  // process ends after it instead of leaving it running or starting the next one.
+  const StopSignals signals(true);
   pid_t child = 0;
   const int spawned =
       posix_spawn(&child, argv[0], &actions, nullptr, argv.data(), environment.data());
   posix_spawn_file_actions_destroy(&actions);
   if (spawned != 0)
     throw std::runtime_error("cannot start " + arguments[0] + ": " + std::strerror(spawned));
-  int status = 0;
-  while (waitpid(child, &status, 0) < 0)
+  int status = 0, forwarded = 0;
+  auto forward = [&] {
+    if (const int signal = pending_stop_signal(); signal != 0 && signal != forwarded) {
+      ::kill(child, signal);
+      forwarded = signal;
+    }
+  };
+  forward();
+  while (waitpid(child, &status, 0) < 0) {
     if (errno != EINTR) throw std::runtime_error("waitpid failed for " + arguments[0]);
-  if (WIFEXITED(status)) return WEXITSTATUS(status);
-  if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
-  return 1;
+    forward();
+  }
+  const int exit_status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  if (const int signal = pending_stop_signal(); signal != 0) {
+    std::string program = std::filesystem::path(arguments[0]).filename().string();
+    if (arguments.size() > 1) program += " " + arguments[1];
+    throw Interrupted(signal, fmt::format("{} received; it went on to {} (pid {}), which has "
+                                          "ended with exit status {}",
+                                          signal == SIGINT ? "SIGINT" : "SIGTERM", program,
+                                          child, exit_status));
+  }
+  return exit_status;
 }
 
 std::string last_lines(const std::filesystem::path& file, std::size_t count) {

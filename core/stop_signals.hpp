@@ -4,6 +4,7 @@
 #pragma once
 
 #include <csignal>
+#include <stdexcept>
 #include <string>
 
 namespace freecool {
@@ -26,5 +27,13 @@ int pending_stop_signal();
 
 // True for the stop reasons "SIGINT" and "SIGTERM".
 bool is_signal_stop(const std::string& stop_reason);
+
+// A command stopped by SIGINT/SIGTERM once the child processes it forwarded the signal to
+// (which checkpoint) have ended; the program exits with 128 + signal.
+struct Interrupted : std::runtime_error {
+  Interrupted(int signal_number, const std::string& what)
+      : std::runtime_error(what), signal(signal_number) {}
+  int signal;
+};
 
 }  // namespace freecool

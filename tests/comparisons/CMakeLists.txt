@@ -18,3 +18,6 @@ freecool_test(comparisons_command_test
 freecool_test(comparisons_stage_runner_test
   SOURCES stage_runner_test.cpp
   LIBS freecool_comparisons)
+freecool_test(comparisons_sweep_signals_test
+  SOURCES sweep_signals_test.cpp
+  LIBS freecool_comparisons)
