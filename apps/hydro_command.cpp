@@ -14,6 +14,7 @@
 
 #include "apps/common.hpp"
 #include "hydro/petsc_support.hpp"
+#include "hydro/run_needs.hpp"
 #include "hydro/solver.hpp"
 
 namespace freecool::apps {
@@ -37,6 +38,7 @@ void run_hydro_command(const HydroCommandOptions& options) {
   // Rank 0 locks the run folder for all ranks; a refusal reaches every rank.
   hydro::on_rank_zero([&] { lock_run_directory(run_options.out_dir); },
                       "run folder refused on rank 0");
+  hydro::require_run_fits(run_case, run_options.out_dir);
   hydro::Summary summary;
   try {
     summary = hydro::run_hydro(run_case, run_options);

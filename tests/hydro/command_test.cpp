@@ -368,3 +368,27 @@ TEST(HydroCommand, ReadOnlyOutputFolderExitsTwoBeforeTheRun) {
 }
 
 }  // namespace
+
+// A grid too large for the machine (FREECOOL_AVAILABLE_MEMORY_BYTES stands in for it) or a
+// folder without room for the first checkpoint is refused before any work, naming why.
+TEST(HydroCommand, GridLargerThanTheMachineIsRefusedAtLoad) {
+  const auto dir = scratch("machine");
+  const auto case_file = write_case(dir, "");
+  // 1024^2 cells x 4 fields x 170 bytes: about 713 MB, with the 50 MB of the program 763 MB.
+  EXPECT_EQ(run("FREECOOL_AVAILABLE_MEMORY_BYTES=2e8 " +
+                    hydro(case_file, dir / "big", "--set hydro.cells=1024"),
+                dir / "log"),
+            2)
+      << read_text(dir / "log");
+  auto text = read_text(dir / "log");
+  EXPECT_NE(text.find("key 'hydro.cells' = 1024: the run needs about 763 MB of memory, and this "
+                      "machine has 200 MB available"),
+            std::string::npos)
+      << text;
+  EXPECT_EQ(run("FREECOOL_FREE_DISK_BYTES=1000 " + hydro(case_file, dir / "full"), dir / "log"), 2);
+  text = read_text(dir / "log");
+  EXPECT_NE(text.find((dir / "full").string() + " has 1 kB free, and the first checkpoint "
+                      "(hydro.checkpoint.h5) needs about"),
+            std::string::npos)
+      << text;
+}
