@@ -26,7 +26,8 @@ std::filesystem::path freecool_executable();
 void run_stage(const StageCommand& command);
 
 // Runs an arbitrary program (argv[0] = path) with the cleaned environment; returns its exit
-// status (128 + signal when killed by a signal). `log` empty: the program writes to this
+// status (128 + signal when killed by a signal). SIGINT/SIGTERM received meanwhile are passed
+// on to it, and once it has ended Interrupted (core/stop_signals.hpp) is thrown. `log` empty: the program writes to this
 // process's stdout and stderr; else both go to that file (created or truncated, never
 // through a symbolic link).
 int run_program(const std::vector<std::string>& argv, const std::filesystem::path& log = {});
