@@ -313,7 +313,9 @@ TEST(HydroCommand, FullDiskEndsWithTheOsErrorAndKeepsTheCheckpoint) {
     const auto out = dir / ("out" + std::to_string(limit));
     fs::create_directories(out);
     const std::string environment =
-        std::string("LD_PRELOAD=") + FREECOOL_FAIL_WRITES_LIBRARY + " FREECOOL_FAIL_WRITES_UNDER=" +
+        // Under AddressSanitizer the injector is preloaded before its runtime: allowed so.
+        std::string("ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}verify_asan_link_order=0 ") +
+        "LD_PRELOAD=" + FREECOOL_FAIL_WRITES_LIBRARY + " FREECOOL_FAIL_WRITES_UNDER=" +
         out.string() + " FREECOOL_FAIL_WRITES_AFTER_BYTES=" + std::to_string(limit) + " ";
     const auto log = dir / ("log" + std::to_string(limit));
     EXPECT_EQ(run(environment + hydro(case_file, out, set), log), 1) << read_text(log);

@@ -20,6 +20,10 @@ const std::string small_case =
     "[run]\nstop_tau = 20\ncheckpoint_wall_seconds = 0.001\n"
     "[output]\nsamples_per_decade = 40\nsnapshots_tau = [0, 1, 10]\n";
 
+// Under AddressSanitizer the injector is preloaded before its runtime, which it allows so.
+constexpr const char* asan_with_preload =
+    "ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}verify_asan_link_order=0 ";
+
 fs::path scratch(const std::string& name) {
   const auto dir = freecool::testing::scratch_directory("freecool_full_disk_test") / name;
   fs::remove_all(dir);
@@ -33,7 +37,7 @@ freecool::testing::CommandResult run_particles(const fs::path& case_file, const 
                                                const std::string& extra = "") {
   return freecool::testing::run_freecool_with(
       injector.empty() ? ""
-                       : std::string("LD_PRELOAD=") + FREECOOL_FAIL_WRITES_LIBRARY +
+                       : std::string(asan_with_preload) + "LD_PRELOAD=" + FREECOOL_FAIL_WRITES_LIBRARY +
                              " FREECOOL_FAIL_WRITES_UNDER=" + out.string() + " " + injector,
       "particles " + case_file.string() + " --out " + out.string() + " --quiet " + extra);
 }
