@@ -3,8 +3,6 @@
 
 #include <fmt/format.h>
 
-#include <cerrno>
-#include <cstring>
 #include <vector>
 
 namespace freecool {
@@ -47,9 +45,11 @@ WriteErrorCapture::~WriteErrorCapture() {
 
 WriteError WriteErrorCapture::error(const std::filesystem::path& file,
                                     const std::exception& cause) const {
-  const std::string os_error =
-      !first_failure.empty() ? first_failure : errno != 0 ? std::strerror(errno) : "unknown";
-  return WriteError(fmt::format("writing {} failed: {} ({})", file.string(), os_error,
+  // Without an HDF5 failure the cause names the OS error itself (core/h5.cpp's own writes);
+  // errno is no evidence by then.
+  if (first_failure.empty())
+    return WriteError(fmt::format("writing {} failed: {}", file.string(), cause.what()));
+  return WriteError(fmt::format("writing {} failed: {} ({})", file.string(), first_failure,
                                 cause.what()));
 }
 

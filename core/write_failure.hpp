@@ -1,7 +1,7 @@
 // Output that fails during a run (a full disk, a vanished folder), for the particles and the
 // hydro alike: the failure becomes a WriteError naming the file, the OS error (from HDF5's
-// error stack, or errno) and the call, and an HDF5 file whose writes failed stays open until
-// exit instead of being closed.
+// error stack, or the failed call's own message) and the call, and an HDF5 file whose writes
+// failed stays open until exit instead of being closed.
 #pragma once
 
 #include <filesystem>
@@ -27,7 +27,8 @@ class WriteErrorCapture {
   ~WriteErrorCapture();
   WriteErrorCapture(const WriteErrorCapture&) = delete;
   WriteErrorCapture& operator=(const WriteErrorCapture&) = delete;
-  // "writing FILE failed: OS error (HDF5 call)".
+  // "writing FILE failed: OS error (HDF5 call)", or "writing FILE failed: cause" when no HDF5
+  // call failed (the cause names the OS error, as core/h5.cpp's own writes do).
   WriteError error(const std::filesystem::path& file, const std::exception& cause) const;
 
  private:
