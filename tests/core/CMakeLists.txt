@@ -10,5 +10,7 @@ freecool_test(core_time_series_broadcast_test SOURCES time_series_broadcast_test
 add_test(NAME TimeSeriesBroadcast.OnTwoRanks
          COMMAND ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe ${MPIEXEC_NUMPROC_FLAG} 2
                  $<TARGET_FILE:core_time_series_broadcast_test>)
-set_tests_properties(TimeSeriesBroadcast.OnTwoRanks PROPERTIES LABELS core)
+# OpenMPI keeps allocations until exit; leak reports from it are not ours (as freecool_test).
+set_tests_properties(TimeSeriesBroadcast.OnTwoRanks PROPERTIES LABELS core
+                     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 freecool_test(core_crc32c_test SOURCES crc32c_test.cpp LIBS freecool_core)
