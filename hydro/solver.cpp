@@ -27,8 +27,8 @@
 #include "hydro/right_hand_side.hpp"
 #include "hydro/sample_clock.hpp"
 #include "hydro/sampling.hpp"
-#include "hydro/stop_signals.hpp"
-#include "hydro/write_failure.hpp"
+#include "core/stop_signals.hpp"
+#include "core/write_failure.hpp"
 #include "hydro/step_control.hpp"
 
 namespace freecool::hydro {

@@ -19,41 +19,16 @@
 #include "core/kinetic.hpp"
 #include "core/progress.hpp"
 #include "core/snapshots.hpp"
+#include "core/stop_signals.hpp"
 #include "core/time_series.hpp"
+#include "core/write_failure.hpp"
 #include "core/xdmf.hpp"
 #include "particles/checkpoint_file.hpp"
 #include "particles/preparation.hpp"
+#include "particles/run_needs.hpp"
 
 namespace freecool::particles {
 namespace {
-
-volatile std::sig_atomic_t pending_signal = 0;
-extern "C" void on_stop_signal(int signal) { pending_signal = signal; }
-
-// Installs SIGINT/SIGTERM handlers for the run and restores the previous ones afterwards.
-class SignalGuard {
- public:
-  explicit SignalGuard(bool active) : active_(active) {
-    pending_signal = 0;
-    if (!active_) return;
-    struct sigaction action {};
-    action.sa_handler = on_stop_signal;
-    sigemptyset(&action.sa_mask);
-    sigaction(SIGINT, &action, &old_int_);
-    sigaction(SIGTERM, &action, &old_term_);
-  }
-  ~SignalGuard() {
-    if (!active_) return;
-    sigaction(SIGINT, &old_int_, nullptr);
-    sigaction(SIGTERM, &old_term_, nullptr);
-  }
-  SignalGuard(const SignalGuard&) = delete;
-  SignalGuard& operator=(const SignalGuard&) = delete;
-
- private:
-  bool active_;
-  struct sigaction old_int_ {}, old_term_ {};
-};
 
 // One row per sample (interface.md /timeseries).
 struct Series {
@@ -141,8 +116,9 @@ class ParticleRun {
     validate_particle_case(case_);
     validate_engine_tuning(case_, options_.tuning);
     std::filesystem::create_directories(out_);
+    require_run_fits(case_, out_);
     checkpoint_path_ = out_ / "particles.checkpoint";
-    SignalGuard signals(options_.handle_signals);  // preparation and cooling
+    StopSignals signals(options_.handle_signals);  // preparation and cooling
     if (options_.resume) {
       restore();
     } else {
@@ -166,7 +142,8 @@ class ParticleRun {
   PreparationControl preparation_control(std::chrono::steady_clock::time_point start) {
     return [this, start, progress = std::make_shared<ProgressLine>()](
                const PreparationProgress& p) -> std::string {
-      if (pending_signal != 0) return pending_signal == SIGINT ? "SIGINT" : "SIGTERM";
+      if (const int signal = pending_stop_signal(); signal != 0)
+        return signal == SIGINT ? "SIGINT" : "SIGTERM";
       const double seconds = seconds_since(start);
       const auto& limit = case_.run.stop_wall_seconds;
       if (limit && seconds >= *limit) {
@@ -227,8 +204,10 @@ class ParticleRun {
     series.collisions.push_back(e.counts().core);
     series.events.push_back(e.counts().events());
     series.collisions_per_particle.push_back(collisions_per_particle());
-    series_file_.append(series);
-    file_->flush();
+    write_result_file([&] {
+      series_file_.append(series);
+      file_->flush();
+    });
     if (options_.check_every_samples > 0 &&
         std::int64_t(series.time.size()) % options_.check_every_samples == 0)
       accumulate_invariants();
@@ -250,24 +229,54 @@ class ParticleRun {
     std::vector<double> position, velocity;
     engine_->positions_at(time, position);
     engine_->velocities(velocity);
-    auto group = output::create_snapshot(*file_, std::string(snapshots_group),
-                                         state_.snapshots.size(), s.time, s.tau);
-    group.write("position", position, std::size_t(case_.system.particles), D);
-    group.write("velocity", velocity, std::size_t(case_.system.particles), D);
-    file_->flush();
+    write_result_file([&] {
+      auto group = output::create_snapshot(*file_, std::string(snapshots_group),
+                                           state_.snapshots.size(), s.time, s.tau);
+      group.write("position", position, std::size_t(case_.system.particles), D);
+      group.write("velocity", velocity, std::size_t(case_.system.particles), D);
+      file_->flush();
+    });
     state_.snapshots.push_back(s);
   }
 
   // The result file under its partial name, written as the run goes: the series' datasets
   // (with their descriptions and the clock) now, samples and snapshots when taken.
   void create_result_file() {
-    file_.emplace(h5::File::create(out_ / "particles.h5", case_.text, h5::File::Partial::keep));
-    auto ts = file_->create_group("timeseries");
-    series_file_ = output::SeriesAppender<Series>::create(ts, series_fields);
-    ts.attribute("clock", case_.dissipative()
-                              ? "log-spaced in tau (output.first_tau, output.samples_per_decade) "
-                                "plus the prepared and the final state"
-                              : "evenly spaced in collisions per particle (output.elastic_samples)");
+    write_result_file([&] {
+      file_.emplace(h5::File::create(out_ / "particles.h5", case_.text, h5::File::Partial::keep));
+      auto ts = file_->create_group("timeseries");
+      series_file_ = output::SeriesAppender<Series>::create(ts, series_fields);
+      ts.attribute("clock", case_.dissipative()
+                                ? "log-spaced in tau (output.first_tau, output.samples_per_decade) "
+                                  "plus the prepared and the final state"
+                                : "evenly spaced in collisions per particle (output.elastic_samples)");
+    });
+  }
+
+  // Runs `write` on the result file. A failure (a full disk, ...) ends the run (WriteError,
+  // exit 1) naming the file and the OS error; the samples so far stay in the partial file and
+  // the last checkpoint is kept, so that a --resume continues once there is room. The failed
+  // file stays open until exit (core/write_failure.hpp).
+  template <typename Write>
+  void write_result_file(Write&& write) {
+    const WriteErrorCapture capture;
+    try {
+      write();
+    } catch (const InputError&) {
+      throw;
+    } catch (const std::runtime_error& error) {
+      const auto partial = out_ / "particles.h5.partial";
+      std::string message = capture.error(partial, error).what();
+      if (file_) {
+        message += fmt::format("; the samples so far stay in {}", partial.string());
+        keep_open_until_exit(std::move(*file_));
+        file_.reset();
+      }
+      if (checkpoint_written_)
+        message += fmt::format("; the last checkpoint {} is kept: continue with --resume once "
+                               "there is room", checkpoint_path_.string());
+      throw WriteError(message);
+    }
   }
 
   // The partial result file as the checkpoint left it: its first `rows` samples and
@@ -373,9 +382,9 @@ class ParticleRun {
       // Housekeeping between batches of events (at most every 2^15 queue operations, and
       // after every sample: elastic runs may sample more often than that).
       const double session = seconds_since(session_start);
-      if (pending_signal != 0) {
+      if (const int signal = pending_stop_signal(); signal != 0) {
         interrupted = true;
-        stop_reason = pending_signal == SIGINT ? "SIGINT" : "SIGTERM";
+        stop_reason = signal == SIGINT ? "SIGINT" : "SIGTERM";
         break;
       }
       check_for_stall();
@@ -385,7 +394,7 @@ class ParticleRun {
       }
       if (std::chrono::duration<double>(std::chrono::steady_clock::now() - last_checkpoint)
               .count() >= stop.checkpoint_wall_seconds) {
-        write_checkpoint(session);
+        periodic_checkpoint(session);
         last_checkpoint = std::chrono::steady_clock::now();
       }
       if (options_.progress) progress.update(progress_text(session, false));
@@ -393,8 +402,19 @@ class ParticleRun {
 
     const double session = seconds_since(session_start);
     // The checkpoint holds the state before the final (off-schedule) sample, so a resumed run
-    // continues exactly as an uninterrupted one would.
-    write_checkpoint(session);
+    // continues exactly as an uninterrupted one would. A finished run whose checkpoint cannot
+    // be written still writes its result; an interrupted one has nothing else to keep.
+    if (interrupted) {
+      try {
+        write_checkpoint(session);
+      } catch (const std::runtime_error& error) {
+        throw WriteError(fmt::format("{}; {}", error.what(),
+                                     checkpoint_written_ ? "the previous checkpoint is kept"
+                                                         : "no checkpoint of this run is left"));
+      }
+    } else {
+      try_checkpoint(session, "the result is written all the same");
+    }
     RunSummary summary;
     summary.checkpoint_file = checkpoint_path_;
     summary.stop_reason = stop_reason;
@@ -490,6 +510,25 @@ class ParticleRun {
                        final ? "done in " : "ETA ", format_duration(final ? session : eta));
   }
 
+  // A periodic checkpoint that cannot be written (a full disk) does not end the run: a
+  // warning names the file and the OS error, the previous checkpoint stays, and the next
+  // checkpoint tries again.
+  void periodic_checkpoint(double session) {
+    try_checkpoint(session, fmt::format("the run goes on and tries again in {} s "
+                                        "(run.checkpoint_wall_seconds)",
+                                        case_.run.checkpoint_wall_seconds));
+  }
+
+  void try_checkpoint(double session, const std::string& consequence) {
+    try {
+      write_checkpoint(session);
+    } catch (const std::runtime_error& error) {
+      if (dynamic_cast<const InputError*>(&error)) throw;
+      fmt::print(stderr, "\nfreecool particles: warning: {}; {}{}\n", error.what(), consequence,
+                 checkpoint_written_ ? "; the previous checkpoint is kept" : "");
+    }
+  }
+
   void write_checkpoint(double session) {
     BinaryWriter w;
     w.put(std::int32_t(D));
@@ -507,6 +546,7 @@ class ParticleRun {
     w.put(state_.preparation_seconds);
     w.put(state_.invariants);
     h5::write_file_atomically(checkpoint_path_, seal_checkpoint(checkpoint_magic, w.bytes()));
+    checkpoint_written_ = true;
   }
 
   // The checkpoint's checksum is verified before anything is parsed; a payload that passes
@@ -515,6 +555,7 @@ class ParticleRun {
     BinaryReader r(open_checkpoint(checkpoint_path_, checkpoint_magic, "--resume"));
     try {
       restore_from(r);
+      checkpoint_written_ = true;
     } catch (const InputError&) {
       throw;
     } catch (const std::exception& error) {
@@ -548,6 +589,11 @@ class ParticleRun {
   }
 
   void write_result(double session) {
+    write_result_file([&] { write_performance(session); file_->commit(); });
+    write_xdmf(out_ / "particles.xdmf", state_.snapshots, case_.system.particles, D);
+  }
+
+  void write_performance(double session) {
     auto& file = *file_;
     const auto& n = engine_->counts();
     auto perf = file.create_group("performance");
@@ -577,8 +623,6 @@ class ParticleRun {
     perf.attribute("cell_side", engine_->cell_side());
     perf.attribute("neighbour_skin", engine_->neighbour_skin());
     perf.attribute("rates_cover", "the last session (a resumed run counts from its resume)");
-    file.commit();
-    write_xdmf(out_ / "particles.xdmf", state_.snapshots, case_.system.particles, D);
   }
 
   const Case& case_;
@@ -594,6 +638,7 @@ class ParticleRun {
     std::optional<double> temperature;
   };
   std::optional<StallMark> stall_mark_;  // when the time or T last moved
+  bool checkpoint_written_ = false;      // DIR/particles.checkpoint holds a state of this run
   std::optional<h5::File> file_;  // DIR/particles.h5.partial while the run goes
   output::SeriesAppender<Series> series_file_;
 };

@@ -20,3 +20,8 @@ freecool_test(particles_run_stops_test SOURCES run_stops_test.cpp LIBS freecool_
 freecool_test(particles_collapse_test SOURCES collapse_test.cpp LIBS freecool_particles)
 freecool_test(particles_collapse_models_test SOURCES collapse_models_test.cpp LIBS freecool_particles)
 freecool_test(particles_collapse_convergence_test SOURCES collapse_convergence_test.cpp LIBS freecool_particles)
+freecool_test(particles_full_disk_test SOURCES full_disk_test.cpp)
+add_dependencies(particles_full_disk_test freecool_fail_writes)
+target_compile_definitions(particles_full_disk_test PRIVATE
+  FREECOOL_FAIL_WRITES_LIBRARY="$<TARGET_FILE:freecool_fail_writes>")
+freecool_test(particles_run_needs_test SOURCES run_needs_test.cpp LIBS freecool_particles)

@@ -1,13 +1,11 @@
-// Failed output of a hydro run (see write_failure.hpp).
-#include "hydro/write_failure.hpp"
+// Failed output of a run (see write_failure.hpp).
+#include "core/write_failure.hpp"
 
 #include <fmt/format.h>
 
-#include <cerrno>
-#include <cstring>
 #include <vector>
 
-namespace freecool::hydro {
+namespace freecool {
 namespace {
 
 thread_local std::string first_failure;  // of the capture alive, empty if none
@@ -47,9 +45,11 @@ WriteErrorCapture::~WriteErrorCapture() {
 
 WriteError WriteErrorCapture::error(const std::filesystem::path& file,
                                     const std::exception& cause) const {
-  const std::string os_error =
-      !first_failure.empty() ? first_failure : errno != 0 ? std::strerror(errno) : "unknown";
-  return WriteError(fmt::format("writing {} failed: {} ({})", file.string(), os_error,
+  // Without an HDF5 failure the cause names the OS error itself (core/h5.cpp's own writes);
+  // errno is no evidence by then.
+  if (first_failure.empty())
+    return WriteError(fmt::format("writing {} failed: {}", file.string(), cause.what()));
+  return WriteError(fmt::format("writing {} failed: {} ({})", file.string(), first_failure,
                                 cause.what()));
 }
 
@@ -58,4 +58,4 @@ void keep_open_until_exit(h5::File&& file) {
   kept->push_back(std::move(file));
 }
 
-}  // namespace freecool::hydro
+}  // namespace freecool
