@@ -210,7 +210,13 @@ void probe(const Case& c, double tau_stop, double wall_stop, const std::string& 
       const auto w0 = std::chrono::steady_clock::now();
       AdvanceLimits limits;
       limits.true_time = kinetic::time_from_tau(tau1, D, nu, r);
-      engine.advance(limits);
+      limits.max_queue_pops = 1 << 22;  // batches, so that the wall-time limit is checked
+      while (engine.advance(limits) == AdvanceResult::budget_spent)
+        if (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >
+            wall_stop) {
+          fmt::print("# wall-time limit {} s reached inside the window to tau {}\n", wall_stop, tau1);
+          return;
+        }
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
       const EventCounts& after = engine.counts();
       engine.positions_at(limits.true_time, x);
