@@ -37,27 +37,7 @@ std::vector<double> lattice_positions(int dimension, std::int64_t particles, dou
   const double packing_fraction =
       kinetic::particle_volume(dimension) * double(particles) / std::pow(box_side, dimension);
   require_lattice_fits(lattice, particles, packing_fraction);
-  const std::int64_t per_side = lattice.cells_per_side;
-  const double cell = lattice.cell_side;
-  std::vector<double> sites;
-  sites.reserve(std::size_t(lattice.sites()) * dimension);
-  if (dimension == 2) {
-    for (std::int64_t y = 0; y < per_side; ++y)
-      for (std::int64_t x = 0; x < per_side; ++x) {
-        sites.push_back((x + 0.5) * cell);
-        sites.push_back((y + 0.5) * cell);
-      }
-  } else {
-    const double basis[4][3] = {{0, 0, 0}, {0.5, 0.5, 0}, {0.5, 0, 0.5}, {0, 0.5, 0.5}};
-    for (std::int64_t z = 0; z < per_side; ++z)
-      for (std::int64_t y = 0; y < per_side; ++y)
-        for (std::int64_t x = 0; x < per_side; ++x)
-          for (const auto& b : basis) {
-            sites.push_back((x + b[0] + 0.25) * cell);
-            sites.push_back((y + b[1] + 0.25) * cell);
-            sites.push_back((z + b[2] + 0.25) * cell);
-          }
-  }
+  const std::vector<double> sites = lattice_sites(lattice);
   const std::int64_t available = std::int64_t(sites.size()) / dimension;
   std::vector<double> positions;
   positions.reserve(std::size_t(particles) * dimension);

@@ -1,6 +1,7 @@
 // Preparation of the initial state as in the paper's "Initial Conditions" (physics.md section 2):
-// square lattice (2D) or FCC lattice (3D), uniform random velocities with zero total momentum,
-// elastic equilibration with the potential on, rescaling to T_g = 1, then t = 0.
+// square lattice (2D; triangular if the square one cannot fit) or FCC lattice (3D), uniform
+// random velocities with zero total momentum, elastic equilibration with the potential on,
+// rescaling to T_g = 1, then t = 0.
 #pragma once
 
 #include <cstdint>
@@ -17,8 +18,9 @@ namespace freecool::particles {
 // Engine parameters of a case (box from N and nu, r, phi, omega, tc) and the layout tuning.
 EngineParameters engine_parameters(const Case& run_case, const EngineTuning& tuning = {});
 
-// Lattice sites filling the periodic box of side L: square lattice (2D), FCC (3D); when N is not
-// a full lattice the vacancies are spread evenly. Throws InputError naming
+// Sites of the preparation lattice (core/geometry.hpp) filling the periodic box of side L:
+// square (2D; triangular if the square one cannot fit), FCC (3D); when N is not a full lattice
+// the vacancies are spread evenly. Throws InputError naming
 // system.packing_fraction if the nearest-neighbour distance would be below one diameter.
 std::vector<double> lattice_positions(int dimension, std::int64_t particles, double box_side);
 

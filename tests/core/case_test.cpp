@@ -92,7 +92,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{{"system.particles=1"}, "system.particles"},
         BadInput{{"system.particles=100.5"}, "an integer"},
         BadInput{{"system.packing_fraction=-0.1"}, "system.packing_fraction"},
-        BadInput{{"system.packing_fraction=0.8"}, "lattice"},
+        BadInput{{"system.packing_fraction=0.9"}, "lattice"},
         BadInput{{"potential.width=0.9"}, "potential.width"},
         BadInput{{"potential.phi=inf"}, "potential.phi"},
         BadInput{{"system.particls=3"}, "unknown key 'system.particls'"},

@@ -1,7 +1,8 @@
 # Tests of the event-driven engine: two-body events, equilibrium physics against Henderson /
 # Carnahan-Starling / Enskog / B2, conservation laws, homogeneous cooling, runs and the CLI;
 # and the engine's mechanisms on their own: the vector prediction against predict_pair, the
-# calendar queue against a sorted reference, the cell grid against brute force, renumbering;
+# calendar queue against a sorted reference, the cell grid against brute force, renumbering,
+# the lattice start against its pair distances;
 # inelastic collapse of three disks and the TC model against an exact 1D reference.
 freecool_test(particles_pair_events_test SOURCES pair_events_test.cpp LIBS freecool_particles)
 freecool_test(particles_equilibrium_test SOURCES equilibrium_test.cpp LIBS freecool_particles)
@@ -12,6 +13,7 @@ freecool_test(particles_pair_events_vector_test SOURCES pair_events_vector_test.
 # The vector and scalar predictions must round alike (as in the engine).
 target_compile_options(particles_pair_events_vector_test PRIVATE -ffp-contract=off)
 freecool_test(particles_calendar_queue_test SOURCES calendar_queue_test.cpp LIBS freecool_particles)
+freecool_test(particles_preparation_test SOURCES preparation_test.cpp LIBS freecool_particles)
 freecool_test(particles_cell_grid_test SOURCES cell_grid_test.cpp LIBS freecool_particles)
 freecool_test(particles_renumbering_test SOURCES renumbering_test.cpp LIBS freecool_particles)
 freecool_test(particles_checkpoint_integrity_test SOURCES checkpoint_integrity_test.cpp LIBS freecool_particles)

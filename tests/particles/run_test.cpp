@@ -275,8 +275,8 @@ TEST(ParticleRun, BadGeometryIsAnInputErrorNamingTheKey) {
       EXPECT_NE(std::string(error.what()).find(key), std::string::npos) << error.what();
     }
   };
-  // Denser than the square lattice allows (pi/4 for a full lattice).
-  expect_message("[system]\ndimension = 2\nparticles = 400\npacking_fraction = 0.8\n"
+  // Denser than the triangular lattice allows (0.8667 for N = 400).
+  expect_message("[system]\ndimension = 2\nparticles = 400\npacking_fraction = 0.9\n"
                  "restitution = 0.9\n[run]\nstop_tau = 1\n",
                  "system.packing_fraction");
   // Denser than FCC allows (0.7405 for N = 4 m^3).
