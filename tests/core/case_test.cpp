@@ -39,6 +39,10 @@ TEST(Case, DefaultsAreFilledIn) {
   EXPECT_DOUBLE_EQ(c.potential.phi, 0.0);
   EXPECT_EQ(c.preparation.equilibration_collisions, 100.0);
   EXPECT_EQ(c.output.samples_per_decade, 20);
+  EXPECT_DOUBLE_EQ(c.run.tc, 1e-3);  // docs/collapse.md: the TC time in mean collision times
+  EXPECT_EQ(c.run.tc_units, "collision_time");
+  EXPECT_DOUBLE_EQ(c.run.tc_speed, 0.0);
+  EXPECT_DOUBLE_EQ(c.run.elastic_speed, 0.0);
   ASSERT_TRUE(c.run.stop_tau.has_value());
   EXPECT_FALSE(c.run.stop_temperature.has_value());
   EXPECT_EQ(c.name, "paper");
@@ -104,6 +108,12 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{{"output.snapshots_tau=[1, -1]"}, "output.snapshots_tau"},
         BadInput{{"output.samples_per_decade=0"}, "output.samples_per_decade"},
         BadInput{{"run.stop_temperature=2"}, "run.stop_temperature"},
+        BadInput{{"run.tc=-1e-3"}, "run.tc"},
+        BadInput{{"run.tc_units=\"seconds\""}, "\"time\" or \"collision_time\""},
+        BadInput{{"run.tc_speed=-1"}, "run.tc_speed"},
+        BadInput{{"run.tc_speed=11"}, "0 <= speed <= 10"},
+        BadInput{{"run.elastic_speed=2"}, "run.elastic_speed"},
+        BadInput{{"run.elastic_speed=-0.1"}, "0 <= speed <= 1"},
         BadInput{{"system.restitution=1"}, "elastic"},
         BadInput{{"system.particles=4", "system.packing_fraction=0.5"}, "twice the step radius"}));
 
