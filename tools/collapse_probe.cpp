@@ -60,14 +60,15 @@ void on_pair_event(void* context, const PairEventRecord& event) {
   log->note(event.j, event.true_time);
 }
 
-// Number of other centres within `radius` of each particle (periodic, brute force over cells).
-template <int D>
-std::vector<int> neighbours_within(const std::vector<double>& x, double box, double radius) {
+// visit(i, j, r) for every pair i < j closer than `radius` (minimum image, r = x_i - x_j), by
+// a periodic cell grid of side >= radius.
+template <int D, class Visit>
+void for_each_close_pair(const std::vector<double>& x, double box, double radius, Visit&& visit) {
   const std::size_t n = x.size() / D;
   const int cells = std::max(1, int(box / radius));
   const double side = box / cells;
-  std::vector<std::vector<std::int32_t>> grid(std::size_t(std::pow(cells, D)));
   auto cell_of = [&](std::size_t i, int d) { return std::min(cells - 1, int(x[i * D + d] / side)); };
+  std::vector<std::vector<std::int32_t>> grid(std::size_t(std::pow(cells, D)));
   auto flat = [&](const int* c) {
     std::size_t k = 0;
     for (int d = 0; d < D; ++d) k = k * std::size_t(cells) + std::size_t(c[d]);
@@ -78,31 +79,38 @@ std::vector<int> neighbours_within(const std::vector<double>& x, double box, dou
     for (int d = 0; d < D; ++d) c[d] = cell_of(i, d);
     grid[flat(c)].push_back(std::int32_t(i));
   }
-  std::vector<int> count(n, 0);
-  const int reach = cells >= 3 ? 1 : 0;
+  const int reach = cells >= 3 ? 1 : 0;  // fewer than 3 cells: the one cell holds everything
   for (std::size_t i = 0; i < n; ++i) {
-    int base[D];
-    for (int d = 0; d < D; ++d) base[d] = cell_of(i, d);
     int offset[D];
     std::fill(offset, offset + D, -reach);
     while (true) {
       int c[D];
-      for (int d = 0; d < D; ++d) c[d] = (base[d] + offset[d] + cells) % cells;
+      for (int d = 0; d < D; ++d) c[d] = (cell_of(i, d) + offset[d] + cells) % cells;
       for (std::int32_t j : grid[flat(c)]) {
-        if (std::size_t(j) == i) continue;
-        double r2 = 0.0;
+        if (std::size_t(j) <= i) continue;
+        double r[D], r2 = 0.0;
         for (int d = 0; d < D; ++d) {
-          double dx = x[i * D + d] - x[std::size_t(j) * D + d];
-          dx -= box * std::round(dx / box);
-          r2 += dx * dx;
+          r[d] = x[i * D + d] - x[std::size_t(j) * D + d];
+          r[d] -= box * std::round(r[d] / box);
+          r2 += r[d] * r[d];
         }
-        if (r2 < radius * radius) ++count[i];
+        if (r2 < radius * radius) visit(i, std::size_t(j), r, r2);
       }
       int d = 0;
       while (d < D && ++offset[d] > reach) offset[d++] = -reach;
       if (d == D) break;
     }
   }
+}
+
+// Number of other centres within `radius` of each particle.
+template <int D>
+std::vector<int> neighbours_within(const std::vector<double>& x, double box, double radius) {
+  std::vector<int> count(x.size() / D, 0);
+  for_each_close_pair<D>(x, box, radius, [&](std::size_t i, std::size_t j, const double*, double) {
+    ++count[i];
+    ++count[j];
+  });
   return count;
 }
 
@@ -114,44 +122,13 @@ template <int D>
 PairCounts step_pairs(const std::vector<double>& x, const std::vector<double>& v, double box,
                       double width, double phi) {
   PairCounts result;
-  const std::size_t n = x.size() / D;
-  const int cells = std::max(1, int(box / width));
-  const double side = box / cells;
-  std::vector<std::vector<std::int32_t>> grid(std::size_t(std::pow(cells, D)));
-  auto flat_of = [&](std::size_t i) {
-    std::size_t k = 0;
-    for (int d = 0; d < D; ++d)
-      k = k * std::size_t(cells) + std::size_t(std::min(cells - 1, int(x[i * D + d] / side)));
-    return k;
-  };
-  for (std::size_t i = 0; i < n; ++i) grid[flat_of(i)].push_back(std::int32_t(i));
-  for (std::size_t i = 0; i < n; ++i) {
-    int base[D];
-    for (int d = 0; d < D; ++d) base[d] = std::min(cells - 1, int(x[i * D + d] / side));
-    int offset[D];
-    std::fill(offset, offset + D, -1);
-    while (true) {
-      std::size_t k = 0;
-      for (int d = 0; d < D; ++d) k = k * std::size_t(cells) + std::size_t((base[d] + offset[d] + cells) % cells);
-      for (std::int32_t j : grid[k]) {
-        if (std::size_t(j) <= i) continue;
-        double r[D], r2 = 0.0, rv = 0.0;
-        for (int d = 0; d < D; ++d) {
-          r[d] = x[i * D + d] - x[std::size_t(j) * D + d];
-          r[d] -= box * std::round(r[d] / box);
-          r2 += r[d] * r[d];
-        }
-        if (r2 >= width * width) continue;
-        ++result.inside;
-        for (int d = 0; d < D; ++d) rv += r[d] * (v[i * D + d] - v[std::size_t(j) * D + d]);
-        const double vn = rv / std::sqrt(r2);
-        if (phi < 0.0 && 0.25 * vn * vn < -phi) ++result.bound;
-      }
-      int d = 0;
-      while (d < D && ++offset[d] > 1) offset[d++] = -1;
-      if (d == D) break;
-    }
-  }
+  for_each_close_pair<D>(x, box, width, [&](std::size_t i, std::size_t j, const double* r, double r2) {
+    ++result.inside;
+    double rv = 0.0;
+    for (int d = 0; d < D; ++d) rv += r[d] * (v[i * D + d] - v[j * D + d]);
+    const double vn = rv / std::sqrt(r2);
+    if (phi < 0.0 && 0.25 * vn * vn < -phi) ++result.bound;
+  });
   return result;
 }
 
