@@ -27,6 +27,7 @@ add_compile_options(-Wall -Wextra)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(FreecoolDependencies)
+include(FreecoolPython)
 
 add_subdirectory(core)
 add_subdirectory(stability)
@@ -42,3 +43,4 @@ if(FREECOOL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+

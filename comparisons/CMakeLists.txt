@@ -8,6 +8,12 @@ add_library(freecool_comparisons STATIC ${sources})
 target_link_libraries(freecool_comparisons PUBLIC freecool_core
                       PRIVATE freecool_stability freecool::fftw MPI::MPI_CXX
                               tomlplusplus::tomlplusplus)
-# The report scripts run from the source tree (override with $FREECOOL_REPORT_DIR).
-target_compile_definitions(freecool_comparisons PRIVATE
-  FREECOOL_REPORT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/report")
+# The interpreter, and where the report scripts and the Python package are: installed beside
+# the binary, else in the source tree (comparisons/python_environment.hpp).
+set_property(SOURCE python_environment.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+  FREECOOL_PYTHON="${FREECOOL_PYTHON}"
+  FREECOOL_SOURCE_PYTHON_DIR="${PROJECT_SOURCE_DIR}/python"
+  FREECOOL_SOURCE_REPORT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/report"
+  FREECOOL_INSTALL_BINDIR="${CMAKE_INSTALL_BINDIR}"
+  FREECOOL_INSTALL_PYTHONDIR="${FREECOOL_INSTALL_PYTHONDIR}"
+  FREECOOL_INSTALL_REPORTDIR="${FREECOOL_INSTALL_REPORTDIR}")

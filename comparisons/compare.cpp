@@ -17,14 +17,11 @@
 #include "comparisons/comparison_case.hpp"
 #include "comparisons/comparison_file.hpp"
 #include "comparisons/cooling_comparison.hpp"
+#include "comparisons/python_environment.hpp"
 #include "comparisons/stage_runner.hpp"
 #include "comparisons/stored_case.hpp"
 #include "core/run_directory.hpp"
 #include "core/run_lock.hpp"
-
-#ifndef FREECOOL_REPORT_DIR
-#define FREECOOL_REPORT_DIR ""
-#endif
 
 namespace freecool::comparisons {
 
@@ -38,15 +35,13 @@ double smoothing_length_for(int dimension, double number_density, double cell_si
 }
 
 void run_report_script(const std::string& script_name, const std::vector<std::string>& arguments) {
-  std::filesystem::path directory = FREECOOL_REPORT_DIR;
-  if (const char* env = std::getenv("FREECOOL_REPORT_DIR"); env && *env) directory = env;
-  const auto script = directory / script_name;
+  const auto script = report_script_directory() / script_name;
   if (!std::filesystem::exists(script))
     throw std::runtime_error("report script not found: " + script.string() +
                              " (set FREECOOL_REPORT_DIR to comparisons/report/)");
-  std::vector<std::string> argv = {"/usr/bin/python3", script.string()};
-  argv.insert(argv.end(), arguments.begin(), arguments.end());
-  const int status = run_program(argv);
+  std::vector<std::string> script_arguments = {script.string()};
+  script_arguments.insert(script_arguments.end(), arguments.begin(), arguments.end());
+  const int status = run_program(python_command(script_arguments));
   if (status != 0)
     throw std::runtime_error(fmt::format("{} failed with exit status {}", script.string(), status));
 }

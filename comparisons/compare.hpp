@@ -53,7 +53,8 @@ double smoothing_length_for(int dimension, double number_density, double cell_si
                             double particles_per_kernel);
 
 // The report step alone (also used by the sweep for its phase diagrams): runs
-// `/usr/bin/python3 SCRIPT ARGS...`. Script: $FREECOOL_REPORT_SCRIPT or the source tree's.
+// `PYTHON SCRIPT ARGS...` with the interpreter, script folder and freecool Python package of
+// python_environment.hpp.
 void run_report_script(const std::string& script_name, const std::vector<std::string>& arguments);
 
 }  // namespace freecool::comparisons

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Self-contained HTML report of one `freecool compare` run (figures embedded as base64 PNG,
-readable offline). Reads RUN_DIR/{comparison,particles,hydro,theory,stability}.h5 (names of
-docs/interface.md) and writes RUN_DIR/report/index.html.
+readable offline). Reads RUN_DIR/{comparison,particles,stability}.h5 with the freecool Python
+package (freecool.load; names of docs/interface.md) and writes RUN_DIR/report/index.html.
 
 Figures follow the reference paper (Gonzalez, Thornton, Luding): T/T_Haff vs tau, kurtosis vs
 1/Gamma, S(k_min, t) and shear-mode energy (particles vs hydro vs linear theory), cumulative
@@ -9,13 +9,14 @@ cluster-size distributions (plain and normalised by the largest cluster), snapsh
 kinetic energy (blue slow, yellow average, red fast), the state classification over time and
 predicted vs measured onset times.
 
-Usage: /usr/bin/python3 make_report.py RUN_DIR
+Usage: PYTHON make_report.py RUN_DIR   (with the freecool package importable: `freecool compare`
+runs it so; by hand, PYTHONPATH=python/ from the source tree, or an installed freecool)
 """
 import html
 import os
 import sys
 
-import h5py
+import freecool
 import matplotlib
 
 matplotlib.use("Agg")
@@ -29,14 +30,11 @@ ENERGY_COLOURS = LinearSegmentedColormap.from_list("slow_average_fast", ["#1f3fb
 STATE_LEVEL = {"HC": 0, "SS": 1, "SB": 2, "CL": 3}
 
 
-def open_or_none(path):
-    return h5py.File(path, "r") if os.path.exists(path) else None
-
-
 def data(group, name):
+    """A dataset of a freecool.Table as an array, None when absent."""
     if group is None or name not in group:
         return None
-    return np.asarray(group[name][()])
+    return np.asarray(group[name])
 
 
 def positive_log_axis(axis, tau):
@@ -119,7 +117,7 @@ def pick(count, wanted):
 
 def figure_clusters(comparison):
     clusters = comparison["clusters"]
-    names = sorted(k for k in clusters.keys() if k.isdigit())
+    names = sorted(k for k in clusters.groups if k.isdigit())
     fig, axes = plt.subplots(1, 2, figsize=(11, 4))
     colours = plt.cm.viridis(np.linspace(0, 1, max(2, len(pick(len(names), 6)))))
     for colour, index in zip(colours, pick(len(names), 6)):
@@ -139,16 +137,15 @@ def figure_clusters(comparison):
     return embed(fig)
 
 
-def figure_snapshots(particles, dimension, box_side):
-    group = particles["snapshots"]
-    names = sorted(group.keys())
-    chosen = pick(len(names), 4)
+def figure_snapshots(snapshots, dimension):
+    chosen = pick(len(snapshots), 4)
     fig, axes = plt.subplots(1, len(chosen), figsize=(4 * len(chosen), 4.2), squeeze=False)
     norm = LogNorm(vmin=0.1, vmax=10.0)
     for ax, index in zip(axes[0], chosen):
-        g = group[names[index]]
-        position = np.mod(np.asarray(g["position"]), box_side)
-        velocity = np.asarray(g["velocity"])
+        snapshot = snapshots[index]
+        box_side = snapshot.box.side
+        position = np.mod(snapshot.position, box_side)
+        velocity = snapshot.velocity
         energy = (velocity ** 2).sum(axis=1)
         relative = np.clip(energy / max(energy.mean(), 1e-300), 1e-3, 1e3)
         # Marker area ~ one diameter at the figure's scale (2D); small dots for 3D projections.
@@ -159,7 +156,7 @@ def figure_snapshots(particles, dimension, box_side):
         ax.set_aspect("equal")
         ax.set_xticks([])
         ax.set_yticks([])
-        ax.set_title(r"$\tau$ = %.3g, $T_g$ = %.3g" % (g.attrs.get("tau", np.nan), energy.mean() / dimension), fontsize=9)
+        ax.set_title(r"$\tau$ = %.3g, $T_g$ = %.3g" % (snapshot.tau, energy.mean() / dimension), fontsize=9)
     mappable = plt.cm.ScalarMappable(norm=norm, cmap=ENERGY_COLOURS)
     fig.colorbar(mappable, ax=axes[0].tolist(), fraction=0.02, label=r"$v^2 / \langle v^2 \rangle$ (blue slow, yellow average, red fast)")
     if dimension == 3:
@@ -201,13 +198,12 @@ def fmt_tau(value):
 
 
 def main(run_dir):
-    comparison = h5py.File(os.path.join(run_dir, "comparison.h5"), "r")
-    particles = open_or_none(os.path.join(run_dir, "particles.h5"))
-    stability = open_or_none(os.path.join(run_dir, "stability.h5"))
-    case_text = comparison.attrs["case"]
-    case_text = case_text.decode() if isinstance(case_text, bytes) else case_text
-    dimension = int(comparison.attrs["dimension"])
-    box_side = float(comparison.attrs["box_side"])
+    run = freecool.load(run_dir)
+    comparison, particles, stability = run.comparison, run.particles, run.stability
+    if comparison is None:
+        sys.exit("make_report.py: %s holds no comparison.h5" % run_dir)
+    case_text = comparison.case_text
+    dimension = comparison.box.dimension
 
     sections = []
     sections.append(("Cooling: T/T<sub>Haff</sub> vs &tau;", figure_cooling(comparison),
@@ -225,8 +221,8 @@ def main(run_dir):
                      "Linear: the particles' values at &tau; = 0 amplified by exp(2&int;&lambda; dC) of stability/linear.hpp along the mean-field cooling."))
     sections.append(("Cluster-size distributions", figure_clusters(comparison),
                      "Clusters: centres closer than %.3g d (minimum image), connected by union-find." % comparison["clusters"].attrs["contact_distance"]))
-    if particles is not None and "snapshots" in particles:
-        sections.append(("Snapshots coloured by kinetic energy", figure_snapshots(particles, dimension, box_side), ""))
+    if particles is not None and particles.snapshots:
+        sections.append(("Snapshots coloured by kinetic energy", figure_snapshots(particles.snapshots, dimension), ""))
     sections.append(("State classification", figure_classification(comparison),
                      html.escape(comparison["classification"].attrs["rule"])))
 
@@ -237,7 +233,7 @@ def main(run_dir):
              % (rows, html.escape(onset.attrs["definition"])))
     critical = ""
     if stability is not None and "critical" in stability:
-        attrs = stability["critical"].attrs
+        attrs = stability.critical
         items = "".join("<tr><td>%s</td><td>%s</td></tr>" % (html.escape(k), html.escape(str(attrs[k]))) for k in sorted(attrs.keys()))
         critical = "<h2>Stability (stability.h5 /critical)</h2><table>%s</table>" % items
 

@@ -5,15 +5,16 @@
   (2) r-Gamma* plane: the invariant lines Gamma*_c(r) for each given r_c (paper fig. "phase2"),
       with every point's path Gamma*(t) = phi / T_g(t) coloured by its state at that time.
 Writes OUT/phase_diagram_r_phi.png, OUT/phase_diagram_r_gamma.png and OUT/phase_diagram.html
-(figures embedded, readable offline).
+(figures embedded, readable offline). Reads the files with the freecool Python package.
 
-Usage: /usr/bin/python3 phase_diagram.py OUT
+Usage: PYTHON phase_diagram.py OUT   (with the freecool package importable: `freecool sweep`
+runs it so; by hand, PYTHONPATH=python/ from the source tree, or an installed freecool)
 """
 import html
 import os
 import sys
 
-import h5py
+import freecool
 import matplotlib
 
 matplotlib.use("Agg")
@@ -34,7 +35,7 @@ def r_phi_diagram(sweep, out_dir):
     points = sweep["points"]
     r = np.asarray(points["restitution"])
     phi = np.asarray(points["phi"])
-    states = strings(points["dominant_state"][()])
+    states = strings(points["dominant_state"])
     fig, ax = plt.subplots(figsize=(7, 5))
     lines = sweep["lines/r_phi"]
     temperatures = np.asarray(sweep["lines/temperatures"])
@@ -65,8 +66,8 @@ def r_phi_diagram(sweep, out_dir):
 
 def r_gamma_diagram(sweep, out_dir):
     fig, ax = plt.subplots(figsize=(7, 5))
-    group = sweep["lines/r_gamma"] if "lines/r_gamma" in sweep else {}
-    for index, name in enumerate(sorted(group.keys())):
+    group = sweep["lines/r_gamma"].groups if "lines/r_gamma" in sweep else {}
+    for index, name in enumerate(sorted(group)):
         g = group[name]
         colour = LINE_COLOURS[index % len(LINE_COLOURS)]
         for sign in ("shoulder", "well"):
@@ -75,16 +76,16 @@ def r_gamma_diagram(sweep, out_dir):
                         label=r"$r_c$ = %.3g" % g.attrs["critical_restitution"] if sign == "shoulder" else None)
     points = sweep["points"]
     seen = set()
-    for name in strings(points["name"][()]):
-        if name not in points:
+    for name in strings(points["name"]):
+        if name not in points.groups:
             continue
-        g = points[name]
+        g = points.groups[name]
         phi = g.attrs["phi"]
         if phi == 0.0:
             continue  # Gamma* = 0 at every time
         gamma = phi / np.maximum(np.asarray(g["granular_temperature"]), 1e-300)
         r = np.full_like(gamma, g.attrs["restitution"])
-        labels = strings(g["state"][()])
+        labels = strings(g["state"])
         ax.plot(r, gamma, color="#bbbbbb", lw=0.8, zorder=1)
         for state, (marker, colour) in STATE_STYLE.items():
             chosen = [i for i, s in enumerate(labels) if s == state]
@@ -111,23 +112,23 @@ def overlays(sweep, out_dir):
     points = sweep["points"]
     fig, axes = plt.subplots(1, 2, figsize=(12, 4.5))
     drawn = 0
-    for index, name in enumerate(strings(points["name"][()])):
+    for index, name in enumerate(strings(points["name"])):
         path = os.path.join(out_dir, "points", name, "comparison.h5")
-        if name not in points or not os.path.exists(path):
+        if name not in points.groups or not os.path.exists(path):
             continue
-        with h5py.File(path, "r") as comparison:
-            colour = plt.cm.tab10(index % 10)
-            cooling = comparison["cooling"]
-            tau, q = np.asarray(cooling["particles_tau"]), np.asarray(cooling["particles_q_haff"])
-            keep = tau > 0
-            axes[0].plot(tau[keep], q[keep], ".-", ms=3, color=colour, label=point_label(points[name]))
-            ttau, tq = np.asarray(cooling["theory_tau"]), np.asarray(cooling["theory_q_haff"])
-            axes[0].plot(ttau[ttau > 0], tq[ttau > 0], "--", lw=0.8, color=colour)
-            kurtosis = comparison["kurtosis"]
-            if "inverse_gamma" in kurtosis and "speed" in kurtosis:
-                x, y = np.asarray(kurtosis["inverse_gamma"]), np.asarray(kurtosis["speed"])
-                axes[1].plot(x[x > 0], y[x > 0], ".-", ms=3, color=colour, label=point_label(points[name]))
-            drawn += 1
+        comparison = freecool.read_result(path)
+        colour = plt.cm.tab10(index % 10)
+        cooling = comparison.cooling
+        tau, q = np.asarray(cooling["particles_tau"]), np.asarray(cooling["particles_q_haff"])
+        keep = tau > 0
+        axes[0].plot(tau[keep], q[keep], ".-", ms=3, color=colour, label=point_label(points.groups[name]))
+        ttau, tq = np.asarray(cooling["theory_tau"]), np.asarray(cooling["theory_q_haff"])
+        axes[0].plot(ttau[ttau > 0], tq[ttau > 0], "--", lw=0.8, color=colour)
+        kurtosis = comparison.kurtosis
+        if "inverse_gamma" in kurtosis and "speed" in kurtosis:
+            x, y = np.asarray(kurtosis["inverse_gamma"]), np.asarray(kurtosis["speed"])
+            axes[1].plot(x[x > 0], y[x > 0], ".-", ms=3, color=colour, label=point_label(points.groups[name]))
+        drawn += 1
     if drawn == 0:
         plt.close(fig)
         return ""
@@ -145,15 +146,14 @@ def overlays(sweep, out_dir):
 
 
 def main(out_dir):
-    sweep = h5py.File(os.path.join(out_dir, "sweep.h5"), "r")
+    sweep = freecool.read_result(os.path.join(out_dir, "sweep.h5"))
     first = r_phi_diagram(sweep, out_dir)
     second = r_gamma_diagram(sweep, out_dir)
     third = overlays(sweep, out_dir)
     points = sweep["points"]
     rows = "".join("<tr><td>%s</td><td>%.4g</td><td>%.4g</td><td>%s</td></tr>" % (html.escape(n), r, p, s)
-                   for n, r, p, s in zip(strings(points["name"][()]), points["restitution"], points["phi"], strings(points["dominant_state"][()])))
-    text = sweep.attrs["case"]
-    text = text.decode() if isinstance(text, bytes) else text
+                   for n, r, p, s in zip(strings(points["name"]), points["restitution"], points["phi"], strings(points["dominant_state"])))
+    text = sweep.case_text
     page = ("<!DOCTYPE html><html><head><meta charset='utf-8'><title>freecool phase diagram</title><style>"
             "body{font-family:sans-serif;max-width:1000px;margin:auto}table{border-collapse:collapse}td,th{border:1px solid #bbb;padding:2px 6px}"
             "img{max-width:100%%}</style></head><body><h1>Phase diagrams</h1>"
