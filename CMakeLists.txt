@@ -35,6 +35,7 @@ add_subdirectory(particles)
 add_subdirectory(hydro)
 add_subdirectory(comparisons)
 add_subdirectory(apps)
+add_subdirectory(python)
 if(FREECOOL_BUILD_BENCH)
   add_subdirectory(bench)
   add_subdirectory(tools)
@@ -44,3 +45,6 @@ if(FREECOOL_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
+# `cmake --install build --prefix PREFIX`: bin/freecool, the report scripts in
+# share/freecool/report (apps/, comparisons/), the Python package (python/), and these.
+install(FILES README.md CITATION.cff LICENSE CHANGELOG.md DESTINATION ${CMAKE_INSTALL_DOCDIR})

@@ -13,3 +13,4 @@ add_executable(freecool main.cpp common.cpp ${FREECOOL_COMMAND_SOURCES})
 target_include_directories(freecool PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(freecool PRIVATE freecool_core freecool_stability freecool_particles
                                        freecool_hydro freecool_comparisons CLI11::CLI11 fmt::fmt)
+install(TARGETS freecool RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
