@@ -17,6 +17,9 @@ packages=(
   libtomlplusplus-dev libcli11-dev libfmt-dev  # case files, command line, formatting
   libgtest-dev libexpat1-dev                   # tests (expat parses the XDMF written)
   python3-matplotlib python3-h5py              # report figures (/usr/bin/python3)
+  python3-numpy python3-setuptools python3-gsd # the Python package (python/), GSD export
+  python3-pytest python3-yaml                  # its tests (pytest, CITATION.cff)
+  python3-mdanalysis                           # tests: MDAnalysis opens the GSD export
 )
 missing=()
 for package in "${packages[@]}"; do

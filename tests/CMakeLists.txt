@@ -24,3 +24,4 @@ target_link_libraries(freecool_fail_writes PRIVATE ${CMAKE_DL_LIBS})
 foreach(module core cli stability particles hydro comparisons)
   add_subdirectory(${module})
 endforeach()
+add_subdirectory(python)  # pytest suites of the Python package
