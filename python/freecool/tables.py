@@ -38,10 +38,11 @@ class Table(Mapping):
     """Named numpy arrays of one HDF5 group. `table["tau"]` or `table.tau` is a dataset,
     `table.attrs` the group's attributes, `table.dataset_attrs["tau"]` a dataset's own
     attributes (its description or units), `table.groups` the subgroups (Tables too);
-    `table["a/b"]` reaches into subgroups."""
+    `table["a/b"]` reaches into subgroups, and `table.path` is the group's path in the file.
+    Attribute access works for every name that is not one of these or a Mapping method."""
 
-    def __init__(self, name, arrays=None, attrs=None, dataset_attrs=None, groups=None):
-        self.name = name
+    def __init__(self, path, arrays=None, attrs=None, dataset_attrs=None, groups=None):
+        self.path = path
         self._arrays = dict(arrays or {})
         self.attrs = dict(attrs or {})
         self.dataset_attrs = dict(dataset_attrs or {})
@@ -54,9 +55,9 @@ class Table(Mapping):
                 return self._arrays[head]
             if head in self.groups:
                 return self.groups[head]
-            raise KeyError("%s has no dataset or group %r (it has: %s)" % (self.name or "/", key, ", ".join(self.names()) or "nothing"))
+            raise KeyError("%s has no dataset or group %r (it has: %s)" % (self.path or "/", key, ", ".join(self.names()) or "nothing"))
         if head not in self.groups:
-            raise KeyError("%s has no group %r (groups: %s)" % (self.name or "/", head, ", ".join(sorted(self.groups)) or "none"))
+            raise KeyError("%s has no group %r (groups: %s)" % (self.path or "/", head, ", ".join(sorted(self.groups)) or "none"))
         return self.groups[head][rest]
 
     def __getattr__(self, key):
@@ -87,7 +88,7 @@ class Table(Mapping):
         return sorted(self._arrays) + sorted(g + "/" for g in self.groups)
 
     def __repr__(self):
-        return "Table(%r: %s)" % (self.name or "/", ", ".join(self.names()))
+        return "Table(%r: %s)" % (self.path or "/", ", ".join(self.names()))
 
 
 def read_table(group, skip=()):

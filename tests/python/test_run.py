@@ -60,6 +60,7 @@ def test_sweep_runs_points_and_draws_the_phase_diagrams(tiny_case, tmp_path):
     run = freecool.run(sweep_file, out=tmp_path / "sweep", subcommand="sweep")
     sweep = run.sweep
     assert len(sweep.point_names) == 2
+    assert list(sweep.points.name) == sweep.point_names  # a dataset, also by attribute
     np.testing.assert_allclose(sorted(sweep.points["phi"]), [-1e-3, 0.0])
     assert set(sweep.points["dominant_state"]) <= {"HC", "CL", "SS", "SB"}
     assert sweep.case["restitution"] == [0.8]  # the sweep file
