@@ -4,7 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 table=$(./build/apps/freecool keys --markdown)
-/usr/bin/python3 - "$table" <<'PY'
+"${FREECOOL_PYTHON:-/usr/bin/python3}" - "$table" <<'PY'
 import sys
 path = "docs/interface.md"
 text = open(path).read()
