@@ -46,5 +46,7 @@ if(FREECOOL_BUILD_TESTS)
 endif()
 
 # `cmake --install build --prefix PREFIX`: bin/freecool, the report scripts in
-# share/freecool/report (apps/, comparisons/), the Python package (python/), and these.
+# share/freecool/report (apps/, comparisons/), the Python package (python/), and these
+# documents (the README's links to docs/ hold in share/doc/freecool).
 install(FILES README.md CITATION.cff LICENSE CHANGELOG.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs FILES_MATCHING PATTERN "*.md")

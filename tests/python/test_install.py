@@ -40,7 +40,8 @@ def test_install_puts_binary_scripts_package_and_citation_under_the_prefix(prefi
         assert (prefix / "share" / "freecool" / "report" / script).is_file()
     package = prefix / PYTHON_DIR / "freecool"
     assert sorted(p.name for p in package.glob("*.py")) == sorted(p.name for p in (SOURCE_DIR / "python" / "freecool").glob("*.py"))
-    assert (prefix / "share" / "doc" / "freecool" / "CITATION.cff").is_file()
+    for document in ("README.md", "CITATION.cff", "LICENSE", "docs/python.md", "docs/interface.md"):
+        assert (prefix / "share" / "doc" / "freecool" / document).is_file(), document
 
 
 def test_the_installed_package_imports_with_pythonpath(prefix, compare_run, tmp_path):
