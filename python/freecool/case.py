@@ -1,19 +1,13 @@
 """The case a result file was made from: every freecool result file stores the complete case
 (defaults filled in, overrides applied) as TOML text in its root attribute `case`."""
-try:
-    import tomllib
-except ModuleNotFoundError:  # Python < 3.11
-    tomllib = None
+import tomllib
 
 from .box import Box
 
 
 def parse_case(text):
-    """The case text as nested dicts ({"system": {"particles": ...}, ...}); None when the
-    interpreter cannot parse TOML (Python < 3.11 has no tomllib)."""
-    if tomllib is None or not text:
-        return None
-    return tomllib.loads(text)
+    """The case text as nested dicts ({"system": {"particles": ...}, ...}); None for no text."""
+    return tomllib.loads(text) if text else None
 
 
 def case_box(case):
