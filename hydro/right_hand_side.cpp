@@ -32,14 +32,26 @@ RightHandSide::~RightHandSide() { VecDestroy(&U_local_); }
 PetscErrorCode RightHandSide::callback(TS, PetscReal, Vec U, Vec F, void* context) {
   auto* rhs = static_cast<RightHandSide*>(context);
   try {
-    rhs->evaluate(U, F);
+    rhs->evaluate(U, F, rhs->ts_terms_);
   } catch (const std::exception& error) {
     SETERRQ(PETSC_COMM_SELF, PETSC_ERR_LIB, "freecool hydro right-hand side: %s", error.what());
   }
   return 0;
 }
 
-void RightHandSide::evaluate(Vec U, Vec F) {
+PetscErrorCode RightHandSide::implicit_callback(TS, PetscReal, Vec U, Vec U_t, Vec F,
+                                                void* context) {
+  auto* rhs = static_cast<RightHandSide*>(context);
+  try {
+    rhs->evaluate(U, F, Terms::parabolic);
+    check(VecAYPX(F, -1.0, U_t), "VecAYPX");
+  } catch (const std::exception& error) {
+    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_LIB, "freecool hydro implicit function: %s", error.what());
+  }
+  return 0;
+}
+
+void RightHandSide::evaluate(Vec U, Vec F, Terms terms) {
   ++evaluations_;
   check(DMGlobalToLocalBegin(grid_.dm(), U, INSERT_VALUES, U_local_), "DMGlobalToLocalBegin");
   check(DMGlobalToLocalEnd(grid_.dm(), U, INSERT_VALUES, U_local_), "DMGlobalToLocalEnd");
@@ -47,7 +59,12 @@ void RightHandSide::evaluate(Vec U, Vec F) {
   PetscScalar* f;
   check(VecZeroEntries(F), "VecZeroEntries");
   check(VecGetArray(F, &f), "VecGetArray");
-  for (int a = 0; a < grid_.dimension(); ++a) add_flux_divergence(a, f);
+  for (int a = 0; a < grid_.dimension(); ++a) add_flux_divergence(a, terms, f);
+  if (terms != Terms::parabolic) add_sink(f);
+  check(VecRestoreArray(F, &f), "VecRestoreArray");
+}
+
+void RightHandSide::add_sink(PetscScalar* f) const {
   // The sink of physics.md 5, I = (D/2) n zeta T psi(|phi|/T), cell by cell.
   const int dof = grid_.dof();
   const int* xs = grid_.owned_begin();
@@ -56,7 +73,6 @@ void RightHandSide::evaluate(Vec U, Vec F) {
     for (int j = xs[1]; j < xs[1] + xm[1]; ++j)
       for (int i = xs[0]; i < xs[0] + xm[0]; ++i)
         f[grid_.owned_index(i, j, k) * dof + dof - 1] -= cells_[grid_.ghost_index(i, j, k)].sink;
-  check(VecRestoreArray(F, &f), "VecRestoreArray");
 }
 
 void RightHandSide::fill_cell_states() {
@@ -82,7 +98,15 @@ void RightHandSide::fill_cell_states() {
 }
 
 void RightHandSide::face_flux(int a, std::size_t L, std::size_t R, double inverse_h,
-                              double* flux) const {
+                              Terms terms, double* flux) const {
+  if (terms == Terms::parabolic)
+    std::fill(flux, flux + max_dof, 0.0);
+  else
+    euler_flux(a, L, R, flux);
+  if (terms != Terms::hyperbolic) add_dissipative_flux(a, L, R, inverse_h, flux);
+}
+
+void RightHandSide::euler_flux(int a, std::size_t L, std::size_t R, double* flux) const {
   const int dimension = grid_.dimension();
   const auto stride = grid_.ghost_stride();
   const int nw = dimension + 2;  // reconstructed: n, u_1..u_D, T
@@ -109,6 +133,14 @@ void RightHandSide::face_flux(int a, std::size_t L, std::size_t R, double invers
   }
   gas_.riemann_flux(a, scheme_.riemann, wL[0], &wL[1], wL[nw - 1], wR[0], &wR[1], wR[nw - 1],
                     flux);
+}
+
+void RightHandSide::add_dissipative_flux(int a, std::size_t L, std::size_t R, double inverse_h,
+                                         double* flux) const {
+  const int dimension = grid_.dimension();
+  const auto stride = grid_.ghost_stride();
+  const CellState& cL = cells_[L];
+  const CellState& cR = cells_[R];
   // Second-order central gradients at the face: normal from the two cells, transverse from
   // the mean of the two cells' central differences.
   double grad_u[max_dimension][max_dimension] = {};
@@ -132,7 +164,7 @@ void RightHandSide::face_flux(int a, std::size_t L, std::size_t R, double invers
                             0.5 * (cL.kappa + cR.kappa), 0.5 * (cL.mu_q + cR.mu_q), flux);
 }
 
-void RightHandSide::add_flux_divergence(int a, PetscScalar* f) const {
+void RightHandSide::add_flux_divergence(int a, Terms terms, PetscScalar* f) const {
   const int dof = grid_.dof();
   const int* xs = grid_.owned_begin();
   const int* xm = grid_.owned_size();
@@ -146,7 +178,7 @@ void RightHandSide::add_flux_divergence(int a, PetscScalar* f) const {
       for (int i = xs[0]; i < upper[0]; ++i) {
         const std::size_t R = grid_.ghost_index(i, j, k), L = R - stride[a];
         double flux[max_dof];
-        face_flux(a, L, R, inverse_h, flux);
+        face_flux(a, L, R, inverse_h, terms, flux);
         // The face feeds its two cells, where they are owned by this rank.
         const int along = a == 0 ? i : (a == 1 ? j : k);
         if (along < xs[a] + xm[a]) {

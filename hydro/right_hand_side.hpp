@@ -22,6 +22,11 @@ struct FluxScheme {
 // Throws InputError for an unknown name.
 FluxScheme flux_scheme_from_options();
 
+// Which terms of dU/dt an evaluation includes. `all` is the whole right-hand side;
+// `hyperbolic` the Euler fluxes and the sink; `parabolic` the viscous and heat fluxes (the
+// part a super-time-stepping or implicit integrator takes on its own).
+enum class Terms { all, hyperbolic, parabolic };
+
 class RightHandSide {
  public:
   RightHandSide(const Grid& grid, const GranularGas& gas, FluxScheme scheme);
@@ -32,9 +37,14 @@ class RightHandSide {
   // F = dU/dt for the global vector U (collective: fills the ghost cells). A cell that is no
   // admissible state (in a stage, or a ghost) sets domain_error() and is replaced by a
   // harmless state, so that nothing produces NaN; the caller retries the step.
-  void evaluate(Vec U, Vec F);
-  // The TS right-hand side function; context is the RightHandSide.
+  void evaluate(Vec U, Vec F, Terms terms = Terms::all);
+  // The TS right-hand side function (the terms of set_ts_terms); context is the RightHandSide.
   static PetscErrorCode callback(TS ts, PetscReal t, Vec U, Vec F, void* context);
+  // The TS implicit function F = U_t - P(U) of the parabolic terms P (IMEX).
+  static PetscErrorCode implicit_callback(TS ts, PetscReal t, Vec U, Vec U_t, Vec F,
+                                          void* context);
+  // The terms the TS callback evaluates (all, unless the parabolic part is integrated apart).
+  void set_ts_terms(Terms terms) { ts_terms_ = terms; }
 
   bool domain_error() const { return domain_error_; }
   void clear_domain_error() { domain_error_ = false; }
@@ -44,9 +54,17 @@ class RightHandSide {
   // Primitive states and coefficients of every ghosted cell from the local vector.
   void fill_cell_states();
   // The flux along a through the face between ghosted cells L and R (= L + stride along a).
-  void face_flux(int a, std::size_t L, std::size_t R, double inverse_h, double* flux) const;
+  void face_flux(int a, std::size_t L, std::size_t R, double inverse_h, Terms terms,
+                 double* flux) const;
+  // The Euler (Riemann) flux of the limited face states.
+  void euler_flux(int a, std::size_t L, std::size_t R, double* flux) const;
+  // Adds the viscous and heat flux of central face gradients.
+  void add_dissipative_flux(int a, std::size_t L, std::size_t R, double inverse_h,
+                            double* flux) const;
   // Adds the divergence of the fluxes along a to the owned cells of f.
-  void add_flux_divergence(int a, PetscScalar* f) const;
+  void add_flux_divergence(int a, Terms terms, PetscScalar* f) const;
+  // Subtracts the sink I of every owned cell from the energy entry of f.
+  void add_sink(PetscScalar* f) const;
 
   const Grid& grid_;
   const GranularGas& gas_;
@@ -54,6 +72,7 @@ class RightHandSide {
   Vec U_local_ = nullptr;
   std::vector<CellState> cells_;  // ghosted primitive states
   bool domain_error_ = false;
+  Terms ts_terms_ = Terms::all;
   std::int64_t evaluations_ = 0;
 };
 
