@@ -272,7 +272,7 @@ void Solver::start() {
   const Inspection first = stepper_.inspect(stepper_.solution(), false, nullptr, false);
   if (!first.admissible) throw InputError(inadmissible_start_message(run_case_));
   StepState& s = stepper_.state();
-  s.max_rate = first.max_rate;
+  stepper_.take_rates(first);
   if (!options_.resume) s.sink_total = first.sink_total;
   s.mean_temperature = first.mean_temperature;
   if (!options_.resume) {
@@ -354,6 +354,7 @@ void Solver::write_results(const std::string& stop_reason) {
   const StepState& s = stepper_.state();
   SolverReport report;
   report.ts_type = stepper_.ts_type();
+  report.diffusion = to_string(stepper_.diffusion());
   report.limiter = to_string(scheme_.limiter);
   report.riemann_solver = to_string(scheme_.riemann);
   report.steps = s.steps;

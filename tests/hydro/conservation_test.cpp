@@ -2,18 +2,21 @@
 // with periodic boundaries the particle number and the momentum are conserved to round-off;
 // the energy changes only by the sink I, so E(t) + integral of I dt = E(0) (to the accuracy
 // of the trapezoid quadrature of the sink, which must converge at second order in dt), and an
-// elastic gas (r = 1, where I = 0) keeps its energy to round-off. 2D and 3D, random start.
+// elastic gas (r = 1, where I = 0) keeps its energy to round-off. 2D and 3D, random start,
+// with the viscous and heat fluxes inside the explicit step, split off as RKL2 super-steps, and
+// implicit in an IMEX step.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <string>
+#include <tuple>
 
 #include "hydro_test_support.hpp"
 
 namespace freecool::hydro {
 namespace {
 
-Summary run_random(int dimension, double restitution, double cfl) {
+Summary run_random(int dimension, double restitution, double cfl, const std::string& diffusion) {
   std::vector<std::string> keys = {
       "system.dimension=" + std::to_string(dimension), "system.particles=2000",
       "system.restitution=" + std::to_string(restitution), "hydro.initial=random",
@@ -23,14 +26,16 @@ Summary run_random(int dimension, double restitution, double cfl) {
     keys.push_back("run.stop_tau=1");
   else
     keys.push_back("run.stop_collisions_per_particle=5");
-  return run_hydro(testing::make_case(keys), testing::quiet_options());
+  auto options = testing::quiet_options();
+  options.petsc_args = {"-hydro_diffusion", diffusion};
+  return run_hydro(testing::make_case(keys), options);
 }
 
-class Conservation : public ::testing::TestWithParam<int> {};
+class Conservation : public ::testing::TestWithParam<std::tuple<int, std::string>> {};
 
 TEST_P(Conservation, ParticlesAndMomentumToRoundOffEnergyBudgetCloses) {
-  const int dimension = GetParam();
-  const auto coarse = run_random(dimension, 0.9, 0.4);
+  const auto [dimension, diffusion] = GetParam();
+  const auto coarse = run_random(dimension, 0.9, 0.4, diffusion);
   const auto& s = coarse.timeseries;
   ASSERT_GT(s.size(), 10u);
   const double particles = s.particles.front();
@@ -51,17 +56,18 @@ TEST_P(Conservation, ParticlesAndMomentumToRoundOffEnergyBudgetCloses) {
   const double lost = s.total_energy.front() - s.total_energy.back();
   EXPECT_GT(lost, 0.5 * s.total_energy.front());  // tau = 1: T falls to ~1/4
   const double coarse_residual = residual(s);
-  EXPECT_LT(coarse_residual, 1e-4 * lost);
+  // The stated tolerance at the default hydro.cfl (hydro/README.md): 5e-4 of the energy lost.
+  EXPECT_LT(coarse_residual, 5e-4 * lost);
   // The residual is the quadrature error, O(dt^2): half the step, a quarter of the residual.
-  const auto fine = run_random(dimension, 0.9, 0.2);
+  const auto fine = run_random(dimension, 0.9, 0.2, diffusion);
   const double fine_residual = residual(fine.timeseries);
   EXPECT_LT(fine_residual, 0.3 * coarse_residual)
       << "coarse " << coarse_residual << ", fine " << fine_residual;
 }
 
 TEST_P(Conservation, ElasticGasKeepsItsEnergyToRoundOff) {
-  const int dimension = GetParam();
-  const auto summary = run_random(dimension, 1.0, 0.4);
+  const auto [dimension, diffusion] = GetParam();
+  const auto summary = run_random(dimension, 1.0, 0.4, diffusion);
   const auto& s = summary.timeseries;
   ASSERT_GT(s.size(), 10u);
   for (std::size_t i = 0; i < s.size(); ++i) {
@@ -72,8 +78,13 @@ TEST_P(Conservation, ElasticGasKeepsItsEnergyToRoundOff) {
   EXPECT_LT(s.flow_kinetic_energy.back(), 0.5 * s.flow_kinetic_energy.front());
 }
 
-INSTANTIATE_TEST_SUITE_P(Hydro, Conservation, ::testing::Values(2, 3),
-                         [](const auto& info) { return std::to_string(info.param) + "D"; });
+INSTANTIATE_TEST_SUITE_P(Hydro, Conservation,
+                         ::testing::Combine(::testing::Values(2, 3),
+                                            ::testing::Values("explicit", "rkl2", "imex")),
+                         [](const auto& info) {
+                           return std::to_string(std::get<0>(info.param)) + "D_" +
+                                  std::get<1>(info.param);
+                         });
 
 }  // namespace
 }  // namespace freecool::hydro

@@ -4,7 +4,8 @@
 //    eta = eta0 [1/g + 2 nu + (1 + 8/pi) nu^2 g] written out here;
 //  - a sound wave started as a density wave, against exp(M s) of the stability module's
 //    longitudinal matrix (stability/linear.hpp, built independently of hydro/).
-// The error at cells 16, 32, 64 along x must fall at about second order (observed order > 1.8).
+// The error at cells 16, 32, 64 along x must fall at about second order (observed order > 1.8),
+// with the viscous and heat fluxes in the explicit step, as RKL2 super-steps and implicit (IMEX).
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
@@ -43,7 +44,12 @@ double observed_order(double coarse_error, double fine_error) {
   return std::log2(coarse_error / fine_error);
 }
 
-TEST(GridConvergence, DecayingShearWaveIsSecondOrder) {
+class GridConvergence : public ::testing::TestWithParam<std::string> {
+ protected:
+  std::vector<std::string> petsc() const { return {"-hydro_diffusion", GetParam()}; }
+};
+
+TEST_P(GridConvergence, DecayingShearWaveIsSecondOrder) {
   const Case run_case = elastic_mode_case("shear");
   const double L = run_case.box_side();
   const double k = 2.0 * std::numbers::pi / L;
@@ -54,7 +60,7 @@ TEST(GridConvergence, DecayingShearWaveIsSecondOrder) {
   std::vector<double> errors;
   double decay = 0.0;
   for (int cells : {16, 32, 64}) {
-    const auto summary = run_on_grid(run_case, cells, {});
+    const auto summary = run_on_grid(run_case, cells, petsc());
     const auto& f = summary.final_fields;
     const double t = summary.time;
     decay = std::exp(-eta * k * k * t / n);
@@ -79,7 +85,7 @@ TEST(GridConvergence, DecayingShearWaveIsSecondOrder) {
       << errors[0] << " " << errors[1] << " " << errors[2];
 }
 
-TEST(GridConvergence, SoundWaveIsSecondOrder) {
+TEST_P(GridConvergence, SoundWaveIsSecondOrder) {
   const Case run_case = elastic_mode_case("density");
   const double L = run_case.box_side();
   const double k = 2.0 * std::numbers::pi / L;
@@ -96,7 +102,7 @@ TEST(GridConvergence, SoundWaveIsSecondOrder) {
   ASSERT_GT(std::abs(lambda.imag().maxCoeff()), 1e-3);
   std::vector<double> errors;
   for (int cells : {16, 32, 64}) {
-    const auto summary = run_on_grid(run_case, cells, {});
+    const auto summary = run_on_grid(run_case, cells, petsc());
     const auto& f = summary.final_fields;
     // s = collisions per particle = omega_E(T0) t (T stays T0 to O(A^2) in an elastic gas).
     const double s = summary.time * coefficients.collision_frequency;
@@ -126,6 +132,9 @@ TEST(GridConvergence, SoundWaveIsSecondOrder) {
   EXPECT_GT(observed_order(errors[1], errors[2]), 1.8)
       << errors[0] << " " << errors[1] << " " << errors[2];
 }
+
+INSTANTIATE_TEST_SUITE_P(Hydro, GridConvergence, ::testing::Values("explicit", "rkl2", "imex"),
+                         [](const auto& info) { return info.param; });
 
 }  // namespace
 }  // namespace freecool::hydro

@@ -57,7 +57,7 @@ struct ModeRun {
 
 // Runs a single mode until s_end collisions per particle, sampled evenly in s.
 ModeRun run_mode(const std::string& mode, double r, double s_end, double temperature_ratio,
-                 double velocity_ratio) {
+                 double velocity_ratio, const std::string& diffusion) {
   const double tau_end = std::expm1(s_end * (1.0 - r * r) / (2.0 * dimension));
   const Case run_case = testing::make_case(
       {"system.restitution=" + std::to_string(r), "hydro.initial=mode", "hydro.mode=" + mode,
@@ -65,6 +65,7 @@ ModeRun run_mode(const std::string& mode, double r, double s_end, double tempera
        "output.samples_per_decade=2"});
   auto options = testing::quiet_options();
   options.cells = {64, 4, 0};
+  options.petsc_args = {"-hydro_diffusion", diffusion};
   options.mode_temperature_ratio = temperature_ratio;
   options.mode_velocity_ratio = velocity_ratio;
   for (int q = 1; q <= 40; ++q)
@@ -86,18 +87,23 @@ ModeRun run_mode(const std::string& mode, double r, double s_end, double tempera
 struct ModeCase {
   double restitution;
   bool grows;
+  std::string diffusion;  // -hydro_diffusion
 };
+
+std::string mode_case_name(const ::testing::TestParamInfo<ModeCase>& info) {
+  return std::string(info.param.grows ? "Grows_" : "Decays_") + info.param.diffusion;
+}
 
 class ShearMode : public ::testing::TestWithParam<ModeCase> {};
 
 TEST_P(ShearMode, RateMatchesStabilityEigenvalueWithinTwoPercent) {
-  const auto [r, grows] = GetParam();
+  const auto [r, grows, diffusion] = GetParam();
   const double L = kinetic::box_side(dimension, 6400, nu0);
   const double k = 2.0 * std::numbers::pi / L;
   const auto expected = stability::mode_eigenvalues(dimension, nu0, r, 0.0, 1.0, k);
   ASSERT_EQ(expected.shear > 0.0, grows) << "the case is on the wrong side of k_perp";
   const double s_end = 3.0 / std::abs(expected.shear);  // e^3 growth or decay
-  const auto run = run_mode("shear", r, s_end, 0.0, 0.0);
+  const auto run = run_mode("shear", r, s_end, 0.0, 0.0, diffusion);
   ASSERT_GT(run.s.size(), 20u);
   const double measured = slope(run.s, run.log_amplitude);
   std::printf("shear mode r = %.3f: hydro %.6e, stability %.6e per collision\n", r, measured,
@@ -106,13 +112,18 @@ TEST_P(ShearMode, RateMatchesStabilityEigenvalueWithinTwoPercent) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Hydro, ShearMode,
-                         ::testing::Values(ModeCase{0.9, true}, ModeCase{0.995, false}),
-                         [](const auto& info) { return info.param.grows ? "Grows" : "Decays"; });
+                         ::testing::Values(ModeCase{0.9, true, "explicit"},
+                                           ModeCase{0.995, false, "explicit"},
+                                           ModeCase{0.9, true, "rkl2"},
+                                           ModeCase{0.995, false, "rkl2"},
+                                           ModeCase{0.9, true, "imex"},
+                                           ModeCase{0.995, false, "imex"}),
+                         mode_case_name);
 
 class HeatMode : public ::testing::TestWithParam<ModeCase> {};
 
 TEST_P(HeatMode, RateMatchesStabilityEigenvalueWithinTwoPercent) {
-  const auto [r, grows] = GetParam();
+  const auto [r, grows, diffusion] = GetParam();
   const double L = kinetic::box_side(dimension, 6400, nu0);
   const double k = 2.0 * std::numbers::pi / L;
   stability::BaseState base;
@@ -136,7 +147,8 @@ TEST_P(HeatMode, RateMatchesStabilityEigenvalueWithinTwoPercent) {
   // Start on the eigenvector: rho = A cos kx, theta = (theta/rho) A cos kx,
   // u_x = -(v/rho) A sin kx (w_par = i sqrt(T) v).
   const double s_end = 3.0 / std::abs(lambda);
-  const auto run = run_mode("density", r, s_end, vector[1] / vector[0], -vector[2] / vector[0]);
+  const auto run = run_mode("density", r, s_end, vector[1] / vector[0], -vector[2] / vector[0],
+                            diffusion);
   ASSERT_GT(run.s.size(), 20u);
   const double measured = slope(run.s, run.log_amplitude);
   std::printf("heat mode r = %.3f: hydro %.6e, stability %.6e per collision\n", r, measured,
@@ -145,8 +157,13 @@ TEST_P(HeatMode, RateMatchesStabilityEigenvalueWithinTwoPercent) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Hydro, HeatMode,
-                         ::testing::Values(ModeCase{0.9, true}, ModeCase{0.99, false}),
-                         [](const auto& info) { return info.param.grows ? "Grows" : "Decays"; });
+                         ::testing::Values(ModeCase{0.9, true, "explicit"},
+                                           ModeCase{0.99, false, "explicit"},
+                                           ModeCase{0.9, true, "rkl2"},
+                                           ModeCase{0.99, false, "rkl2"},
+                                           ModeCase{0.9, true, "imex"},
+                                           ModeCase{0.99, false, "imex"}),
+                         mode_case_name);
 
 class ShearModeWithPotential : public ::testing::TestWithParam<double> {};
 
