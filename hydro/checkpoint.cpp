@@ -26,7 +26,7 @@ namespace freecool::hydro {
 namespace {
 
 // Version of the checkpoint's content (the named scalars and the sealing below).
-constexpr std::int64_t checkpoint_format = 2;
+constexpr std::int64_t checkpoint_format = 3;  // 3: D + 3 dofs (the internal energy)
 
 // The seal after the HDF5 bytes (HDF5 ignores bytes past its end of file): an 8-byte tag and
 // the CRC-32C of every byte before the seal (4 bytes, little endian). Checked before HDF5
@@ -180,7 +180,7 @@ Checkpoint read_checkpoint(const std::filesystem::path& path, const Case& run_ca
       int(saved_cells[1]) != cells[1] || int(saved_cells[2]) != cells[2])
     throw InputError(fmt::format("--resume: checkpoint {} has another grid", path.string()));
   const std::size_t dofs = std::size_t(cells[0]) * std::size_t(cells[1]) *
-                           std::size_t(cells[2]) * std::size_t(run_case.system.dimension + 2);
+                           std::size_t(cells[2]) * std::size_t(run_case.system.dimension + 3);
   if (checkpoint.state.size() != dofs)
     throw InputError(corrupt(path, fmt::format("state has {} values, the grid needs {}",
                                                checkpoint.state.size(), dofs)));

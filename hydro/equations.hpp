@@ -2,7 +2,11 @@
 // equation of state and transport coefficients (from core/transport, shared with stability/),
 // the Euler flux with an HLL or Rusanov Riemann solver, the limited MUSCL slopes, and the
 // Navier-Stokes stress and heat flux. Pure functions of cell values: no PETSc, no grid.
-// Units d = m = 1. Conserved: U = (n, n u_1..n u_D, E), E = n|u|^2/2 + (D/2) n T.
+// Units d = m = 1. Conserved: U = (n, n u_1..n u_D, E, e), E = n|u|^2/2 + (D/2) n T, and the
+// internal energy e = (D/2) n T carried beside E (dual energy; Bryan et al., ApJ 452, 715
+// (1995)): T comes from E - n|u|^2/2 where that difference holds more than a fraction
+// dual_energy_switch of E, and from e in cold supersonic flow, where the difference of two
+// nearly equal numbers would leave no significant digits.
 #pragma once
 
 #include <algorithm>
@@ -15,7 +19,10 @@
 namespace freecool::hydro {
 
 inline constexpr int max_dimension = 3;
-inline constexpr int max_dof = max_dimension + 2;
+inline constexpr int max_dof = max_dimension + 3;
+
+// Below this share of E the internal energy E - n|u|^2/2 is taken from e instead.
+inline constexpr double dual_energy_switch = 0.1;
 
 // Packing fractions at or above this are no state of hard particles: the solver treats them
 // like a negative density (the step is retried with a smaller dt).
@@ -66,6 +73,14 @@ class GranularGas {
 
   int dimension() const { return dimension_; }
   double particle_volume() const { return particle_volume_; }
+  // Conserved variables per cell: n, n u_1..n u_D, E, e.
+  int dof() const { return dimension_ + 3; }
+  // With false, T always comes from E - n|u|^2/2 (the total-energy update alone; e is still
+  // carried). PETSc option -hydro_energy dual (default) | total.
+  void set_dual_energy(bool dual) { dual_energy_ = dual; }
+  bool dual_energy() const { return dual_energy_; }
+  int energy_index() const { return dimension_ + 1; }
+  int internal_energy_index() const { return dimension_ + 2; }
 
   // True if (n, T) is a state the constitutive relations accept.
   bool admissible(double n, double T) const {
@@ -117,8 +132,26 @@ class GranularGas {
       cell.u[a] = U[0] != 0.0 ? U[1 + a] / U[0] : 0.0;
       kinetic += 0.5 * U[1 + a] * cell.u[a];
     }
-    cell.T = (U[dimension_ + 1] - kinetic) / (0.5 * dimension_ * U[0]);
+    cell.T = internal_energy(U, kinetic) / (0.5 * dimension_ * U[0]);
     return admissible(cell.n, cell.T);
+  }
+
+  // The internal energy density of U whose flow energy is `kinetic` (see the file comment).
+  double internal_energy(const double* U, double kinetic) const {
+    const double E = U[energy_index()];
+    const double from_total = E - kinetic;
+    return !dual_energy_ || from_total > dual_energy_switch * E ? from_total
+                                                                : U[internal_energy_index()];
+  }
+
+  // After a step: e = E - n|u|^2/2 wherever that difference is resolved, so that e follows the
+  // conservative energy (shock heating included) and is used only in cold supersonic flow.
+  void synchronise(double* U) const {
+    double kinetic = 0.0;
+    for (int a = 0; a < dimension_; ++a) kinetic += 0.5 * U[1 + a] * U[1 + a] / U[0];
+    const double from_total = U[energy_index()] - kinetic;
+    if (from_total > dual_energy_switch * U[energy_index()])
+      U[internal_energy_index()] = from_total;
   }
 
   // Euler flux along direction a of the state (n, u, T, p).
@@ -129,6 +162,7 @@ class GranularGas {
     flux[0] = n * u[a];
     for (int j = 0; j < dimension_; ++j) flux[1 + j] = n * u[a] * u[j] + (j == a ? p : 0.0);
     flux[dimension_ + 1] = (energy + p) * u[a];
+    flux[dimension_ + 2] = 0.5 * dimension_ * n * T * u[a];  // e u; -p div u is a cell source
   }
 
   // Approximate Riemann flux between the reconstructed left and right states along a
@@ -143,7 +177,7 @@ class GranularGas {
     euler_flux(a, nR, uR, TR, pR, FR);
     conserved(nL, uL, TL, UL);
     conserved(nR, uR, TR, UR);
-    const int dof = dimension_ + 2;
+    const int dof = this->dof();
     if (solver == RiemannSolver::rusanov) {
       const double s = std::max(std::abs(uL[a]) + cL, std::abs(uR[a]) + cR);
       for (int v = 0; v < dof; ++v) flux[v] = 0.5 * (FL[v] + FR[v]) - 0.5 * s * (UR[v] - UL[v]);
@@ -170,10 +204,12 @@ class GranularGas {
       u2 += u[j] * u[j];
     }
     U[dimension_ + 1] = 0.5 * n * u2 + 0.5 * dimension_ * n * T;
+    U[dimension_ + 2] = 0.5 * dimension_ * n * T;
   }
 
   // Adds the Navier-Stokes part of the flux along a at a face (physics.md 5):
-  //   momentum: -tau_aj,  energy: -tau_aj u_j + q_a,
+  //   momentum: -tau_aj,  energy: -tau_aj u_j + q_a,  internal energy: q_a (its viscous
+  //   heating tau : grad u is a cell source),
   //   tau_aj = eta (d_a u_j + d_j u_a - (2/D) delta_aj div u) + gamma_b delta_aj div u,
   //   q_a = -kappa d_a T - mu_q d_a n.
   // grad_u[b][c] = d_b u_c at the face; coefficients and u are face values.
@@ -190,6 +226,29 @@ class GranularGas {
       work += stress * u[j];
     }
     flux[dimension_ + 1] += -work - kappa * dT - mu_q * dn;
+    flux[dimension_ + 2] += -kappa * dT - mu_q * dn;
+  }
+
+  // The internal energy's cell sources other than the sink, from cell-centred gradients
+  // grad_u[b][c] = d_b u_c (physics.md 5: the energy equation less the work of the flow):
+  // the pressure work -p div u (with the Euler part) and the viscous heating tau : grad u
+  // (with the parabolic part).
+  double pressure_work(const CellState& cell,
+                       const double grad_u[max_dimension][max_dimension]) const {
+    double divergence = 0.0;
+    for (int c = 0; c < dimension_; ++c) divergence += grad_u[c][c];
+    return -cell.p * divergence;
+  }
+  double viscous_heating(const CellState& cell,
+                         const double grad_u[max_dimension][max_dimension]) const {
+    double divergence = 0.0, heating = 0.0;
+    for (int a = 0; a < dimension_; ++a) {
+      divergence += grad_u[a][a];
+      for (int b = 0; b < dimension_; ++b)
+        heating += (grad_u[a][b] + grad_u[b][a]) * grad_u[a][b];
+    }
+    return cell.eta * (heating - 2.0 / dimension_ * divergence * divergence) +
+           cell.gamma_b * divergence * divergence;
   }
 
  private:
@@ -197,6 +256,7 @@ class GranularGas {
   double restitution_, phi_;
   transport::TransportOptions options_;
   double particle_volume_;
+  bool dual_energy_ = true;
 };
 
 }  // namespace freecool::hydro

@@ -12,7 +12,7 @@
 namespace freecool::hydro {
 
 Grid::Grid(int dimension, std::array<int, 3> cells, double box_side)
-    : dimension_(dimension), dof_(dimension + 2), box_side_(box_side) {
+    : dimension_(dimension), dof_(dimension + 3), box_side_(box_side) {
   int ranks = 1;
   MPI_Comm_rank(PETSC_COMM_WORLD, &rank_);
   MPI_Comm_size(PETSC_COMM_WORLD, &ranks);
@@ -41,9 +41,13 @@ Grid::Grid(int dimension, std::array<int, 3> cells, double box_side)
         "DMDAGetInfo");
   cells_ = {int(M), int(N), dimension_ == 3 ? int(P) : 1};
   for (int a = 0; a < 3; ++a) cell_size_[a] = a < dimension_ ? box_side_ / cells_[a] : 1.0;
-  const char* names[] = {"number_density", "momentum_x", "momentum_y", "momentum_z", "energy"};
+  const char* names[] = {"number_density", "momentum_x", "momentum_y", "momentum_z"};
   for (int v = 0; v < dof_; ++v)
-    check(DMDASetFieldName(da_, v, v == dof_ - 1 ? names[4] : names[v]), "DMDASetFieldName");
+    check(DMDASetFieldName(da_, v,
+                           v == dof_ - 1   ? "internal_energy"
+                           : v == dof_ - 2 ? "energy"
+                                           : names[v]),
+          "DMDASetFieldName");
   PetscInt xs[3] = {0, 0, 0}, xm[3] = {1, 1, 1}, gs[3] = {0, 0, 0}, gm[3] = {1, 1, 1};
   check(DMDAGetCorners(da_, &xs[0], &xs[1], &xs[2], &xm[0], &xm[1], &xm[2]), "DMDAGetCorners");
   check(DMDAGetGhostCorners(da_, &gs[0], &gs[1], &gs[2], &gm[0], &gm[1], &gm[2]),

@@ -1,4 +1,4 @@
-// The grid of the hydro solver: a periodic PETSc DMDA with D + 2 dofs per cell and a box
+// The grid of the hydro solver: a periodic PETSc DMDA with D + 3 dofs per cell and a box
 // stencil of width 2, this rank's owned and ghosted blocks, the cell geometry, and the
 // natural-order (x fastest) gather of a state to rank 0 and scatter from it.
 #pragma once

@@ -80,18 +80,18 @@ struct InitialFormula {
         u[0] = options.mode_velocity_ratio * amplitude * s;
       }
     } else if (initial == "random") {
-      const int dof = grid.dof();
-      double field[max_dof] = {0.0, 0.0, 0.0, 0.0, 0.0};
+      const int fields = grid.dimension() + 2;  // n, u_1..u_D, T
+      double field[max_dof] = {};
       for (const auto& mode : modes) {
         // cos(k.x + phase_f) = cos(k.x) cos(phase_f) - sin(k.x) sin(phase_f).
         const double phase_x = k_min * (mode.m[0] * x[0] + mode.m[1] * x[1] + mode.m[2] * x[2]);
         const double c = std::cos(phase_x), s = std::sin(phase_x);
-        for (int f = 0; f < dof; ++f) field[f] += c * mode.cos_phase[f] - s * mode.sin_phase[f];
+        for (int f = 0; f < fields; ++f) field[f] += c * mode.cos_phase[f] - s * mode.sin_phase[f];
       }
       const double normalisation = 1.0 / std::sqrt(0.5 * double(modes.size()));
       nu = nu0 * (1.0 + amplitude * normalisation * field[0]);
       for (int a = 0; a < grid.dimension(); ++a) u[a] = amplitude * normalisation * field[1 + a];
-      T = 1.0 + amplitude * normalisation * field[dof - 1];
+      T = 1.0 + amplitude * normalisation * field[grid.dimension() + 1];
     }
   }
 };
@@ -144,7 +144,7 @@ void set_initial_state(const Case& run_case, const RunOptions& options, const Gr
   const bool random = initial == "random";
   const InitialFormula formula{
       run_case, options, grid,
-      random ? random_modes(grid.dimension(), grid.dof(), run_case.preparation.seed)
+      random ? random_modes(grid.dimension(), grid.dimension() + 2, run_case.preparation.seed)
              : std::vector<RandomMode>{}};
   const double V = gas.particle_volume();
   const int dof = grid.dof();

@@ -29,6 +29,7 @@ void describe_grid(h5::Group& fields, const Grid& grid) {
 void write_solver(h5::Group& solver, const Case& run_case, const SolverReport& report) {
   solver.attribute("ts_type", report.ts_type);
   solver.attribute("diffusion", report.diffusion);
+  solver.attribute("energy", report.energy);
   solver.attribute("limiter", report.limiter);
   solver.attribute("riemann_solver", report.riemann_solver);
   solver.attribute("transport", run_case.hydro.transport);

@@ -20,7 +20,7 @@ namespace freecool::hydro {
 
 // The /solver and /performance part of hydro.h5.
 struct SolverReport {
-  std::string ts_type, limiter, riemann_solver, diffusion;
+  std::string ts_type, limiter, riemann_solver, diffusion, energy;
   std::int64_t steps = 0, rejected_steps = 0, rhs_evaluations = 0;
   int mpi_ranks = 1;
   std::string stop_reason;

@@ -60,19 +60,36 @@ void RightHandSide::evaluate(Vec U, Vec F, Terms terms) {
   check(VecZeroEntries(F), "VecZeroEntries");
   check(VecGetArray(F, &f), "VecGetArray");
   for (int a = 0; a < grid_.dimension(); ++a) add_flux_divergence(a, terms, f);
-  if (terms != Terms::parabolic) add_sink(f);
+  add_cell_sources(terms, f);
   check(VecRestoreArray(F, &f), "VecRestoreArray");
 }
 
-void RightHandSide::add_sink(PetscScalar* f) const {
-  // The sink of physics.md 5, I = (D/2) n zeta T psi(|phi|/T), cell by cell.
-  const int dof = grid_.dof();
+void RightHandSide::add_cell_sources(Terms terms, PetscScalar* f) const {
+  // The sink of physics.md 5, I = (D/2) n zeta T psi(|phi|/T), in E and e; the pressure work
+  // and the viscous heating in e (equations.hpp), from central cell gradients.
+  const int dof = grid_.dof(), dimension = grid_.dimension();
+  const int E = gas_.energy_index(), e = gas_.internal_energy_index();
+  const auto stride = grid_.ghost_stride();
   const int* xs = grid_.owned_begin();
   const int* xm = grid_.owned_size();
   for (int k = xs[2]; k < xs[2] + xm[2]; ++k)
     for (int j = xs[1]; j < xs[1] + xm[1]; ++j)
-      for (int i = xs[0]; i < xs[0] + xm[0]; ++i)
-        f[grid_.owned_index(i, j, k) * dof + dof - 1] -= cells_[grid_.ghost_index(i, j, k)].sink;
+      for (int i = xs[0]; i < xs[0] + xm[0]; ++i) {
+        const std::size_t g = grid_.ghost_index(i, j, k);
+        const CellState& cell = cells_[g];
+        double* target = &f[grid_.owned_index(i, j, k) * dof];
+        double grad_u[max_dimension][max_dimension] = {};
+        for (int b = 0; b < dimension; ++b) {
+          const double scale = 0.5 / grid_.cell_size()[b];
+          for (int c = 0; c < dimension; ++c)
+            grad_u[b][c] = (cells_[g + stride[b]].u[c] - cells_[g - stride[b]].u[c]) * scale;
+        }
+        if (terms != Terms::parabolic) {
+          target[E] -= cell.sink;
+          target[e] += gas_.pressure_work(cell, grad_u) - cell.sink;
+        }
+        if (terms != Terms::hyperbolic) target[e] += gas_.viscous_heating(cell, grad_u);
+      }
 }
 
 void RightHandSide::fill_cell_states() {

@@ -63,8 +63,9 @@ class RightHandSide {
                             double* flux) const;
   // Adds the divergence of the fluxes along a to the owned cells of f.
   void add_flux_divergence(int a, Terms terms, PetscScalar* f) const;
-  // Subtracts the sink I of every owned cell from the energy entry of f.
-  void add_sink(PetscScalar* f) const;
+  // Adds the cell sources of the terms to every owned cell of f: the sink I (in E and e), the
+  // pressure work and the viscous heating (in e).
+  void add_cell_sources(Terms terms, PetscScalar* f) const;
 
   const Grid& grid_;
   const GranularGas& gas_;

@@ -68,7 +68,7 @@ StateSums sum_over_cells(const Grid& grid, const GranularGas& gas, Vec U) {
           local[1 + a] += u[c * dof + 1 + a];
           u2 += cell.u[a] * cell.u[a];
         }
-        local[4] += u[c * dof + dof - 1];
+        local[4] += u[c * dof + gas.energy_index()];
         local[5] += cell.n * cell.T;
         local[6] += 0.5 * cell.n * u2;
         local[7] += nu;

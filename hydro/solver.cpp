@@ -50,6 +50,11 @@ GranularGas make_gas(const Case& run_case) {
   if (run_case.hydro.transport == "garzo-dufty" && dimension != 3)
     throw InputError("hydro.transport = \"garzo-dufty\": implemented for system.dimension = 3 "
                      "only; use \"enskog\" in 2D");
+  const std::string energy = option_string("-hydro_energy", "dual");
+  if (energy != "dual" && energy != "total")
+    throw InputError(fmt::format(
+        "-hydro_energy {}: allowed values are \"dual\" (default) and \"total\"", energy));
+  gas.set_dual_energy(energy == "dual");
   return gas;
 }
 
@@ -355,6 +360,7 @@ void Solver::write_results(const std::string& stop_reason) {
   SolverReport report;
   report.ts_type = stepper_.ts_type();
   report.diffusion = to_string(stepper_.diffusion());
+  report.energy = gas_.dual_energy() ? "dual" : "total";
   report.limiter = to_string(scheme_.limiter);
   report.riemann_solver = to_string(scheme_.riemann);
   report.steps = s.steps;

@@ -205,6 +205,14 @@ void Stepper::parabolic_substep(double dt) {
                        [this](Vec U, Vec F) { rhs_.evaluate(U, F, Terms::parabolic); });
 }
 
+void Stepper::synchronise_internal_energy() {
+  PetscScalar* u;
+  check(VecGetArray(U_, &u), "VecGetArray");
+  const int dof = grid_.dof();
+  for (std::size_t c = 0; c < grid_.owned_count(); ++c) gas_.synchronise(&u[c * dof]);
+  check(VecRestoreArray(U_, &u), "VecRestoreArray");
+}
+
 void Stepper::reject(const Inspection& inspection) {
   StepState& s = state_;
   check(VecCopy(U_previous_, U_), "VecCopy");
@@ -247,6 +255,7 @@ Stepper::Step Stepper::advance(double t_limit, bool checkpoint_wanted) {
     reject(inspection);
     return {false, false};
   }
+  synchronise_internal_energy();
   const double taken = hits_limit ? remaining : double(t_after) - s.time;
   s.time = hits_limit ? t_limit : double(t_after);
   check(TSSetTime(ts_, s.time), "TSSetTime");

@@ -90,6 +90,8 @@ class Stepper {
   double step_length(double t_limit, bool& hits_limit) const;
   // Half of a split step: an RKL2 super-step of the parabolic terms over dt.
   void parabolic_substep(double dt);
+  // e = E - n|u|^2/2 in every owned cell where that difference is resolved (equations.hpp).
+  void synchronise_internal_energy();
   // Undoes a failed step and halves the next; throws after 30 halvings.
   void reject(const Inspection& inspection);
   const Case& run_case_;

@@ -3,7 +3,7 @@
 # homogeneous cooling against the mean-field ODE and closed forms, conservation and the energy
 # budget, grid convergence, linear mode rates against stability/, MPI = serial, the clustering
 # case, the `freecool hydro` command (bad input, resume).
-set(hydro_tests equations initial_state right_hand_side super_time_stepping checkpoint results sample_clock cooling
+set(hydro_tests equations initial_state right_hand_side super_time_stepping cold_flow checkpoint results sample_clock cooling
                 conservation convergence modes clustering command)
 foreach(test ${hydro_tests})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${test}_test.cpp)

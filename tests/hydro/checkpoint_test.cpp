@@ -48,7 +48,7 @@ TEST(HydroCheckpoint, EveryNamedFieldRoundTrips) {
   scalars.snapshot_counter = 4;
   scalars.wall_seconds = 9.75;
   scalars.samples = 13;
-  std::vector<double> state(16 * 4);
+  std::vector<double> state(16 * 5);  // 4 x 4 cells, D + 3 = 5 dofs
   for (std::size_t i = 0; i < state.size(); ++i) state[i] = 0.125 * double(i) - 3.0;
   const auto path = scratch_file("roundtrip.h5");
   write_checkpoint(path, run_case.text, {4, 4, 1}, scalars, state);
@@ -74,7 +74,7 @@ TEST(HydroCheckpoint, RefusesMissingFileOtherPhysicsAndOtherGrid) {
   const Case run_case = testing::make_case({"hydro.cells=4"});
   const auto path = scratch_file("refuse.h5");
   EXPECT_THROW(read_checkpoint(path, run_case, {4, 4, 1}), InputError);
-  write_checkpoint(path, run_case.text, {4, 4, 1}, {}, std::vector<double>(64, 1.0));
+  write_checkpoint(path, run_case.text, {4, 4, 1}, {}, std::vector<double>(16 * 5, 1.0));
   EXPECT_NO_THROW(read_checkpoint(path, run_case, {4, 4, 1}));
   EXPECT_THROW(read_checkpoint(path, testing::make_case({"hydro.cells=4", "system.restitution=0.8"}),
                                {4, 4, 1}),
@@ -126,7 +126,7 @@ TEST(HydroCheckpoint, CorruptOrTruncatedCheckpointIsRefusedNeverRead) {
   scalars.steps = 40;
   scalars.samples = 6;
   scalars.snapshot_counter = 2;
-  std::vector<double> state(16 * 4);
+  std::vector<double> state(16 * 5);  // 4 x 4 cells, D + 3 = 5 dofs
   for (std::size_t i = 0; i < state.size(); ++i) state[i] = 1.0 + 0.01 * double(i);
   const auto path = scratch_file("corrupt.h5");
   write_checkpoint(path, run_case.text, {4, 4, 1}, scalars, state);

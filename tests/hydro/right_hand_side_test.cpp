@@ -78,11 +78,13 @@ TEST(HydroRightHandSide, UniformStateHasOnlyTheHaffSink) {
                               [&](int, int, int, double* U) { gas.conserved(n, velocity, T, U); });
         const double sink = 0.5 * dimension * n * haff_cooling_rate(dimension, nu, r, T) * T *
                             psi_closed_form(phi, T);
-        const int dof = dimension + 2;
+        // n, n u, E, e: only the energies change, both by the sink.
+        const int dof = dimension + 3, E = dimension + 1, e = dimension + 2;
         for (std::size_t c = 0; c < f.size() / dof; ++c) {
-          for (int v = 0; v < dof - 1; ++v) ASSERT_EQ(f[c * dof + v], 0.0) << "dof " << v;
-          ASSERT_NEAR(f[c * dof + dof - 1] / -sink, 1.0, 1e-12)
-              << "D = " << dimension << ", phi = " << phi;
+          for (int v = 0; v < E; ++v) ASSERT_EQ(f[c * dof + v], 0.0) << "dof " << v;
+          for (int v : {E, e})
+            ASSERT_NEAR(f[c * dof + v] / -sink, 1.0, 1e-12)
+                << "D = " << dimension << ", phi = " << phi << ", dof " << v;
         }
       }
 }
@@ -110,15 +112,15 @@ TEST(HydroRightHandSide, FluxesTelescopeOverThePeriodicGrid) {
         total_sink += cell.sink;
       };
       const auto f = rhs_of(grid, gas, {limiter, RiemannSolver::hll}, state);
-      const int dof = dimension + 2;
+      const int dof = dimension + 3, E = dimension + 1;  // the internal energy e has cell sources
       std::vector<double> sum(dof, 0.0), scale(dof, 0.0);
       for (std::size_t c = 0; c < f.size() / dof; ++c)
         for (int v = 0; v < dof; ++v) {
           sum[v] += f[c * dof + v];
           scale[v] += std::abs(f[c * dof + v]);
         }
-      for (int v = 0; v < dof - 1; ++v) EXPECT_LE(std::abs(sum[v]), 1e-12 * scale[v]) << v;
-      EXPECT_NEAR(sum[dof - 1] / -total_sink, 1.0, 1e-12) << "D = " << dimension;
+      for (int v = 0; v < E; ++v) EXPECT_LE(std::abs(sum[v]), 1e-12 * scale[v]) << v;
+      EXPECT_NEAR(sum[E] / -total_sink, 1.0, 1e-12) << "D = " << dimension;
     }
 }
 
