@@ -5,8 +5,9 @@
 // Time is s = collisions per particle, which for psi = 1 is (2D/(1-r^2)) ln(1 + tau) (Haff,
 // physics.md 3); the shear amplitude is measured in units of the thermal speed sqrt(T(t)).
 // With a shoulder or a well, psi(|phi|/T) changes as the gas cools, so the rate changes in time:
-// there the hydro's shear amplification is compared with the stability module's CVODE
-// integration of the linear mode along the mean-field cooling (stability/growth.hpp).
+// there the hydro's shear amplification and its density response (heat and sound modes from a
+// density wave) are compared with the stability module's CVODE integration of the linear
+// modes along the mean-field cooling (stability/growth.hpp).
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
@@ -221,6 +222,61 @@ TEST_P(ShearModeWithPotential, AmplificationFollowsTimeDependentLinearTheory) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Hydro, ShearModeWithPotential, ::testing::Values(0.5, -0.5),
+                         [](const auto& info) { return info.param > 0 ? "Shoulder" : "Well"; });
+
+class LongitudinalModeWithPotential : public ::testing::TestWithParam<double> {};
+
+TEST_P(LongitudinalModeWithPotential, DensityResponseFollowsTimeDependentLinearTheory) {
+  // r = 0.9: the heat mode at k_min grows (HeatMode above); a density wave at rest excites it
+  // and the sound pair, as the stability module's (rho, theta, v) = (1, 0, 0) start does.
+  const double phi = GetParam(), r = 0.9, A = 1e-5;
+  const double k = 2.0 * std::numbers::pi / kinetic::box_side(dimension, 6400, nu0);
+  stability::BaseState base;
+  base.dimension = dimension;
+  base.packing_fraction = nu0;
+  base.restitution = r;
+  base.phi = phi;
+  // The well drives the growth faster as T falls: stop while A rho is still linear (< 1e-2).
+  const double s_end = phi > 0.0 ? 250.0 : 150.0;
+  std::vector<double> collisions;
+  for (int q = 0; q <= 25; ++q) collisions.push_back(s_end * q / 25.0);
+  const auto theory = stability::integrate_mode_growth(base, k, 1, collisions, 10.0);
+  const auto& density = theory.modes.back();
+  ASSERT_EQ(density.kind, stability::ModeKind::longitudinal);
+  const Case run_case = testing::make_case(
+      {"system.restitution=0.9", "potential.phi=" + std::to_string(phi), "hydro.initial=mode",
+       "hydro.mode=density", "hydro.perturbation=" + fmt_double(A),
+       "run.stop_tau=" + fmt_double(theory.tau.back()), "output.samples_per_decade=1"});
+  auto options = testing::quiet_options();
+  options.cells = {64, 4, 0};
+  options.extra_sample_taus.assign(theory.tau.begin() + 1, theory.tau.end());
+  const auto summary = run_hydro(run_case, options);
+  const auto& t = summary.timeseries;
+  double largest_log = 0.0;
+  for (double a : density.amplification)
+    largest_log = std::max(largest_log, std::abs(std::log(std::abs(a))));
+  ASSERT_GT(largest_log, 0.5);  // the response changes measurably
+  std::size_t compared = 0;
+  for (std::size_t i = 1; i < theory.tau.size(); ++i) {
+    // Away from a node of the response (where a log has no meaning).
+    if (std::abs(density.amplification[i]) < 1e-3) continue;
+    for (std::size_t j = 0; j < t.size(); ++j)
+      if (std::abs(t.tau[j] - theory.tau[i]) <= 1e-9 * theory.tau[i]) {
+        ++compared;
+        // A wave nu0 A cos(k x) has the amplitude nu0 A / 2 (hydro/README.md).
+        const double hydro = t.density_mode_amplitude[j] / (0.5 * nu0 * A);
+        EXPECT_NEAR(std::log(hydro), std::log(std::abs(density.amplification[i])),
+                    0.02 * largest_log)
+            << "s = " << collisions[i];
+      }
+  }
+  EXPECT_GT(compared, 15u);
+  std::printf("density response, phi = %+.2f: hydro %.5f, theory %.5f at s = %.0f\n", phi,
+              t.density_mode_amplitude.back() / (0.5 * nu0 * A), density.amplification.back(),
+              s_end);
+}
+
+INSTANTIATE_TEST_SUITE_P(Hydro, LongitudinalModeWithPotential, ::testing::Values(0.5, -0.5),
                          [](const auto& info) { return info.param > 0 ? "Shoulder" : "Well"; });
 
 }  // namespace
