@@ -60,8 +60,9 @@ struct CellState {
 // The granular gas: dimension, restitution, step height (for psi) and coefficient choice.
 class GranularGas {
  public:
+  // Throws std::invalid_argument for what transport::GasTransport refuses.
   GranularGas(int dimension, double restitution, double phi, transport::TransportOptions options)
-      : dimension_(dimension), restitution_(restitution), phi_(phi), options_(options),
+      : dimension_(dimension), phi_(phi), transport_(dimension, restitution, options),
         particle_volume_(kinetic::particle_volume(dimension)) {}
 
   int dimension() const { return dimension_; }
@@ -78,35 +79,25 @@ class GranularGas {
   //                                  = T p* (C_rho + (2/D) p*),   C_rho = d ln p / d ln n.
   void equation_of_state(double n, double T, double& p, double& c) const {
     const double nu = n * particle_volume_;
-    const auto contact = transport::contact_value(dimension_, nu, options_.correlation);
-    const auto d = transport::transport_derivatives_with_contact(dimension_, nu, restitution_,
-                                                                 contact);
-    p = n * T * d.compressibility;
-    c = std::sqrt(T * d.compressibility *
-                  (d.pressure_density_log_derivative + 2.0 / dimension_ * d.compressibility));
+    transport_.pressure_and_sound_speed(nu, T, transport_.contact(nu), p, c);
   }
 
   // Fills every field of `cell` from (n, u, T) (assumed admissible).
   void fill(CellState& cell) const {
     const double nu = cell.n * particle_volume_;
-    const auto contact = transport::contact_value(dimension_, nu, options_.correlation);
-    const auto coefficients = transport::transport_with_contact(dimension_, nu, cell.T,
-                                                                restitution_, contact,
-                                                                options_.model);
-    const auto d = transport::transport_derivatives_with_contact(dimension_, nu, restitution_,
-                                                                 contact);
-    cell.p = coefficients.pressure;
-    cell.c = std::sqrt(cell.T * d.compressibility *
-                       (d.pressure_density_log_derivative + 2.0 / dimension_ * d.compressibility));
+    const auto contact = transport_.contact(nu);
+    const auto coefficients = transport_.coefficients(nu, cell.T, contact);
+    transport_.pressure_and_sound_speed(nu, cell.T, contact, cell.p, cell.c);
     cell.eta = coefficients.shear_viscosity;
     cell.gamma_b = coefficients.bulk_viscosity;
     cell.kappa = coefficients.heat_conductivity;
     cell.mu_q = coefficients.density_heat_coefficient;
     // physics.md 5: I = (D/2) n zeta T psi(|phi|/T); psi modifies only the sink.
-    cell.sink = 0.5 * dimension_ * cell.n * coefficients.cooling_rate * cell.T *
-                kinetic::psi(phi_, cell.T);
-    cell.diffusivity = std::max((2.0 * cell.eta + cell.gamma_b) / cell.n,
-                                2.0 * cell.kappa / (dimension_ * cell.n));
+    const double psi = phi_ == 0.0 ? 1.0 : kinetic::psi(phi_, cell.T);
+    cell.sink = 0.5 * dimension_ * cell.n * coefficients.cooling_rate * cell.T * psi;
+    const double inverse_n = 1.0 / cell.n;
+    cell.diffusivity = std::max((2.0 * cell.eta + cell.gamma_b) * inverse_n,
+                                2.0 / dimension_ * cell.kappa * inverse_n);
   }
 
   // Primitive (n, u, T) from conserved U; returns false if the state is not admissible.
@@ -194,8 +185,8 @@ class GranularGas {
 
  private:
   int dimension_;
-  double restitution_, phi_;
-  transport::TransportOptions options_;
+  double phi_;
+  transport::GasTransport transport_;
   double particle_volume_;
 };
 

@@ -43,14 +43,12 @@ double seconds_since(Clock::time_point start) {
 
 GranularGas make_gas(const Case& run_case) {
   const int dimension = run_case.system.dimension;
-  GranularGas gas(dimension, run_case.system.restitution, run_case.potential.phi,
-                  transport::TransportOptions{
-                      transport::parse_transport_model(run_case.hydro.transport),
-                      transport::ContactCorrelation::dense});
-  if (run_case.hydro.transport == "garzo-dufty" && dimension != 3)
+  const auto model = transport::parse_transport_model(run_case.hydro.transport);
+  if (model == transport::TransportModel::garzo_dufty && dimension != 3)
     throw InputError("hydro.transport = \"garzo-dufty\": implemented for system.dimension = 3 "
                      "only; use \"enskog\" in 2D");
-  return gas;
+  return GranularGas(dimension, run_case.system.restitution, run_case.potential.phi,
+                     transport::TransportOptions{model, transport::ContactCorrelation::dense});
 }
 
 // Cells per direction: RunOptions::cells where given, else hydro.cells (1 beyond D).
