@@ -149,17 +149,17 @@ class GasTransport {
 
 // Hot members, inline so that the hydro's cell and face loops can inline them.
 inline ContactValue GasTransport::contact(double nu) const {
-  const double dilute_side = 1.0 / (1.0 - nu);
   const auto standard = [&] {
-    // Henderson (2D) and Carnahan-Starling (3D), as kinetic::contact_g and its log derivative.
-    if (dimension_ == 2) {
-      const double numerator = 1.0 - 7.0 * nu / 16.0;
-      return ContactValue{numerator * dilute_side * dilute_side,
-                          nu * (2.0 * dilute_side - 7.0 / 16.0 / numerator)};
-    }
-    const double numerator = 1.0 - 0.5 * nu;
-    return ContactValue{numerator * dilute_side * dilute_side * dilute_side,
-                        nu * (3.0 * dilute_side - 0.5 / numerator)};
+    // Henderson (2D) g = a/(1-nu)^2 with a = 1 - 7 nu/16, Carnahan-Starling (3D)
+    // g = a/(1-nu)^3 with a = 1 - nu/2, as kinetic::contact_g; nu d ln g/d nu =
+    // nu (D/(1-nu) - a'/a). One division: 1/(a (1-nu)) gives both 1/(1-nu) and 1/a.
+    const double slope = dimension_ == 2 ? 7.0 / 16.0 : 0.5;  // -a'
+    const double numerator = 1.0 - slope * nu, hole = 1.0 - nu;
+    const double both = 1.0 / (numerator * hole);
+    const double inverse_hole = numerator * both, inverse_numerator = hole * both;
+    const double g = dimension_ == 2 ? numerator * inverse_hole * inverse_hole
+                                     : numerator * inverse_hole * inverse_hole * inverse_hole;
+    return ContactValue{g, nu * (dimension_ * inverse_hole - slope * inverse_numerator)};
   };
   if (options_.correlation == ContactCorrelation::standard || nu <= freezing_) return standard();
   if (nu >= cap_) return {g_freezing_ * (close_packing_ - freezing_) / dense_cap_gap, 0.0};

@@ -32,15 +32,17 @@ std::string to_string(RiemannSolver solver);
 // Limited slope (as a difference per cell) from the backward and forward differences.
 // minmod/MC/van Leer keep the face values between the neighbouring cell values, which keeps
 // reconstructed n and T positive; "unlimited" is Fromm's central slope (smooth tests only).
+// Branch-free: (sign(b) + sign(f))/2 is +-1 where the differences agree and 0 where they
+// differ (or one vanishes), which is the limiters' "0 at an extremum".
 inline double limited_slope(double backward, double forward, Limiter limiter) {
   if (limiter == Limiter::unlimited) return 0.5 * (backward + forward);
-  if (backward * forward <= 0.0) return 0.0;
-  const double sign = backward > 0.0 ? 1.0 : -1.0;
+  const double agree = 0.5 * (std::copysign(1.0, backward) + std::copysign(1.0, forward));
   const double b = std::abs(backward), f = std::abs(forward);
   switch (limiter) {
-    case Limiter::minmod: return sign * std::min(b, f);
-    case Limiter::monotonized_central: return sign * std::min({2.0 * b, 2.0 * f, 0.5 * (b + f)});
-    case Limiter::van_leer: return sign * 2.0 * b * f / (b + f);
+    case Limiter::minmod: return agree * std::min(b, f);
+    case Limiter::monotonized_central:
+      return agree * std::min(std::min(2.0 * b, 2.0 * f), 0.5 * (b + f));
+    case Limiter::van_leer: return backward * forward > 0.0 ? agree * 2.0 * b * f / (b + f) : 0.0;
     default: return 0.0;
   }
 }
@@ -103,38 +105,91 @@ class GranularGas {
   // Primitive (n, u, T) from conserved U; returns false if the state is not admissible.
   bool primitive(const double* U, CellState& cell) const {
     cell.n = U[0];
+    const double inverse_n = 1.0 / U[0];
     double kinetic = 0.0;
     for (int a = 0; a < dimension_; ++a) {
-      cell.u[a] = U[0] != 0.0 ? U[1 + a] / U[0] : 0.0;
+      cell.u[a] = U[0] != 0.0 ? U[1 + a] * inverse_n : 0.0;
       kinetic += 0.5 * U[1 + a] * cell.u[a];
     }
-    cell.T = (U[dimension_ + 1] - kinetic) / (0.5 * dimension_ * U[0]);
+    cell.T = (U[dimension_ + 1] - kinetic) * (2.0 / dimension_) * inverse_n;
     return admissible(cell.n, cell.T);
   }
 
   // Euler flux along direction a of the state (n, u, T, p).
   void euler_flux(int a, double n, const double* u, double T, double p, double* flux) const {
-    double u2 = 0.0;
-    for (int j = 0; j < dimension_; ++j) u2 += u[j] * u[j];
-    const double energy = 0.5 * n * u2 + 0.5 * dimension_ * n * T;
-    flux[0] = n * u[a];
-    for (int j = 0; j < dimension_; ++j) flux[1 + j] = n * u[a] * u[j] + (j == a ? p : 0.0);
-    flux[dimension_ + 1] = (energy + p) * u[a];
+    if (dimension_ == 2)
+      euler_flux_of<2>(a, n, u, T, p, flux);
+    else
+      euler_flux_of<3>(a, n, u, T, p, flux);
   }
 
   // Approximate Riemann flux between the reconstructed left and right states along a
   // (Harten-Lax-van Leer with Davis wave-speed bounds, or Rusanov's local Lax-Friedrichs).
   void riemann_flux(int a, RiemannSolver solver, double nL, const double* uL, double TL,
                     double nR, const double* uR, double TR, double* flux) const {
+    if (dimension_ == 2)
+      riemann_flux_of<2>(a, solver, nL, uL, TL, nR, uR, TR, flux);
+    else
+      riemann_flux_of<3>(a, solver, nL, uL, TL, nR, uR, TR, flux);
+  }
+
+  void conserved(double n, const double* u, double T, double* U) const {
+    if (dimension_ == 2)
+      conserved_of<2>(n, u, T, U);
+    else
+      conserved_of<3>(n, u, T, U);
+  }
+
+  // Adds the Navier-Stokes part of the flux along a at a face (physics.md 5):
+  //   momentum: -tau_aj,  energy: -tau_aj u_j + q_a,
+  //   tau_aj = eta (d_a u_j + d_j u_a - (2/D) delta_aj div u) + gamma_b delta_aj div u,
+  //   q_a = -kappa d_a T - mu_q d_a n.
+  // grad_u[b][c] = d_b u_c at the face; coefficients and u are face values.
+  void add_dissipative_flux(int a, const double grad_u[max_dimension][max_dimension],
+                            double dT, double dn, const double* u, double eta, double gamma_b,
+                            double kappa, double mu_q, double* flux) const {
+    if (dimension_ == 2)
+      add_dissipative_flux_of<2>(a, grad_u, dT, dn, u, eta, gamma_b, kappa, mu_q, flux);
+    else
+      add_dissipative_flux_of<3>(a, grad_u, dT, dn, u, eta, gamma_b, kappa, mu_q, flux);
+  }
+
+ private:
+  // The members above for a dimension known at compile time, so the loops over components
+  // unroll in the face loop.
+  template <int D>
+  static void euler_flux_of(int a, double n, const double* u, double T, double p, double* flux) {
+    double u2 = 0.0;
+    for (int j = 0; j < D; ++j) u2 += u[j] * u[j];
+    const double energy = 0.5 * n * u2 + 0.5 * D * n * T;
+    flux[0] = n * u[a];
+    for (int j = 0; j < D; ++j) flux[1 + j] = n * u[a] * u[j] + (j == a ? p : 0.0);
+    flux[D + 1] = (energy + p) * u[a];
+  }
+
+  template <int D>
+  static void conserved_of(double n, const double* u, double T, double* U) {
+    double u2 = 0.0;
+    U[0] = n;
+    for (int j = 0; j < D; ++j) {
+      U[1 + j] = n * u[j];
+      u2 += u[j] * u[j];
+    }
+    U[D + 1] = 0.5 * n * u2 + 0.5 * D * n * T;
+  }
+
+  template <int D>
+  void riemann_flux_of(int a, RiemannSolver solver, double nL, const double* uL, double TL,
+                       double nR, const double* uR, double TR, double* flux) const {
+    constexpr int dof = D + 2;
     double pL, cL, pR, cR;
     equation_of_state(nL, TL, pL, cL);
     equation_of_state(nR, TR, pR, cR);
-    double FL[max_dof], FR[max_dof], UL[max_dof], UR[max_dof];
-    euler_flux(a, nL, uL, TL, pL, FL);
-    euler_flux(a, nR, uR, TR, pR, FR);
-    conserved(nL, uL, TL, UL);
-    conserved(nR, uR, TR, UR);
-    const int dof = dimension_ + 2;
+    double FL[dof], FR[dof], UL[dof], UR[dof];
+    euler_flux_of<D>(a, nL, uL, TL, pL, FL);
+    euler_flux_of<D>(a, nR, uR, TR, pR, FR);
+    conserved_of<D>(nL, uL, TL, UL);
+    conserved_of<D>(nR, uR, TR, UR);
     if (solver == RiemannSolver::rusanov) {
       const double s = std::max(std::abs(uL[a]) + cL, std::abs(uR[a]) + cR);
       for (int v = 0; v < dof; ++v) flux[v] = 0.5 * (FL[v] + FR[v]) - 0.5 * s * (UR[v] - UL[v]);
@@ -153,37 +208,22 @@ class GranularGas {
     }
   }
 
-  void conserved(double n, const double* u, double T, double* U) const {
-    double u2 = 0.0;
-    U[0] = n;
-    for (int j = 0; j < dimension_; ++j) {
-      U[1 + j] = n * u[j];
-      u2 += u[j] * u[j];
-    }
-    U[dimension_ + 1] = 0.5 * n * u2 + 0.5 * dimension_ * n * T;
-  }
-
-  // Adds the Navier-Stokes part of the flux along a at a face (physics.md 5):
-  //   momentum: -tau_aj,  energy: -tau_aj u_j + q_a,
-  //   tau_aj = eta (d_a u_j + d_j u_a - (2/D) delta_aj div u) + gamma_b delta_aj div u,
-  //   q_a = -kappa d_a T - mu_q d_a n.
-  // grad_u[b][c] = d_b u_c at the face; coefficients and u are face values.
-  void add_dissipative_flux(int a, const double grad_u[max_dimension][max_dimension],
-                            double dT, double dn, const double* u, double eta, double gamma_b,
-                            double kappa, double mu_q, double* flux) const {
+  template <int D>
+  static void add_dissipative_flux_of(int a, const double grad_u[max_dimension][max_dimension],
+                                      double dT, double dn, const double* u, double eta,
+                                      double gamma_b, double kappa, double mu_q, double* flux) {
     double divergence = 0.0;
-    for (int c = 0; c < dimension_; ++c) divergence += grad_u[c][c];
+    for (int c = 0; c < D; ++c) divergence += grad_u[c][c];
     double work = 0.0;
-    for (int j = 0; j < dimension_; ++j) {
+    for (int j = 0; j < D; ++j) {
       double stress = eta * (grad_u[a][j] + grad_u[j][a]);
-      if (j == a) stress += (gamma_b - 2.0 / dimension_ * eta) * divergence;
+      if (j == a) stress += (gamma_b - 2.0 / D * eta) * divergence;
       flux[1 + j] -= stress;
       work += stress * u[j];
     }
-    flux[dimension_ + 1] += -work - kappa * dT - mu_q * dn;
+    flux[D + 1] += -work - kappa * dT - mu_q * dn;
   }
 
- private:
   int dimension_;
   double phi_;
   transport::GasTransport transport_;

@@ -1,12 +1,14 @@
-// Throughput of the PETSc granular-hydrodynamics solver (hydro/solver.hpp): cell-updates per
-// second, total and per core (MPI rank), for a 2D 256^2 and a 3D 64^3 grid of the paper's gas
-// (nu = 0.057, r = 0.9) started from a random perturbation. One cell-update = one accepted
-// time step of one cell (4 stages of SSP-RK3 with fluxes, sink and the step inspection).
-// Set-up and output are excluded. Usage:
+// Throughput of the PETSc granular-hydrodynamics solver (hydro/solver.hpp) for a 2D 256^2 and a
+// 3D 64^3 grid of the paper's gas (nu = 0.057, r = 0.9) started from a random perturbation.
+// The figure (docs/benchmarks.md): cells x right-hand-side evaluations per second of the step
+// loop's wall time, all ranks together and per rank; also cell-updates per second (one
+// accepted time step of one cell: 4 SSP-RK3 stages and the step inspection). Set-up and output
+// are excluded. Usage:
 //   hydro_bench [steps_2d=40] [steps_3d=10]            (serial)
 //   mpirun -n 2 hydro_bench                             (2 ranks)
 #include <fmt/core.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <string>
 
@@ -48,11 +50,15 @@ int main(int argc, char** argv) {
   for (const auto& [dimension, cells, steps] :
        {std::tuple{2, 256, steps_2d}, std::tuple{3, 64, steps_3d}}) {
     const auto summary = bench(dimension, cells, steps);
+    const double total_cells = std::pow(double(cells), dimension);
+    const double rhs_rate =
+        total_cells * double(summary.rhs_evaluations) / summary.stepping_seconds;
     if (rank == 0)
-      fmt::print("hydro_bench: {}D {}^{} cells, {} rank(s), {} steps in {:.3f} s: {:.4g} "
-                 "cell-updates/s, {:.4g} per core\n",
-                 dimension, cells, dimension, ranks, summary.steps, summary.stepping_seconds,
-                 summary.cell_updates_per_second, summary.cell_updates_per_second / ranks);
+      fmt::print("hydro_bench: {}D {}^{} cells, {} rank(s), {} steps, {} rhs evaluations in "
+                 "{:.3f} s: {:.4g} cells x rhs/s ({:.4g} per rank), {:.4g} cell-updates/s\n",
+                 dimension, cells, dimension, ranks, summary.steps, summary.rhs_evaluations,
+                 summary.stepping_seconds, rhs_rate, rhs_rate / ranks,
+                 summary.cell_updates_per_second);
   }
   return 0;
 }
