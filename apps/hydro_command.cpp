@@ -13,6 +13,7 @@
 #include <memory>
 
 #include "apps/common.hpp"
+#include "comparisons/hydro_grid.hpp"
 #include "hydro/petsc_support.hpp"
 #include "hydro/run_needs.hpp"
 #include "hydro/solver.hpp"
@@ -28,13 +29,18 @@ struct HydroCommandOptions {
 
 
 void run_hydro_command(const HydroCommandOptions& options) {
-  const Case run_case = load_case(options.common);
+  const Case user_case = load_case(options.common);
+  // "auto": the count goes into the case (and its text in hydro.h5), so a resume and every
+  // rank see the same grid.
+  const Case run_case = comparisons::with_resolved_cells(user_case);
   hydro::RunOptions run_options;
   run_options.out_dir = run_directory(options.common, run_case, FolderLock::none);
   run_options.petsc_args = options.petsc_args;
   run_options.resume = options.resume;
   run_options.handle_signals = true;
   hydro::ensure_petsc_initialized(options.petsc_args);
+  if (user_case.hydro.auto_cells() && hydro::world_rank() == 0)
+    fmt::print(stderr, "freecool hydro: {}\n", comparisons::auto_hydro_grid(user_case).description());
   // Rank 0 locks the run folder for all ranks; a refusal reaches every rank.
   hydro::on_rank_zero([&] { lock_run_directory(run_options.out_dir); },
                       "run folder refused on rank 0");

@@ -14,6 +14,7 @@
 
 #include "comparisons/case_keys.hpp"
 #include "comparisons/coarse_grain.hpp"
+#include "comparisons/hydro_grid.hpp"
 #include "comparisons/comparison_case.hpp"
 #include "comparisons/comparison_file.hpp"
 #include "comparisons/cooling_comparison.hpp"
@@ -124,14 +125,30 @@ void run_stage_once(const Comparison& comparison, const std::string& stage,
   comparison.say(fmt::format("{}: done in {:.1f} s", stage, seconds_since(start)));
 }
 
+// The hydro grid of a comparison: "auto" (comparisons/hydro_grid.hpp) unless the case gives
+// hydro.cells as a number, because Navier-Stokes holds only on cells of a mean free path or
+// more (hydro/README.md); the count is written into the case, so every stage uses it.
+Case with_compare_grid(const Case& user_case, std::string& note) {
+  const auto& defaulted = user_case.defaulted_keys;
+  const bool given = !user_case.hydro.auto_cells() &&
+                     std::find(defaulted.begin(), defaulted.end(), "hydro.cells") == defaulted.end();
+  if (given) return user_case;
+  const HydroGrid grid = auto_hydro_grid(user_case);
+  note = grid.description();
+  return with_case_keys(user_case, {{"hydro.cells", std::int64_t(grid.cells)}});
+}
+
 // Checks the case, creates the folder and writes DIR/case.toml.
 Comparison start(const CompareOptions& options) {
   require_comparable(options.user_case);
+  std::string grid_note;
+  const Case user_case = with_compare_grid(options.user_case, grid_note);
   const auto directory = run_directory(options.out_dir, options.user_case.name);
   std::filesystem::create_directories(directory);
   Comparison comparison{options, std::filesystem::absolute(directory),
-                        comparison_case(options.user_case, options.snapshots_per_decade),
+                        comparison_case(user_case, options.snapshots_per_decade),
                         {}, options.analysis};
+  if (!grid_note.empty()) comparison.say(grid_note);
   comparison.case_file = comparison.file("case.toml");
   write_case_file(comparison.case_file, comparison.run_case);
   if (comparison.analysis.spectrum.grid == 0)

@@ -22,11 +22,12 @@
 namespace freecool {
 namespace {
 
-enum class Kind { Integer, Float, Boolean, String, FloatArray };
+enum class Kind { Integer, IntegerOrAuto, Float, Boolean, String, FloatArray };
 
 const char* kind_name(Kind kind) {
   switch (kind) {
     case Kind::Integer: return "an integer";
+    case Kind::IntegerOrAuto: return "an integer or \"auto\"";
     case Kind::Float: return "a number";
     case Kind::Boolean: return "true or false";
     case Kind::String: return "a string";
@@ -37,7 +38,7 @@ const char* kind_name(Kind kind) {
 
 // The value of one key after type checking: exactly one member is meaningful.
 struct Value {
-  std::int64_t integer = 0;
+  std::int64_t integer = 0;  // IntegerOrAuto: 0 for "auto"
   double number = 0.0;
   bool boolean = false;
   std::string text;
@@ -176,10 +177,16 @@ std::vector<KeySpec> make_schema() {
        [](const Value& v) { return v.number >= 1e-20 && v.number <= 1e-3; },
        [](Case& c, const Value& v) { c.theory.absolute_tolerance = v.number; }});
   // [hydro]
-  add({"hydro.cells", Kind::Integer, "128", false, "4 <= cells <= 4096",
-       "grid cells per direction",
-       [](const Value& v) { return v.integer >= 4 && v.integer <= 4096; },
+  add({"hydro.cells", Kind::IntegerOrAuto, "128", false, "4 <= cells <= 4096 or \"auto\"",
+       "grid cells per direction; \"auto\": cells of hydro.mean_free_paths_per_cell mean free "
+       "paths that resolve the shortest unstable wavelength (hydro/README.md)",
+       [](const Value& v) { return v.integer == 0 || (v.integer >= 4 && v.integer <= 4096); },
        [](Case& c, const Value& v) { c.hydro.cells = int(v.integer); }});
+  add({"hydro.mean_free_paths_per_cell", Kind::Float, "1.0", false, "1 <= m <= 100",
+       "with cells = \"auto\": the cell side in Enskog mean free paths (Navier-Stokes needs "
+       "h >~ lambda)",
+       [](const Value& v) { return v.number >= 1.0 && v.number <= 100.0; },
+       [](Case& c, const Value& v) { c.hydro.mean_free_paths_per_cell = v.number; }});
   add({"hydro.initial", Kind::String, "\"random\"", false,
        "\"homogeneous\", \"random\", \"mode\" or \"file\"", "initial fields of the hydro run",
        [](const Value& v) {
@@ -284,6 +291,12 @@ Value convert(std::string_view source, const KeySpec& spec, const toml::node& no
       if (!node.is_integer()) wrong_type();
       value.integer = node.as_integer()->get();
       break;
+    case Kind::IntegerOrAuto:
+      if (node.is_string() && node.as_string()->get() == "auto") break;  // integer 0
+      if (!node.is_integer()) wrong_type();
+      value.integer = node.as_integer()->get();
+      if (value.integer == 0) value.integer = -1;  // 0 holds "auto": a given 0 is out of range
+      break;
     case Kind::Float:
       if (node.is_integer())
         value.number = double(node.as_integer()->get());
@@ -361,6 +374,8 @@ std::string value_as_toml(const KeySpec& spec, const Value& value) {
   };
   switch (spec.kind) {
     case Kind::Integer: return fmt::format("{}", value.integer);
+    case Kind::IntegerOrAuto:
+      return value.integer == 0 ? std::string("\"auto\"") : fmt::format("{}", value.integer);
     case Kind::Float: return number(value.number);
     case Kind::Boolean: return value.boolean ? "true" : "false";
     case Kind::String: {
@@ -474,6 +489,7 @@ Case parse_case(std::string_view toml_text, std::string_view source_name,
       if (spec.default_value.empty()) continue;  // optional without default
       // Fill the default into the table, so the stored case text is complete.
       apply_override(root, spec.key + "=" + spec.default_value);
+      result.defaulted_keys.push_back(spec.key);
       node = root[section].as_table()->get(name);
     }
     const Value value = convert(source_name, spec, *node);

@@ -62,7 +62,9 @@ struct TheorySpec {
 };
 
 struct HydroSpec {
-  int cells = 128;                     // hydro.cells per direction
+  int cells = 128;                     // hydro.cells per direction; 0 = "auto"
+  double mean_free_paths_per_cell = 1.0;  // hydro.mean_free_paths_per_cell (with "auto")
+  bool auto_cells() const { return cells == 0; }
   std::string initial = "random";      // hydro.initial: homogeneous | random | mode | file
   double perturbation = 1e-3;          // hydro.perturbation: relative amplitude
   std::string mode = "shear";          // hydro.mode: shear | density (with initial = "mode")
@@ -91,6 +93,7 @@ struct Case {
 
   std::string name;  // the case file's stem ("demo" for cases/demo.toml)
   std::string text;  // the whole case as TOML text, after --set, with defaults filled in
+  std::vector<std::string> defaulted_keys;  // keys neither in the file nor --set (default used)
 
   double box_side() const;         // L from N and nu
   double number_density() const;   // n = N / L^D

@@ -61,6 +61,28 @@ inline double enskog_collision_frequency(int dimension, double packing_fraction,
          std::sqrt(granular_temperature);
 }
 
+// Mean speed of a Maxwellian at T (m = 1): 2D sqrt(pi T / 2), 3D sqrt(8 T / pi).
+inline double mean_speed(int dimension, double granular_temperature) {
+  require_dimension(dimension);
+  const double pi = std::numbers::pi;
+  return std::sqrt((dimension == 2 ? 0.5 * pi : 8.0 / pi) * granular_temperature);
+}
+
+// Enskog mean free path lambda = <|v|> / omega_E with the contact value g (Chapman & Cowling,
+// The Mathematical Theory of Non-Uniform Gases, 3rd ed., sections 5.21 and 16.3: the Boltzmann
+// 1/(sqrt(2) pi n d^2) shortened by 1/g): 2D pi/(8 sqrt(2) nu g) = 1/(2 sqrt(2) n d g),
+// 3D 1/(6 sqrt(2) nu g) = 1/(sqrt(2) pi n d^2 g). Independent of T.
+inline double mean_free_path(int dimension, double packing_fraction, double contact_value) {
+  const double prefactor = dimension == 2 ? 8.0 : 24.0;  // omega_E sqrt(pi) / (nu g sqrt(T))
+  return mean_speed(dimension, 1.0) * std::sqrt(std::numbers::pi) /
+         (prefactor * packing_fraction * contact_value);
+}
+
+// The same with g of contact_g (Henderson 2D, Carnahan-Starling 3D).
+inline double enskog_mean_free_path(int dimension, double packing_fraction) {
+  return mean_free_path(dimension, packing_fraction, contact_g(dimension, packing_fraction));
+}
+
 inline double enskog_time(int dimension, double packing_fraction, double granular_temperature) {
   return 1.0 / enskog_collision_frequency(dimension, packing_fraction, granular_temperature);
 }

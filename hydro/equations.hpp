@@ -70,6 +70,13 @@ class GranularGas {
   int dimension() const { return dimension_; }
   double particle_volume() const { return particle_volume_; }
 
+  // Enskog mean free path at packing fraction nu with the gas's contact value
+  // (core/kinetic.hpp mean_free_path).
+  double mean_free_path(double packing_fraction) const {
+    return kinetic::mean_free_path(dimension_, packing_fraction,
+                                   transport_.contact(packing_fraction).g);
+  }
+
   // True if (n, T) is a state the constitutive relations accept.
   bool admissible(double n, double T) const {
     return std::isfinite(n) && std::isfinite(T) && n > 0.0 && T > 0.0 &&

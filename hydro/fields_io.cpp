@@ -44,6 +44,10 @@ const output::TimeSeries<Timeseries>& timeseries_fields() {
       {"min_packing_fraction", &Timeseries::min_packing_fraction},
       {"max_packing_fraction", &Timeseries::max_packing_fraction},
       {"min_temperature", &Timeseries::min_temperature},
+      {"min_knudsen_number", &Timeseries::min_knudsen_number,
+       "min over cells of lambda/h, lambda the Enskog mean free path at the cell's nu"},
+      {"max_knudsen_number", &Timeseries::max_knudsen_number,
+       "max over cells of lambda/h (the most dilute cell); > 1: cells finer than lambda"},
   };
   return fields;
 }

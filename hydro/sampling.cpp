@@ -124,6 +124,11 @@ void Sampler::record(Vec U, double time, double tau, double energy_dissipated, b
   s.min_packing_fraction.push_back(sums.min_nu);
   s.max_packing_fraction.push_back(sums.max_nu);
   s.min_temperature.push_back(sums.min_T);
+  // lambda(nu) falls with nu (nu g grows): the extrema of Kn are at the extrema of nu.
+  const auto& h = grid_.cell_size();
+  const double smallest_side = *std::min_element(h.begin(), h.begin() + dimension);
+  s.min_knudsen_number.push_back(gas_.mean_free_path(sums.max_nu) / smallest_side);
+  s.max_knudsen_number.push_back(gas_.mean_free_path(sums.min_nu) / smallest_side);
   if (snapshot) {
     const auto natural = grid_.gather_natural(U);
     if (grid_.rank() == 0)

@@ -55,6 +55,10 @@ GranularGas make_gas(const Case& run_case) {
 std::array<int, 3> requested_cells(const Case& run_case, const RunOptions& options) {
   const int dimension = run_case.system.dimension;
   std::array<int, 3> cells{1, 1, 1};
+  if (run_case.hydro.auto_cells() && options.cells[0] <= 0)
+    throw InputError("hydro.cells = \"auto\" reached the hydro solver unresolved: `freecool "
+                     "hydro` and `freecool compare` resolve it (comparisons/hydro_grid.hpp); a "
+                     "library caller sets RunOptions::cells or uses with_resolved_cells");
   for (int a = 0; a < 3; ++a) {
     const int requested = options.cells[a] > 0 ? options.cells[a] : run_case.hydro.cells;
     cells[a] = a < dimension ? requested : 1;
@@ -133,6 +137,7 @@ class Solver {
   void resume();
   void write_results(const std::string& stop_reason);
   std::string progress_text() const;
+  void warn_if_cells_finer_than_mean_free_path() const;
   double wall_seconds() const { return wall_before_ + seconds_since(start_); }
 
   // Construction follows this order: the input checks (transport, cells, scheme options) come
@@ -202,6 +207,20 @@ void Solver::record_sample(bool snapshot) {
   });
 }
 
+// Once per run, from the grid and the mean packing fraction (local values, in /timeseries,
+// exceed 1 in every void of a clustered flow and would say nothing new).
+void Solver::warn_if_cells_finer_than_mean_free_path() const {
+  const auto& h = grid_.cell_size();
+  const double side = *std::min_element(h.begin(), h.begin() + grid_.dimension());
+  const double lambda = gas_.mean_free_path(run_case_.system.packing_fraction);
+  if (rank_ != 0 || !(lambda > side)) return;
+  fmt::print(stderr,
+             "freecool hydro: warning: cells are smaller than the mean free path (h = {:.4g}, "
+             "lambda = {:.4g} at nu = {}: lambda/h = {:.3g}): Navier-Stokes hydrodynamics needs "
+             "h >~ lambda; hydro.cells = \"auto\" sizes the cells from lambda\n",
+             side, lambda, run_case_.system.packing_fraction, lambda / side);
+}
+
 bool Solver::checkpoint_wanted() const {
   return rank_ == 0 && run_case_.run.checkpoint_wall_seconds > 0.0 && options_.write_files &&
          seconds_since(last_checkpoint_) >= run_case_.run.checkpoint_wall_seconds;
@@ -259,6 +278,7 @@ void Solver::resume() {
 
 void Solver::start() {
   start_ = last_checkpoint_ = Clock::now();
+  warn_if_cells_finer_than_mean_free_path();
   if (options_.resume) {
     resume();
   } else {

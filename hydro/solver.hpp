@@ -55,6 +55,9 @@ struct Timeseries {
   std::vector<double> energy_dissipated;      // integral of sum I dV dt (trapezoid per step)
   std::vector<double> kinetic_temperature;    // (2/D) total kinetic energy per particle
   std::vector<double> min_packing_fraction, max_packing_fraction, min_temperature;
+  // Local Knudsen number lambda(nu)/h (Enskog mean free path over the smallest cell side),
+  // extrema over cells: the largest is in the most dilute cell.
+  std::vector<double> min_knudsen_number, max_knudsen_number;
   std::size_t size() const { return time.size(); }
 };
 
@@ -68,6 +71,8 @@ struct RunOptions {
   // (the command sets it; off by default so that library callers keep the default action).
   bool handle_signals = false;
   // Per-direction cells (0: hydro.cells). Lets tests run quasi-1D grids such as 64 x 4.
+  // hydro.cells = "auto" must be resolved by the caller (comparisons/hydro_grid.hpp, as
+  // `freecool hydro` and `compare` do) or overridden here; run_hydro throws InputError otherwise.
   std::array<int, 3> cells{0, 0, 0};
   // For initial = "mode", density: the longitudinal eigenvector to start from, relative to
   // the density perturbation A cos(k x): dT/T = temperature_ratio A cos(k x),

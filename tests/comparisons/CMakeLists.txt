@@ -1,6 +1,6 @@
 # Tests of comparisons/: coarse-graining, structure factors, clusters, classification
 # (analysis, against exact references); the resolved cases of a comparison and of a sweep's
-# points, the identity of a stored result, the comparison.h5 writer and the cooling
+# points, the "auto" hydro grid against the closed-form mean free path, the identity of a stored result, the comparison.h5 writer and the cooling
 # comparison; the child processes of the stages; the compare and sweep commands end to end.
 freecool_test(comparisons_analysis_test
   SOURCES coarse_grain_test.cpp structure_factor_test.cpp clusters_test.cpp
@@ -10,7 +10,7 @@ freecool_test(comparisons_comparison_file_test
   SOURCES comparison_file_test.cpp cooling_comparison_test.cpp
   LIBS freecool_comparisons)
 freecool_test(comparisons_case_test
-  SOURCES comparison_case_test.cpp sweep_spec_test.cpp stored_case_test.cpp
+  SOURCES comparison_case_test.cpp sweep_spec_test.cpp stored_case_test.cpp hydro_grid_test.cpp
   LIBS freecool_comparisons)
 freecool_test(comparisons_command_test
   SOURCES compare_command_test.cpp
