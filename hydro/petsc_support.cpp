@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <cstdlib>
+#include <set>
 #include <stdexcept>
 
 #include "core/case.hpp"
@@ -45,6 +46,35 @@ OptionsScope::OptionsScope(const std::vector<std::string>& args) {
 OptionsScope::~OptionsScope() {
   PetscOptionsPop();
   PetscOptionsDestroy(&options_);
+}
+
+void OptionsScope::require_all_used() const {
+  PetscInt count = 0;
+  char** names = nullptr;
+  char** values = nullptr;
+  check(PetscOptionsLeftGet(options_, &count, &names, &values), "PetscOptionsLeftGet");
+  std::vector<std::string> left;  // as PETSc stores them: without the leading '-'
+  for (PetscInt q = 0; q < count; ++q) left.push_back(names[q]);
+  check(PetscOptionsLeftRestore(options_, &count, &names, &values), "PetscOptionsLeftRestore");
+  if (left.empty()) return;
+  // The global database is the default one while this scope is popped.
+  check(PetscOptionsPop(), "PetscOptionsPop");
+  std::vector<std::string> unknown;
+  // Read by PetscFinalize only, so unused until the end in every database.
+  const std::set<std::string> read_at_finalize = {"options_left", "objects_dump", "memory_view"};
+  for (const auto& name : left) {
+    PetscBool used = read_at_finalize.count(name) ? PETSC_TRUE : PETSC_FALSE;
+    if (!used) PetscOptionsUsed(nullptr, name.c_str(), &used);
+    if (!used) unknown.push_back("-" + name);
+  }
+  check(PetscOptionsPush(options_), "PetscOptionsPush");
+  if (unknown.empty()) return;
+  std::string list;
+  for (const auto& name : unknown) list += (list.empty() ? "" : ", ") + name;
+  throw InputError(fmt::format(
+      "unknown PETSc option{} after '--': {} (no part of the hydro read {}; e.g. -ts_type, "
+      "-ts_ssp_type, -hydro_limiter, -hydro_riemann, -log_view; -help lists PETSc's)",
+      unknown.size() > 1 ? "s" : "", list, unknown.size() > 1 ? "them" : "it"));
 }
 
 std::string option_string(const char* name, const char* fallback) {

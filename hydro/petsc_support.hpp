@@ -29,6 +29,11 @@ class OptionsScope {
   OptionsScope(const OptionsScope&) = delete;
   OptionsScope& operator=(const OptionsScope&) = delete;
 
+  // Throws InputError naming every option of this scope that nothing has read, neither here
+  // nor in the global database (where PetscInitialize reads -log_view, -malloc_debug, ...).
+  // Called once the run is set up, so a misspelt option stops the run before its first step.
+  void require_all_used() const;
+
  private:
   PetscOptions options_ = nullptr;
 };

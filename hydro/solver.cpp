@@ -447,6 +447,7 @@ Summary run_hydro(const Case& run_case, const RunOptions& options) {
   OptionsScope scope(options.petsc_args);
   StopSignals signals(options.handle_signals);
   Solver solver(run_case, options);
+  scope.require_all_used();  // every option after '--' was read by the set-up
   return solver.run();
 }
 

@@ -1,6 +1,7 @@
 // `freecool hydro` and the grid: hydro.cells = "auto" resolved to the closed-form count of mean
 // free paths; the local Knudsen number in /timeseries equal to lambda(nu)/h of the closed form;
-// one warning when the cells are finer than lambda at the mean density (and none otherwise).
+// one warning when the cells are finer than lambda at the mean density (and none otherwise);
+// unknown PETSc options after '--' refused with exit 2 before the run starts.
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
@@ -149,4 +150,23 @@ TEST(HydroCommandInput, BadGridKeysExitTwoNamingTheKey) {
     EXPECT_EQ(run_hydro_command(dir, "--set " + set), 2) << set;
     EXPECT_NE(read_text(dir / "stderr").find(key), std::string::npos) << read_text(dir / "stderr");
   }
+}
+
+// Checked after set-up, before the first step: a long run fails at once and leaves no result.
+TEST(HydroCommandInput, UnknownPetscOptionsExitTwoBeforeTheRun) {
+  const auto dir = scratch("options");
+  write_case(dir);
+  EXPECT_EQ(run_hydro_command(dir, "--set run.stop_tau=1000 -- -ts_tyep rk -hydro_limiter minmod -bogus 3"), 2);
+  const std::string err = read_text(dir / "stderr");
+  EXPECT_NE(err.find("unknown PETSc options"), std::string::npos) << err;
+  EXPECT_NE(err.find("-ts_tyep"), std::string::npos) << err;
+  EXPECT_NE(err.find("-bogus"), std::string::npos) << err;
+  const auto list_start = err.find("after '--': ");
+  const std::string list = err.substr(list_start, err.find(" (", list_start) - list_start);
+  EXPECT_EQ(list.find("-hydro_limiter"), std::string::npos) << err;  // a known one is not named
+  EXPECT_FALSE(fs::exists(dir / "out" / "hydro.h5.partial"));
+  EXPECT_FALSE(fs::exists(dir / "out" / "hydro.h5"));
+  // Options the set-up reads, and one PETSc reads at start-up, pass.
+  EXPECT_EQ(run_hydro_command(dir, "-- -ts_type ssp -hydro_limiter minmod -malloc_dump"), 0)
+      << read_text(dir / "stderr");
 }
