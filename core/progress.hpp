@@ -5,10 +5,22 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <string>
 
+#include <fmt/format.h>
+
 namespace freecool {
+
+// A duration for a progress line: "42 s", "12.5 min", "3.1 h"; "?" when unknown (infinite,
+// negative or NaN, e.g. an ETA before any progress).
+inline std::string format_duration(double seconds) {
+  if (!std::isfinite(seconds) || seconds < 0) return "?";
+  if (seconds < 120) return fmt::format("{:.0f} s", seconds);
+  if (seconds < 7200) return fmt::format("{:.1f} min", seconds / 60);
+  return fmt::format("{:.1f} h", seconds / 3600);
+}
 
 class ProgressLine {
  public:

@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 
@@ -39,6 +40,13 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// Progress of the run on a scale in which the steps come at a steady rate: ln(1 + tau) while
+// Haff's law holds (the step grows as 1/sqrt(T) = 1 + tau, CFL and diffusive bounds alike),
+// the time itself for an elastic gas.
+double progress_variable(const Case& run_case, double time) {
+  return run_case.dissipative() ? std::log1p(tau_of(run_case, time)) : time;
 }
 
 GranularGas make_gas(const Case& run_case) {
@@ -136,7 +144,8 @@ class Solver {
   void write_checkpoint_on_rank0(const std::vector<double>& natural);
   void resume();
   void write_results(const std::string& stop_reason);
-  std::string progress_text() const;
+  std::string progress_text(bool final) const;
+  double remaining_seconds() const;
   void warn_if_cells_finer_than_mean_free_path() const;
   double wall_seconds() const { return wall_before_ + seconds_since(start_); }
 
@@ -157,6 +166,8 @@ class Solver {
   std::size_t next_target_ = 0;
   double wall_before_ = 0.0;  // wall seconds of earlier (checkpointed) parts of the run
   Clock::time_point start_, last_checkpoint_;
+  double progress_start_ = 0.0;      // the progress variable when this session's stepping began
+  std::int64_t steps_at_start_ = 0;  // steps of earlier sessions (a resumed run)
 };
 
 Solver::Solver(const Case& run_case, const RunOptions& options)
@@ -293,6 +304,8 @@ void Solver::start() {
   s.max_rate = first.max_rate;
   if (!options_.resume) s.sink_total = first.sink_total;
   s.mean_temperature = first.mean_temperature;
+  progress_start_ = progress_variable(run_case_, s.time);
+  steps_at_start_ = s.steps;
   if (!options_.resume) {
     record_sample(targets_.front().snapshot);
     next_target_ = 1;
@@ -332,7 +345,7 @@ std::string Solver::step_to_the_end() {
       while (stepper_.state().time < target.time) {
         if (stepper_.advance(target.time, checkpoint_wanted()).checkpoint_due)
           write_checkpoint();
-        if (options_.progress && rank_ == 0) progress.update(progress_text());
+        if (options_.progress && rank_ == 0) progress.update(progress_text(false));
         // Stops that are not on the clock: record the state where they are reached.
         if (const char* name = reached_stop()) {
           stopped = true;
@@ -350,21 +363,38 @@ std::string Solver::step_to_the_end() {
     if (dynamic_cast<const InputError*>(&error) || dynamic_cast<const WriteError*>(&error))
       throw;
     // A failed run still leaves its (finite) samples behind, then reports the failure.
-    if (options_.progress && rank_ == 0) progress.finish(progress_text());
+    if (options_.progress && rank_ == 0) progress.finish(progress_text(true));
     write_results(std::string("failed: ") + error.what());
     throw;
   }
-  if (options_.progress && rank_ == 0) progress.finish(progress_text());
+  if (options_.progress && rank_ == 0) progress.finish(progress_text(true));
   return stop_reason;
 }
 
-std::string Solver::progress_text() const {
+// Wall seconds to the first stop the clock or the case sets, at this session's mean rate of
+// progress (infinite before any progress; the wall-time stop caps it).
+double Solver::remaining_seconds() const {
+  const double session = seconds_since(start_);
+  const double now = progress_variable(run_case_, stepper_.state().time);
+  const double rate = (now - progress_start_) / std::max(session, 1e-9);
+  double end = progress_variable(run_case_, targets_.back().time);
+  const auto& stop = run_case_.run;
+  if (run_case_.dissipative() && stop.stop_temperature)  // Haff: T = (1 + tau)^-2
+    end = std::min(end, std::log(1.0 / std::sqrt(*stop.stop_temperature)));
+  double eta = rate > 0.0 ? (end - now) / rate : std::numeric_limits<double>::infinity();
+  if (stop.stop_wall_seconds) eta = std::min(eta, *stop.stop_wall_seconds - wall_seconds());
+  return eta;
+}
+
+std::string Solver::progress_text(bool final) const {
   const StepState& s = stepper_.state();
-  const double wall = seconds_since(start_);
-  return fmt::format("hydro: tau = {:.4g}, T = {:.4g}, {} steps ({} rejected), {:.3g} "
-                     "cell-updates/s, {:.0f} s",
+  const double session = seconds_since(start_);
+  return fmt::format("hydro: tau {:.4g}  T {:.4e}  {} steps ({} rejected)  {:.3g} "
+                     "cell-updates/s  {}{}",
                      tau_of(run_case_, s.time), s.mean_temperature, s.steps, s.rejected,
-                     grid_.total_cells() * s.steps / std::max(wall, 1e-9), wall);
+                     grid_.total_cells() * (s.steps - steps_at_start_) / std::max(session, 1e-9),
+                     final ? "done in " : "ETA ",
+                     format_duration(final ? session : remaining_seconds()));
 }
 
 void Solver::write_results(const std::string& stop_reason) {

@@ -1,7 +1,8 @@
 // `freecool hydro` and the grid: hydro.cells = "auto" resolved to the closed-form count of mean
 // free paths; the local Knudsen number in /timeseries equal to lambda(nu)/h of the closed form;
 // one warning when the cells are finer than lambda at the mean density (and none otherwise);
-// unknown PETSc options after '--' refused with exit 2 before the run starts.
+// unknown PETSc options after '--' refused with exit 2 before the run starts; the progress
+// line with an ETA.
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
@@ -169,4 +170,16 @@ TEST(HydroCommandInput, UnknownPetscOptionsExitTwoBeforeTheRun) {
   // Options the set-up reads, and one PETSc reads at start-up, pass.
   EXPECT_EQ(run_hydro_command(dir, "-- -ts_type ssp -hydro_limiter minmod -malloc_dump"), 0)
       << read_text(dir / "stderr");
+}
+
+TEST(HydroCommandProgress, LineWithEtaAndTheFinalDuration) {
+  const auto dir = scratch("progress");
+  write_case(dir);
+  ASSERT_EQ(run_hydro_command(dir, ""), 0) << read_text(dir / "stderr");
+  const std::string err = read_text(dir / "stderr");
+  // Not a terminal: the first update and the final line, one per line.
+  EXPECT_NE(err.find("hydro: tau "), std::string::npos) << err;
+  EXPECT_NE(err.find(" ETA "), std::string::npos) << err;
+  EXPECT_NE(err.find("done in "), std::string::npos) << err;
+  EXPECT_EQ(err.find("\r"), std::string::npos) << err;
 }
