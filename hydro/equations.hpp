@@ -39,15 +39,17 @@ std::string to_string(RiemannSolver solver);
 // Limited slope (as a difference per cell) from the backward and forward differences.
 // minmod/MC/van Leer keep the face values between the neighbouring cell values, which keeps
 // reconstructed n and T positive; "unlimited" is Fromm's central slope (smooth tests only).
+// Branch-free: (sign(b) + sign(f))/2 is +-1 where the differences agree and 0 where they
+// differ (or one vanishes), which is the limiters' "0 at an extremum".
 inline double limited_slope(double backward, double forward, Limiter limiter) {
   if (limiter == Limiter::unlimited) return 0.5 * (backward + forward);
-  if (backward * forward <= 0.0) return 0.0;
-  const double sign = backward > 0.0 ? 1.0 : -1.0;
+  const double agree = 0.5 * (std::copysign(1.0, backward) + std::copysign(1.0, forward));
   const double b = std::abs(backward), f = std::abs(forward);
   switch (limiter) {
-    case Limiter::minmod: return sign * std::min(b, f);
-    case Limiter::monotonized_central: return sign * std::min({2.0 * b, 2.0 * f, 0.5 * (b + f)});
-    case Limiter::van_leer: return sign * 2.0 * b * f / (b + f);
+    case Limiter::minmod: return agree * std::min(b, f);
+    case Limiter::monotonized_central:
+      return agree * std::min(std::min(2.0 * b, 2.0 * f), 0.5 * (b + f));
+    case Limiter::van_leer: return backward * forward > 0.0 ? agree * 2.0 * b * f / (b + f) : 0.0;
     default: return 0.0;
   }
 }
@@ -67,8 +69,9 @@ struct CellState {
 // The granular gas: dimension, restitution, step height (for psi) and coefficient choice.
 class GranularGas {
  public:
+  // Throws std::invalid_argument for what transport::GasTransport refuses.
   GranularGas(int dimension, double restitution, double phi, transport::TransportOptions options)
-      : dimension_(dimension), restitution_(restitution), phi_(phi), options_(options),
+      : dimension_(dimension), phi_(phi), transport_(dimension, restitution, options),
         particle_volume_(kinetic::particle_volume(dimension)) {}
 
   int dimension() const { return dimension_; }
@@ -82,6 +85,13 @@ class GranularGas {
   int energy_index() const { return dimension_ + 1; }
   int internal_energy_index() const { return dimension_ + 2; }
 
+  // Enskog mean free path at packing fraction nu with the gas's contact value
+  // (core/kinetic.hpp mean_free_path).
+  double mean_free_path(double packing_fraction) const {
+    return kinetic::mean_free_path(dimension_, packing_fraction,
+                                   transport_.contact(packing_fraction).g);
+  }
+
   // True if (n, T) is a state the constitutive relations accept.
   bool admissible(double n, double T) const {
     return std::isfinite(n) && std::isfinite(T) && n > 0.0 && T > 0.0 &&
@@ -93,46 +103,37 @@ class GranularGas {
   //                                  = T p* (C_rho + (2/D) p*),   C_rho = d ln p / d ln n.
   void equation_of_state(double n, double T, double& p, double& c) const {
     const double nu = n * particle_volume_;
-    const auto contact = transport::contact_value(dimension_, nu, options_.correlation);
-    const auto d = transport::transport_derivatives_with_contact(dimension_, nu, restitution_,
-                                                                 contact);
-    p = n * T * d.compressibility;
-    c = std::sqrt(T * d.compressibility *
-                  (d.pressure_density_log_derivative + 2.0 / dimension_ * d.compressibility));
+    transport_.pressure_and_sound_speed(nu, T, transport_.contact(nu), p, c);
   }
 
   // Fills every field of `cell` from (n, u, T) (assumed admissible).
   void fill(CellState& cell) const {
     const double nu = cell.n * particle_volume_;
-    const auto contact = transport::contact_value(dimension_, nu, options_.correlation);
-    const auto coefficients = transport::transport_with_contact(dimension_, nu, cell.T,
-                                                                restitution_, contact,
-                                                                options_.model);
-    const auto d = transport::transport_derivatives_with_contact(dimension_, nu, restitution_,
-                                                                 contact);
-    cell.p = coefficients.pressure;
-    cell.c = std::sqrt(cell.T * d.compressibility *
-                       (d.pressure_density_log_derivative + 2.0 / dimension_ * d.compressibility));
+    const auto contact = transport_.contact(nu);
+    const auto coefficients = transport_.coefficients(nu, cell.T, contact);
+    transport_.pressure_and_sound_speed(nu, cell.T, contact, cell.p, cell.c);
     cell.eta = coefficients.shear_viscosity;
     cell.gamma_b = coefficients.bulk_viscosity;
     cell.kappa = coefficients.heat_conductivity;
     cell.mu_q = coefficients.density_heat_coefficient;
     // physics.md 5: I = (D/2) n zeta T psi(|phi|/T); psi modifies only the sink.
-    cell.sink = 0.5 * dimension_ * cell.n * coefficients.cooling_rate * cell.T *
-                kinetic::psi(phi_, cell.T);
-    cell.diffusivity = std::max((2.0 * cell.eta + cell.gamma_b) / cell.n,
-                                2.0 * cell.kappa / (dimension_ * cell.n));
+    const double psi = phi_ == 0.0 ? 1.0 : kinetic::psi(phi_, cell.T);
+    cell.sink = 0.5 * dimension_ * cell.n * coefficients.cooling_rate * cell.T * psi;
+    const double inverse_n = 1.0 / cell.n;
+    cell.diffusivity = std::max((2.0 * cell.eta + cell.gamma_b) * inverse_n,
+                                2.0 / dimension_ * cell.kappa * inverse_n);
   }
 
   // Primitive (n, u, T) from conserved U; returns false if the state is not admissible.
   bool primitive(const double* U, CellState& cell) const {
     cell.n = U[0];
+    const double inverse_n = 1.0 / U[0];
     double kinetic = 0.0;
     for (int a = 0; a < dimension_; ++a) {
-      cell.u[a] = U[0] != 0.0 ? U[1 + a] / U[0] : 0.0;
+      cell.u[a] = U[0] != 0.0 ? U[1 + a] * inverse_n : 0.0;
       kinetic += 0.5 * U[1 + a] * cell.u[a];
     }
-    cell.T = internal_energy(U, kinetic) / (0.5 * dimension_ * U[0]);
+    cell.T = internal_energy(U, kinetic) * (2.0 / dimension_) * inverse_n;
     return admissible(cell.n, cell.T);
   }
 
@@ -156,55 +157,27 @@ class GranularGas {
 
   // Euler flux along direction a of the state (n, u, T, p).
   void euler_flux(int a, double n, const double* u, double T, double p, double* flux) const {
-    double u2 = 0.0;
-    for (int j = 0; j < dimension_; ++j) u2 += u[j] * u[j];
-    const double energy = 0.5 * n * u2 + 0.5 * dimension_ * n * T;
-    flux[0] = n * u[a];
-    for (int j = 0; j < dimension_; ++j) flux[1 + j] = n * u[a] * u[j] + (j == a ? p : 0.0);
-    flux[dimension_ + 1] = (energy + p) * u[a];
-    flux[dimension_ + 2] = 0.5 * dimension_ * n * T * u[a];  // e u; -p div u is a cell source
+    if (dimension_ == 2)
+      euler_flux_of<2>(a, n, u, T, p, flux);
+    else
+      euler_flux_of<3>(a, n, u, T, p, flux);
   }
 
   // Approximate Riemann flux between the reconstructed left and right states along a
   // (Harten-Lax-van Leer with Davis wave-speed bounds, or Rusanov's local Lax-Friedrichs).
   void riemann_flux(int a, RiemannSolver solver, double nL, const double* uL, double TL,
                     double nR, const double* uR, double TR, double* flux) const {
-    double pL, cL, pR, cR;
-    equation_of_state(nL, TL, pL, cL);
-    equation_of_state(nR, TR, pR, cR);
-    double FL[max_dof], FR[max_dof], UL[max_dof], UR[max_dof];
-    euler_flux(a, nL, uL, TL, pL, FL);
-    euler_flux(a, nR, uR, TR, pR, FR);
-    conserved(nL, uL, TL, UL);
-    conserved(nR, uR, TR, UR);
-    const int dof = this->dof();
-    if (solver == RiemannSolver::rusanov) {
-      const double s = std::max(std::abs(uL[a]) + cL, std::abs(uR[a]) + cR);
-      for (int v = 0; v < dof; ++v) flux[v] = 0.5 * (FL[v] + FR[v]) - 0.5 * s * (UR[v] - UL[v]);
-      return;
-    }
-    const double sL = std::min(uL[a] - cL, uR[a] - cR);
-    const double sR = std::max(uL[a] + cL, uR[a] + cR);
-    if (sL >= 0.0) {
-      for (int v = 0; v < dof; ++v) flux[v] = FL[v];
-    } else if (sR <= 0.0) {
-      for (int v = 0; v < dof; ++v) flux[v] = FR[v];
-    } else {
-      const double inverse = 1.0 / (sR - sL);
-      for (int v = 0; v < dof; ++v)
-        flux[v] = (sR * FL[v] - sL * FR[v] + sL * sR * (UR[v] - UL[v])) * inverse;
-    }
+    if (dimension_ == 2)
+      riemann_flux_of<2>(a, solver, nL, uL, TL, nR, uR, TR, flux);
+    else
+      riemann_flux_of<3>(a, solver, nL, uL, TL, nR, uR, TR, flux);
   }
 
   void conserved(double n, const double* u, double T, double* U) const {
-    double u2 = 0.0;
-    U[0] = n;
-    for (int j = 0; j < dimension_; ++j) {
-      U[1 + j] = n * u[j];
-      u2 += u[j] * u[j];
-    }
-    U[dimension_ + 1] = 0.5 * n * u2 + 0.5 * dimension_ * n * T;
-    U[dimension_ + 2] = 0.5 * dimension_ * n * T;
+    if (dimension_ == 2)
+      conserved_of<2>(n, u, T, U);
+    else
+      conserved_of<3>(n, u, T, U);
   }
 
   // Adds the Navier-Stokes part of the flux along a at a face (physics.md 5):
@@ -216,17 +189,10 @@ class GranularGas {
   void add_dissipative_flux(int a, const double grad_u[max_dimension][max_dimension],
                             double dT, double dn, const double* u, double eta, double gamma_b,
                             double kappa, double mu_q, double* flux) const {
-    double divergence = 0.0;
-    for (int c = 0; c < dimension_; ++c) divergence += grad_u[c][c];
-    double work = 0.0;
-    for (int j = 0; j < dimension_; ++j) {
-      double stress = eta * (grad_u[a][j] + grad_u[j][a]);
-      if (j == a) stress += (gamma_b - 2.0 / dimension_ * eta) * divergence;
-      flux[1 + j] -= stress;
-      work += stress * u[j];
-    }
-    flux[dimension_ + 1] += -work - kappa * dT - mu_q * dn;
-    flux[dimension_ + 2] += -kappa * dT - mu_q * dn;
+    if (dimension_ == 2)
+      add_dissipative_flux_of<2>(a, grad_u, dT, dn, u, eta, gamma_b, kappa, mu_q, flux);
+    else
+      add_dissipative_flux_of<3>(a, grad_u, dT, dn, u, eta, gamma_b, kappa, mu_q, flux);
   }
 
   // The internal energy's cell sources other than the sink, from cell-centred gradients
@@ -252,9 +218,81 @@ class GranularGas {
   }
 
  private:
+  // The members above for a dimension known at compile time, so the loops over components
+  // unroll in the face loop.
+  template <int D>
+  static void euler_flux_of(int a, double n, const double* u, double T, double p, double* flux) {
+    double u2 = 0.0;
+    for (int j = 0; j < D; ++j) u2 += u[j] * u[j];
+    const double energy = 0.5 * n * u2 + 0.5 * D * n * T;
+    flux[0] = n * u[a];
+    for (int j = 0; j < D; ++j) flux[1 + j] = n * u[a] * u[j] + (j == a ? p : 0.0);
+    flux[D + 1] = (energy + p) * u[a];
+    flux[D + 2] = 0.5 * D * n * T * u[a];  // e u; -p div u is a cell source
+  }
+
+  template <int D>
+  static void conserved_of(double n, const double* u, double T, double* U) {
+    double u2 = 0.0;
+    U[0] = n;
+    for (int j = 0; j < D; ++j) {
+      U[1 + j] = n * u[j];
+      u2 += u[j] * u[j];
+    }
+    U[D + 1] = 0.5 * n * u2 + 0.5 * D * n * T;
+    U[D + 2] = 0.5 * D * n * T;
+  }
+
+  template <int D>
+  void riemann_flux_of(int a, RiemannSolver solver, double nL, const double* uL, double TL,
+                       double nR, const double* uR, double TR, double* flux) const {
+    constexpr int dof = D + 3;
+    double pL, cL, pR, cR;
+    equation_of_state(nL, TL, pL, cL);
+    equation_of_state(nR, TR, pR, cR);
+    double FL[dof], FR[dof], UL[dof], UR[dof];
+    euler_flux_of<D>(a, nL, uL, TL, pL, FL);
+    euler_flux_of<D>(a, nR, uR, TR, pR, FR);
+    conserved_of<D>(nL, uL, TL, UL);
+    conserved_of<D>(nR, uR, TR, UR);
+    if (solver == RiemannSolver::rusanov) {
+      const double s = std::max(std::abs(uL[a]) + cL, std::abs(uR[a]) + cR);
+      for (int v = 0; v < dof; ++v) flux[v] = 0.5 * (FL[v] + FR[v]) - 0.5 * s * (UR[v] - UL[v]);
+      return;
+    }
+    const double sL = std::min(uL[a] - cL, uR[a] - cR);
+    const double sR = std::max(uL[a] + cL, uR[a] + cR);
+    if (sL >= 0.0) {
+      for (int v = 0; v < dof; ++v) flux[v] = FL[v];
+    } else if (sR <= 0.0) {
+      for (int v = 0; v < dof; ++v) flux[v] = FR[v];
+    } else {
+      const double inverse = 1.0 / (sR - sL);
+      for (int v = 0; v < dof; ++v)
+        flux[v] = (sR * FL[v] - sL * FR[v] + sL * sR * (UR[v] - UL[v])) * inverse;
+    }
+  }
+
+  template <int D>
+  static void add_dissipative_flux_of(int a, const double grad_u[max_dimension][max_dimension],
+                                      double dT, double dn, const double* u, double eta,
+                                      double gamma_b, double kappa, double mu_q, double* flux) {
+    double divergence = 0.0;
+    for (int c = 0; c < D; ++c) divergence += grad_u[c][c];
+    double work = 0.0;
+    for (int j = 0; j < D; ++j) {
+      double stress = eta * (grad_u[a][j] + grad_u[j][a]);
+      if (j == a) stress += (gamma_b - 2.0 / D * eta) * divergence;
+      flux[1 + j] -= stress;
+      work += stress * u[j];
+    }
+    flux[D + 1] += -work - kappa * dT - mu_q * dn;
+    flux[D + 2] += -kappa * dT - mu_q * dn;
+  }
+
   int dimension_;
-  double restitution_, phi_;
-  transport::TransportOptions options_;
+  double phi_;
+  transport::GasTransport transport_;
   double particle_volume_;
   bool dual_energy_ = true;
 };
