@@ -21,16 +21,18 @@ endif()
 find_package(MPI COMPONENTS C CXX QUIET)
 freecool_require(MPI_FOUND "MPI (OpenMPI)" "libopenmpi-dev openmpi-bin")
 
-# HDF5, the parallel (OpenMPI) build of the C library.
+# HDF5, the parallel (OpenMPI) build of the C library and its high-level library (dimension
+# scales).
 set(HDF5_PREFER_PARALLEL TRUE)
-find_package(HDF5 COMPONENTS C QUIET)
+find_package(HDF5 COMPONENTS C HL QUIET)
 freecool_require(HDF5_FOUND "HDF5 (parallel C library)" "libhdf5-openmpi-dev")
 if(NOT HDF5_IS_PARALLEL)
   message(WARNING "the HDF5 found is not the parallel build; install libhdf5-openmpi-dev")
 endif()
 add_library(freecool_hdf5 INTERFACE)
 target_include_directories(freecool_hdf5 SYSTEM INTERFACE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
-target_link_libraries(freecool_hdf5 INTERFACE ${HDF5_C_LIBRARIES} ${HDF5_LIBRARIES} MPI::MPI_C)
+target_link_libraries(freecool_hdf5 INTERFACE ${HDF5_C_HL_LIBRARIES} ${HDF5_HL_LIBRARIES}
+                                            ${HDF5_C_LIBRARIES} ${HDF5_LIBRARIES} MPI::MPI_C)
 target_compile_definitions(freecool_hdf5 INTERFACE ${HDF5_DEFINITIONS} ${HDF5_C_DEFINITIONS})
 add_library(freecool::hdf5 ALIAS freecool_hdf5)
 

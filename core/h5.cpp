@@ -1,5 +1,6 @@
 // RAII layer over the HDF5 1.10 C API: see h5.hpp. Every call's status is checked through
-// check(), which turns a failure into h5::Error with the object's name.
+// check(), which turns a failure into h5::Error with the object's name. Grid blocks are in
+// h5_blocks.cpp.
 #include "core/h5.hpp"
 
 #include <fcntl.h>
@@ -17,16 +18,50 @@
 #include <system_error>
 #include <utility>
 
-#include "core/version.hpp"
+#include "core/h5_internal.hpp"
+#include "core/provenance.hpp"
+#include "core/units.hpp"
 
 namespace freecool::h5 {
-namespace {
 
-template <typename T>
-T check(T status, std::string_view what) {
-  if (status < 0) throw Error(fmt::format("HDF5: {} failed", what));
-  return status;
+Handle transfer(const Access& access) {
+  Handle properties(check(H5Pcreate(H5P_DATASET_XFER), "H5Pcreate"));
+  if (access.collective())
+    check(H5Pset_dxpl_mpio(properties.id(), H5FD_MPIO_COLLECTIVE), "H5Pset_dxpl_mpio");
+  return properties;
 }
+
+void write_from_root(hid_t dataset, hid_t type, const void* data, const Access& access,
+                     const std::string& name) {
+  if (!access.collective()) {
+    check(H5Dwrite(dataset, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "H5Dwrite " + name);
+    return;
+  }
+  Handle file_space(check(H5Dget_space(dataset), "H5Dget_space"));
+  Handle memory_space(check(H5Scopy(file_space.id()), "H5Scopy"));
+  if (!access.root()) {
+    check(H5Sselect_none(file_space.id()), "H5Sselect_none");
+    check(H5Sselect_none(memory_space.id()), "H5Sselect_none");
+  }
+  check(H5Dwrite(dataset, type, memory_space.id(), file_space.id(), transfer(access).id(), data),
+        "H5Dwrite " + name);
+}
+
+void label_dataset(hid_t dataset) {
+  const auto units = units::of(object_path(dataset));
+  if (!units.empty()) write_string_attribute(dataset, "units", units);
+}
+
+std::string object_path(hid_t object) {
+  const ssize_t size = H5Iget_name(object, nullptr, 0);
+  if (size <= 0) return {};
+  std::string path(std::size_t(size) + 1, '\0');
+  H5Iget_name(object, path.data(), path.size());
+  path.resize(std::size_t(size));
+  return path;
+}
+
+namespace {
 
 // HDF5 prints its own error stack by default; freecool reports errors itself.
 struct SilenceErrorStack {
@@ -41,15 +76,8 @@ Handle string_type() {
   return type;
 }
 
-std::string now_iso8601() {
-  const auto now = std::chrono::system_clock::now();
-  const std::time_t seconds = std::chrono::system_clock::to_time_t(now);
-  std::tm utc{};
-  gmtime_r(&seconds, &utc);
-  char buffer[32];
-  std::strftime(buffer, sizeof buffer, "%Y-%m-%dT%H:%M:%SZ", &utc);
-  return buffer;
-}
+
+}  // namespace
 
 void write_attribute_raw(hid_t object, const std::string& name, hid_t type, hid_t space,
                          const void* data) {
@@ -58,6 +86,15 @@ void write_attribute_raw(hid_t object, const std::string& name, hid_t type, hid_
                          "H5Acreate " + name));
   check(H5Awrite(attribute.id(), type, data), "H5Awrite " + name);
 }
+
+void write_string_attribute(hid_t object, const std::string& name, const std::string& value) {
+  Handle type = string_type();
+  Handle space(check(H5Screate(H5S_SCALAR), "H5Screate"));
+  const char* pointer = value.c_str();
+  write_attribute_raw(object, name, type.id(), space.id(), &pointer);
+}
+
+namespace {
 
 std::string os_error() { return std::strerror(errno); }
 
@@ -133,7 +170,56 @@ Handle simple_space(std::initializer_list<hsize_t> dims) {
   return Handle(check(H5Screate_simple(int(d.size()), d.data(), nullptr), "H5Screate_simple"));
 }
 
+std::string broadcast(const Access& access, std::string text) {
+  if (!access.collective()) return text;
+  std::uint64_t size = text.size();
+  MPI_Bcast(&size, 1, MPI_UINT64_T, 0, access.comm);
+  text.resize(std::size_t(size));
+  MPI_Bcast(text.data(), int(size), MPI_CHAR, 0, access.comm);
+  return text;
+}
+
+// The file access properties: MPI-IO over the communicator of a collective file.
+Handle file_access(const Access& access) {
+  if (!access.collective()) return Handle(H5P_DEFAULT);
+  Handle properties(check(H5Pcreate(H5P_FILE_ACCESS), "H5Pcreate"));
+  check(H5Pset_fapl_mpio(properties.id(), access.comm, MPI_INFO_NULL), "H5Pset_fapl_mpio");
+  check(H5Pset_coll_metadata_write(properties.id(), true), "H5Pset_coll_metadata_write");
+  // As a serial file: closed when its last open object is (MPI-IO's default refuses).
+  check(H5Pset_fclose_degree(properties.id(), H5F_CLOSE_WEAK), "H5Pset_fclose_degree");
+  return properties;
+}
+
+// The root attributes of where the file came from (core/provenance.hpp), rank 0's values.
+void write_provenance(Group& file, bool with_created) {
+  for (const auto& [name, value] : provenance::attributes(provenance::of_this_process())) {
+    if (name == "created" && !with_created) continue;
+    file.attribute(std::string(name), broadcast(file.access(), value));
+  }
+}
+
 }  // namespace
+
+Access::Access(MPI_Comm communicator) : comm(communicator) {
+  if (communicator == MPI_COMM_SELF) return;
+  MPI_Comm_rank(comm, &rank);
+  MPI_Comm_size(comm, &size);
+}
+
+void on_root(const Access& access, const std::function<void()>& work) {
+  std::string message;
+  int failed = 0;
+  if (access.root()) {
+    try {
+      work();
+    } catch (const std::exception& error) {
+      failed = 1;
+      message = error.what();
+    }
+  }
+  if (access.collective()) MPI_Bcast(&failed, 1, MPI_INT, 0, access.comm);
+  if (failed) throw Error(broadcast(access, message));
+}
 
 Handle::Handle(hid_t id) : id_(id) {}
 Handle::Handle(Handle&& other) noexcept : id_(other.id_) { other.id_ = -1; }
@@ -164,8 +250,8 @@ void Handle::close() {
 
 // ---------------------------------------------------------------- ExtendibleDataset
 ExtendibleDataset::ExtendibleDataset(Handle dataset, hid_t type, std::size_t columns,
-                                     std::size_t rows)
-    : dataset_(std::move(dataset)), type_(type), columns_(columns), rows_(rows) {}
+                                     std::size_t rows, Access access)
+    : dataset_(std::move(dataset)), type_(type), columns_(columns), rows_(rows), access_(access) {}
 
 void ExtendibleDataset::append(double value) { append_raw(&value, 1); }
 void ExtendibleDataset::append(std::int64_t value) {
@@ -211,7 +297,12 @@ void ExtendibleDataset::append_raw(const void* data, std::size_t count) {
   check(H5Sselect_hyperslab(file_space.id(), H5S_SELECT_SET, start, nullptr, block, nullptr),
         "H5Sselect_hyperslab");
   Handle memory_space(check(H5Screate_simple(rank, block, nullptr), "H5Screate_simple"));
-  check(H5Dwrite(dataset_.id(), type_, memory_space.id(), file_space.id(), H5P_DEFAULT, data),
+  if (!access_.root()) {  // a collective file: the rows are rank 0's
+    check(H5Sselect_none(file_space.id()), "H5Sselect_none");
+    check(H5Sselect_none(memory_space.id()), "H5Sselect_none");
+  }
+  check(H5Dwrite(dataset_.id(), type_, memory_space.id(), file_space.id(),
+                 transfer(access_).id(), data),
         "H5Dwrite (append)");
   rows_ = new_rows;
 }
@@ -221,11 +312,13 @@ Group Group::create_group(const std::string& name) {
   Handle links(check(H5Pcreate(H5P_LINK_CREATE), "H5Pcreate"));
   check(H5Pset_create_intermediate_group(links.id(), 1), "H5Pset_create_intermediate_group");
   return Group(Handle(check(H5Gcreate2(id(), name.c_str(), links.id(), H5P_DEFAULT, H5P_DEFAULT),
-                            "H5Gcreate " + name)));
+                            "H5Gcreate " + name)),
+               access_);
 }
 
 Group Group::open_group(const std::string& name) const {
-  return Group(Handle(check(H5Gopen2(id(), name.c_str(), H5P_DEFAULT), "H5Gopen " + name)));
+  return Group(Handle(check(H5Gopen2(id(), name.c_str(), H5P_DEFAULT), "H5Gopen " + name)),
+               access_);
 }
 
 bool Group::exists(const std::string& path) const {
@@ -251,9 +344,8 @@ void Group::write(const std::string& name, std::span<const double> values, std::
   Handle dataset(check(H5Dcreate2(id(), name.c_str(), H5T_NATIVE_DOUBLE, space.id(), H5P_DEFAULT,
                                   H5P_DEFAULT, H5P_DEFAULT),
                        "H5Dcreate " + name));
-  if (!values.empty())
-    check(H5Dwrite(dataset.id(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()),
-          "H5Dwrite " + name);
+  if (!values.empty()) write_from_root(dataset.id(), H5T_NATIVE_DOUBLE, values.data(), access_, name);
+  label_dataset(dataset.id());
 }
 
 void Group::write(const std::string& name, std::span<const std::int64_t> values) {
@@ -261,12 +353,13 @@ void Group::write(const std::string& name, std::span<const std::int64_t> values)
   Handle dataset(check(H5Dcreate2(id(), name.c_str(), H5T_NATIVE_INT64, space.id(), H5P_DEFAULT,
                                   H5P_DEFAULT, H5P_DEFAULT),
                        "H5Dcreate " + name));
-  if (!values.empty())
-    check(H5Dwrite(dataset.id(), H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()),
-          "H5Dwrite " + name);
+  if (!values.empty()) write_from_root(dataset.id(), H5T_NATIVE_INT64, values.data(), access_, name);
+  label_dataset(dataset.id());
 }
 
 void Group::write(const std::string& name, const std::vector<std::string>& values) {
+  // Parallel HDF5 1.10 writes no variable-length data.
+  if (access_.collective()) throw Error("HDF5: string dataset " + name + " in a collective file");
   Handle type = string_type();
   Handle space = simple_space({values.size()});
   std::vector<const char*> pointers;
@@ -277,6 +370,7 @@ void Group::write(const std::string& name, const std::vector<std::string>& value
   if (!values.empty())
     check(H5Dwrite(dataset.id(), type.id(), H5S_ALL, H5S_ALL, H5P_DEFAULT, pointers.data()),
           "H5Dwrite " + name);
+  label_dataset(dataset.id());
 }
 
 ExtendibleDataset Group::create_series(const std::string& name, std::size_t columns,
@@ -292,7 +386,8 @@ ExtendibleDataset Group::create_series(const std::string& name, std::size_t colu
   Handle dataset(check(H5Dcreate2(id(), name.c_str(), type, space.id(), H5P_DEFAULT,
                                   properties.id(), H5P_DEFAULT),
                        "H5Dcreate " + name));
-  return ExtendibleDataset(std::move(dataset), type, columns);
+  label_dataset(dataset.id());
+  return ExtendibleDataset(std::move(dataset), type, columns, 0, access_);
 }
 
 ExtendibleDataset Group::open_series(const std::string& name, std::size_t columns,
@@ -306,7 +401,7 @@ ExtendibleDataset Group::open_series(const std::string& name, std::size_t column
   if (max_dims[0] != H5S_UNLIMITED || (rank == 2 ? dims[1] : 1) != columns)
     throw Error(fmt::format("HDF5: {} is no extendible series of {} column(s)", name, columns));
   const hid_t type = integer ? H5T_NATIVE_INT64 : H5T_NATIVE_DOUBLE;
-  return ExtendibleDataset(std::move(dataset), type, columns, std::size_t(dims[0]));
+  return ExtendibleDataset(std::move(dataset), type, columns, std::size_t(dims[0]), access_);
 }
 
 void Group::remove(const std::string& name) {
@@ -324,10 +419,7 @@ void Group::attribute(const std::string& name, std::int64_t value) {
 }
 
 void Group::attribute(const std::string& name, const std::string& value) {
-  Handle type = string_type();
-  Handle space(check(H5Screate(H5S_SCALAR), "H5Screate"));
-  const char* pointer = value.c_str();
-  write_attribute_raw(id(), name, type.id(), space.id(), &pointer);
+  write_string_attribute(id(), name, value);
 }
 
 void Group::attribute(const std::string& name, std::span<const double> values) {
@@ -431,47 +523,55 @@ std::vector<std::string> Group::children() const {
 }
 
 // ---------------------------------------------------------------- File
-File::File(const std::filesystem::path& path, Partial partial)
-    : final_path_(path), partial_path_(path.string() + ".partial"), partial_(partial) {}
+File::File(const std::filesystem::path& path, Partial partial, MPI_Comm comm)
+    : final_path_(path), partial_path_(path.string() + ".partial"), partial_(partial) {
+  access_ = Access(comm);
+}
 
 File File::create(const std::filesystem::path& path, const std::string& case_text,
-                  Partial partial) {
-  File file(path, partial);
-  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
-  remove_stale_partial(file.partial_path_);
+                  Partial partial, MPI_Comm comm) {
+  File file(path, partial, comm);
+  on_root(file.access_, [&] {
+    if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
+    remove_stale_partial(file.partial_path_);
+  });
+  const Handle access = file_access(file.access_);
   file.handle_ = Handle(check(
-      H5Fcreate(file.partial_path_.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, H5P_DEFAULT),
+      H5Fcreate(file.partial_path_.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, access.id()),
       "H5Fcreate (exclusive) " + file.partial_path_.string()));
   file.owns_partial_ = true;
   file.attribute("case", case_text);
-  file.attribute("freecool_version", std::string(freecool::version));
-  file.attribute("created", now_iso8601());
+  write_provenance(file, true);
   return file;
 }
 
 File File::reopen(const std::filesystem::path& path, const std::string& case_text,
-                  Partial partial) {
-  File file(path, partial);
-  struct stat status {};
-  if (::lstat(file.partial_path_.c_str(), &status) != 0) {
-    if (!std::filesystem::exists(path))
-      throw Error(fmt::format("HDF5: neither {} nor {} exists", file.partial_path_.string(),
-                              path.string()));
-    copy_exclusively(path, file.partial_path_);
-  } else {
-    refuse_unless_regular(file.partial_path_, status);
-  }
-  file.handle_ = Handle(check(H5Fopen(file.partial_path_.c_str(), H5F_ACC_RDWR, H5P_DEFAULT),
+                  Partial partial, MPI_Comm comm) {
+  File file(path, partial, comm);
+  on_root(file.access_, [&] {
+    struct stat status {};
+    if (::lstat(file.partial_path_.c_str(), &status) != 0) {
+      if (!std::filesystem::exists(path))
+        throw Error(fmt::format("HDF5: neither {} nor {} exists", file.partial_path_.string(),
+                                path.string()));
+      copy_exclusively(path, file.partial_path_);
+    } else {
+      refuse_unless_regular(file.partial_path_, status);
+    }
+  });
+  const Handle access = file_access(file.access_);
+  file.handle_ = Handle(check(H5Fopen(file.partial_path_.c_str(), H5F_ACC_RDWR, access.id()),
                               "H5Fopen " + file.partial_path_.string()));
-  require_opened_regular_file(file.id(), file.partial_path_);
+  // MPI-IO shows no file descriptor: a collective file relies on rank 0's lstat above.
+  if (!file.access_.collective()) require_opened_regular_file(file.id(), file.partial_path_);
   file.owns_partial_ = true;
   file.attribute("case", case_text);
-  file.attribute("freecool_version", std::string(freecool::version));
+  write_provenance(file, false);
   return file;
 }
 
 File::File(File&& other) noexcept
-    : Group(std::move(other.handle_)),
+    : Group(std::move(other.handle_), other.access_),
       final_path_(std::exchange(other.final_path_, {})),
       partial_path_(std::exchange(other.partial_path_, {})),
       committed_(other.committed_),
@@ -482,32 +582,39 @@ File::~File() {
   if (committed_ || !owns_partial_ || partial_ == Partial::keep) return;
   handle_.close();
   std::error_code ignored;
-  std::filesystem::remove(partial_path_, ignored);
+  if (access_.root()) std::filesystem::remove(partial_path_, ignored);
 }
 
 void File::flush() { check(H5Fflush(id(), H5F_SCOPE_GLOBAL), "H5Fflush"); }
 
 void File::commit() {
   if (committed_) return;
+  attach_time_scales(id());
   check(H5Fflush(id(), H5F_SCOPE_GLOBAL), "H5Fflush");
-  handle_.close();
-  // fsync the data before the rename makes it visible under the final name.
-  if (int fd = ::open(partial_path_.c_str(), O_RDONLY); fd >= 0) {
-    ::fsync(fd);
-    ::close(fd);
-  }
-  std::filesystem::rename(partial_path_, final_path_);
+  handle_.close();  // collective in a collective file
+  on_root(access_, [&] {
+    // fsync the data before the rename makes it visible under the final name.
+    if (int fd = ::open(partial_path_.c_str(), O_RDONLY); fd >= 0) {
+      ::fsync(fd);
+      ::close(fd);
+    }
+    std::filesystem::rename(partial_path_, final_path_);
+  });
   committed_ = true;
 }
 
-InputFile::InputFile(const std::filesystem::path& path) {
-  if (const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC); fd < 0)
-    throw Error(fmt::format("HDF5: cannot open {}: {}", path.string(), os_error()));
-  else
-    ::close(fd);
-  if (std::filesystem::is_directory(path))
-    throw Error(fmt::format("HDF5: cannot open {}: it is a directory", path.string()));
-  handle_ = Handle(check(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT),
+InputFile::InputFile(const std::filesystem::path& path, MPI_Comm comm) {
+  access_ = Access(comm);
+  on_root(access_, [&] {
+    if (const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC); fd < 0)
+      throw Error(fmt::format("HDF5: cannot open {}: {}", path.string(), os_error()));
+    else
+      ::close(fd);
+    if (std::filesystem::is_directory(path))
+      throw Error(fmt::format("HDF5: cannot open {}: it is a directory", path.string()));
+  });
+  const Handle access = file_access(access_);
+  handle_ = Handle(check(H5Fopen(path.c_str(), H5F_ACC_RDONLY, access.id()),
                          "H5Fopen " + path.string()));
 }
 
