@@ -1,5 +1,5 @@
-// The hydro checkpoint (see checkpoint.hpp): HDF5 through core/h5, sealed by a CRC-32C
-// (Boost.CRC) of the whole file, read on rank 0 and broadcast over PETSC_COMM_WORLD.
+// The hydro checkpoint (see checkpoint.hpp): HDF5 through core/h5, written collectively,
+// sealed by a CRC-32C of the whole file (rank 0), checked on rank 0 and read collectively.
 #include "hydro/checkpoint.hpp"
 
 #include <fcntl.h>
@@ -84,29 +84,34 @@ std::filesystem::path checkpoint_path(const std::filesystem::path& out_dir) {
   return out_dir / "hydro.checkpoint.h5";
 }
 
-static void write_parts(h5::File& file, std::array<int, 3> cells, const CheckpointScalars& scalars,
-                 const std::vector<double>& state);
+static void write_parts(h5::File& file, const h5::GridBlock& block, int dof,
+                        const CheckpointScalars& scalars, std::span<const double> state);
 
 void write_checkpoint(const std::filesystem::path& path, const std::string& case_text,
-                      std::array<int, 3> cells, const CheckpointScalars& scalars,
-                      const std::vector<double>& state) {
+                      const h5::GridBlock& block, int dof, const CheckpointScalars& scalars,
+                      std::span<const double> state, MPI_Comm comm) {
   auto unsealed = path;
   unsealed += ".unsealed";
-  auto file = h5::File::create(unsealed, case_text);
+  // Rank 0's scalars (the wall clock differs between ranks).
+  CheckpointScalars shared = scalars;
+  static_assert(std::is_trivially_copyable_v<CheckpointScalars>);
+  const h5::Access access(comm);
+  if (access.collective()) MPI_Bcast(&shared, int(sizeof shared), MPI_BYTE, 0, comm);
+  auto file = h5::File::create(unsealed, case_text, h5::File::Partial::remove, comm);
   try {
-    write_parts(file, cells, scalars, state);
+    write_parts(file, block, dof, shared, state);
   } catch (const h5::Error&) {
     keep_open_until_exit(std::move(file));
     std::error_code ignored;
-    std::filesystem::remove(unsealed.string() + ".partial", ignored);
+    if (access.root()) std::filesystem::remove(unsealed.string() + ".partial", ignored);
     throw;
   }
-  seal_and_commit(unsealed, path);
+  h5::on_root(access, [&] { seal_and_commit(unsealed, path); });
 }
 
-static void write_parts(h5::File& file, std::array<int, 3> cells, const CheckpointScalars& scalars,
-                 const std::vector<double>& state) {
-  file.write("state", state);
+static void write_parts(h5::File& file, const h5::GridBlock& block, int dof,
+                        const CheckpointScalars& scalars, std::span<const double> state) {
+  file.write_block("state", state, block, std::size_t(dof), h5::CellValues::flat);
   file.attribute("checkpoint_format", checkpoint_format);
   file.attribute("time", scalars.time);
   file.attribute("steps", scalars.steps);
@@ -119,8 +124,8 @@ static void write_parts(h5::File& file, std::array<int, 3> cells, const Checkpoi
   file.attribute("snapshot_counter", scalars.snapshot_counter);
   file.attribute("samples", scalars.samples);
   file.attribute("wall_seconds", scalars.wall_seconds);
-  file.attribute("cells", std::vector<double>{double(cells[0]), double(cells[1]),
-                                              double(cells[2])});
+  file.attribute("cells", std::vector<double>{double(block.grid[0]), double(block.grid[1]),
+                                              double(block.grid[2])});
   file.commit();
 }
 
@@ -128,7 +133,7 @@ namespace {
 
 // Reads a sealed checkpoint; throws InputError("corrupt ...") if HDF5 cannot read a part.
 Checkpoint read_parts(const std::filesystem::path& path, std::string& case_text,
-                      std::vector<double>& cells) {
+                      std::vector<double>& cells, std::size_t& state_values) {
   Checkpoint checkpoint;
   try {
     h5::InputFile file(path);
@@ -136,7 +141,8 @@ Checkpoint read_parts(const std::filesystem::path& path, std::string& case_text,
       throw InputError(corrupt(path, "unknown checkpoint_format"));
     case_text = file.read_string_attribute("case");
     cells = file.read_doubles_attribute("cells");
-    checkpoint.state = file.read_doubles("state");
+    state_values = 1;
+    for (const hsize_t extent : file.shape("state")) state_values *= std::size_t(extent);
     auto& s = checkpoint.scalars;
     s.time = file.read_double_attribute("time");
     s.steps = file.read_integer_attribute("steps");
@@ -157,8 +163,12 @@ Checkpoint read_parts(const std::filesystem::path& path, std::string& case_text,
 
 }  // namespace
 
-Checkpoint read_checkpoint(const std::filesystem::path& path, const Case& run_case,
-                           std::array<int, 3> cells) {
+namespace {
+
+// Rank 0's checks of a checkpoint: its seal first, then its parts, physics and grid; the
+// scalars.
+CheckpointScalars check_checkpoint(const std::filesystem::path& path, const Case& run_case,
+                                   std::array<int, 3> cells) {
   std::error_code error;
   const auto status = std::filesystem::status(path, error);
   if (!std::filesystem::exists(status))
@@ -172,7 +182,8 @@ Checkpoint read_checkpoint(const std::filesystem::path& path, const Case& run_ca
   require_seal(path);
   std::string case_text;
   std::vector<double> saved_cells;
-  Checkpoint checkpoint = read_parts(path, case_text, saved_cells);
+  std::size_t state_values = 0;
+  const Checkpoint checkpoint = read_parts(path, case_text, saved_cells, state_values);
   const Case saved = parse_case(case_text, path.string());
   require_same_physics(saved, run_case, ResultKind::hydro, "--resume",
                        fmt::format("checkpoint {}", path.string()));
@@ -181,19 +192,42 @@ Checkpoint read_checkpoint(const std::filesystem::path& path, const Case& run_ca
     throw InputError(fmt::format("--resume: checkpoint {} has another grid", path.string()));
   const std::size_t dofs = std::size_t(cells[0]) * std::size_t(cells[1]) *
                            std::size_t(cells[2]) * std::size_t(run_case.system.dimension + 2);
-  if (checkpoint.state.size() != dofs)
+  if (state_values != dofs)
     throw InputError(corrupt(path, fmt::format("state has {} values, the grid needs {}",
-                                               checkpoint.state.size(), dofs)));
+                                               state_values, dofs)));
+  return checkpoint.scalars;
+}
+
+// The state of `block` of a checked checkpoint.
+std::vector<double> read_state(const std::filesystem::path& path, const h5::GridBlock& block,
+                               int dof, MPI_Comm comm) {
+  try {
+    const h5::InputFile file(path, comm);
+    return file.read_block("state", block, std::size_t(dof));
+  } catch (const h5::Error& error) {
+    throw InputError(corrupt(path, error.what()));
+  }
+}
+
+}  // namespace
+
+Checkpoint read_checkpoint(const std::filesystem::path& path, const Case& run_case,
+                           std::array<int, 3> cells) {
+  Checkpoint checkpoint;
+  checkpoint.scalars = check_checkpoint(path, run_case, cells);
+  checkpoint.state = read_state(path, h5::GridBlock::whole(cells), run_case.system.dimension + 2,
+                                MPI_COMM_SELF);
   return checkpoint;
 }
 
 Checkpoint load_checkpoint(const std::filesystem::path& path, const Case& run_case,
-                           std::array<int, 3> cells) {
+                           const Grid& grid) {
   Checkpoint checkpoint;
-  on_rank_zero([&] { checkpoint = read_checkpoint(path, run_case, cells); },
+  on_rank_zero([&] { checkpoint.scalars = check_checkpoint(path, run_case, grid.cells()); },
                "--resume failed on rank 0");
   static_assert(std::is_trivially_copyable_v<CheckpointScalars>);
   MPI_Bcast(&checkpoint.scalars, int(sizeof checkpoint.scalars), MPI_BYTE, 0, PETSC_COMM_WORLD);
+  checkpoint.state = read_state(path, grid.owned_block(), grid.dof(), PETSC_COMM_WORLD);
   return checkpoint;
 }
 

@@ -1,4 +1,4 @@
-// The DMDA of the hydro solver and its natural-order gather and scatter (see grid.hpp).
+// The DMDA of the hydro solver, its owned block and its natural-order gather (see grid.hpp).
 #include "hydro/grid.hpp"
 
 #include <fmt/format.h>
@@ -84,23 +84,31 @@ std::vector<double> Grid::gather_natural(Vec U) const {
   return values;
 }
 
-void Grid::scatter_natural(const std::vector<double>& natural, Vec U) const {
-  if (rank_ == 0) {
-    PetscScalar* data;
-    PetscInt size;
-    check(VecGetLocalSize(natural_root_, &size), "VecGetLocalSize");
-    if (std::size_t(size) != natural.size())
-      throw std::runtime_error("hydro: natural vector size mismatch");
-    check(VecGetArray(natural_root_, &data), "VecGetArray");
-    std::copy(natural.begin(), natural.end(), data);
-    check(VecRestoreArray(natural_root_, &data), "VecRestoreArray");
+h5::GridBlock Grid::owned_block() const {
+  h5::GridBlock block;
+  for (int a = 0; a < 3; ++a) {
+    block.grid[a] = std::size_t(cells_[a]);
+    block.begin[a] = std::size_t(xs_[a]);
+    block.size[a] = std::size_t(xm_[a]);
   }
-  check(VecScatterBegin(to_root_, natural_root_, natural_, INSERT_VALUES, SCATTER_REVERSE),
-        "VecScatterBegin");
-  check(VecScatterEnd(to_root_, natural_root_, natural_, INSERT_VALUES, SCATTER_REVERSE),
-        "VecScatterEnd");
-  check(DMDANaturalToGlobalBegin(da_, natural_, INSERT_VALUES, U), "DMDANaturalToGlobalBegin");
-  check(DMDANaturalToGlobalEnd(da_, natural_, INSERT_VALUES, U), "DMDANaturalToGlobalEnd");
+  return block;
+}
+
+std::vector<double> Grid::owned_values(Vec U) const {
+  const PetscScalar* data;
+  check(VecGetArrayRead(U, &data), "VecGetArrayRead");
+  std::vector<double> values(data, data + owned_count() * std::size_t(dof_));
+  check(VecRestoreArrayRead(U, &data), "VecRestoreArrayRead");
+  return values;
+}
+
+void Grid::set_owned_values(std::span<const double> values, Vec U) const {
+  if (values.size() != owned_count() * std::size_t(dof_))
+    throw std::runtime_error("hydro: owned block size mismatch");
+  PetscScalar* data;
+  check(VecGetArray(U, &data), "VecGetArray");
+  std::copy(values.begin(), values.end(), data);
+  check(VecRestoreArray(U, &data), "VecRestoreArray");
 }
 
 }  // namespace freecool::hydro

@@ -1,13 +1,17 @@
 // The grid of the hydro solver: a periodic PETSc DMDA with D + 2 dofs per cell and a box
-// stencil of width 2, this rank's owned and ghosted blocks, the cell geometry, and the
-// natural-order (x fastest) gather of a state to rank 0 and scatter from it.
+// stencil of width 2, this rank's owned and ghosted blocks, the cell geometry, this rank's
+// block as a block of the natural-order (x fastest) grid of the result files, and the gather
+// of a whole state to rank 0 (for a result kept in memory, never for a file).
 #pragma once
 
 #include <petscdmda.h>
 
 #include <array>
 #include <cstddef>
+#include <span>
 #include <vector>
+
+#include "core/h5.hpp"
 
 namespace freecool::hydro {
 
@@ -46,10 +50,16 @@ class Grid {
   // Distance in a ghosted local array between neighbours along each direction.
   std::array<int, 3> ghost_stride() const { return {1, gm_[0], gm_[0] * gm_[1]}; }
 
+  // This rank's owned cells as a block of the natural-order grid (core/h5.hpp), which the
+  // ranks' blocks cover together; the owned part of a global Vec lists the block's cells in
+  // natural order, dof fastest.
+  h5::GridBlock owned_block() const;
+  // The owned dofs of U (owned_count() x dof), and U's owned dofs set from such values.
+  std::vector<double> owned_values(Vec U) const;
+  void set_owned_values(std::span<const double> values, Vec U) const;
+
   // Collective. The dofs of every cell in natural order on rank 0, empty elsewhere.
   std::vector<double> gather_natural(Vec U) const;
-  // Collective. Sets U from `natural` given on rank 0 (ignored elsewhere).
-  void scatter_natural(const std::vector<double>& natural, Vec U) const;
 
  private:
   int dimension_, dof_;

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <string>
 
+#include "hydro/fields_io.hpp"
 #include "hydro/petsc_support.hpp"
 
 namespace freecool::hydro {
@@ -96,19 +97,18 @@ struct InitialFormula {
   }
 };
 
-// Rank 0 reads hydro.initial_file; every rank throws its InputError.
+// Every rank reads its block of hydro.initial_file (collectively); every rank throws the
+// InputError.
 void set_state_from_file(const Case& run_case, const Grid& grid, const GranularGas& gas, Vec U) {
   const int dimension = grid.dimension(), dof = grid.dof();
   const double V = gas.particle_volume();
-  std::vector<double> natural;
-  on_rank_zero([&] {
-    const Fields f = read_fields(run_case.hydro.initial_file, dimension, grid.cells());
-    natural.resize(f.size() * dof);
-    for (std::size_t c = 0; c < f.size(); ++c)
-      gas.conserved(f.packing_fraction[c] / V, &f.velocity[c * dimension],
-                    f.granular_temperature[c], &natural[c * dof]);
-  }, "hydro.initial_file cannot be used");
-  grid.scatter_natural(natural, U);
+  const Fields f = read_fields_block(run_case.hydro.initial_file, dimension, grid.owned_block(),
+                                     PETSC_COMM_WORLD);
+  std::vector<double> owned(f.size() * dof);
+  for (std::size_t c = 0; c < f.size(); ++c)
+    gas.conserved(f.packing_fraction[c] / V, &f.velocity[c * dimension],
+                  f.granular_temperature[c], &owned[c * dof]);
+  grid.set_owned_values(owned, U);
 }
 
 // Removes the mean flow (total momentum = 0), keeping each cell's thermal energy.

@@ -1,4 +1,5 @@
-// The result files of a hydro run (see results.hpp).
+// The result files of a hydro run (see results.hpp), written collectively over
+// PETSC_COMM_WORLD.
 #include "hydro/results.hpp"
 
 #include <petscsys.h>
@@ -49,7 +50,8 @@ ResultFile::ResultFile(const std::filesystem::path& out_dir, const Case& run_cas
 
 ResultFile ResultFile::create(const std::filesystem::path& out_dir, const Case& run_case) {
   ResultFile result(out_dir, run_case,
-                    h5::File::create(out_dir / "hydro.h5", run_case.text, h5::File::Partial::keep));
+                    h5::File::create(out_dir / "hydro.h5", run_case.text, h5::File::Partial::keep,
+                                     PETSC_COMM_WORLD));
   auto series = result.file_->create_group("timeseries");
   result.series_ = output::SeriesAppender<Timeseries>::create(series, timeseries_fields());
   result.file_->create_group(fields_group);
@@ -61,7 +63,9 @@ ResultFile ResultFile::reopen(const std::filesystem::path& out_dir, const Case& 
                               std::size_t samples, std::size_t snapshots) {
   const auto path = out_dir / "hydro.h5";
   try {
-    ResultFile result(out_dir, run_case, h5::File::reopen(path, run_case.text));
+    ResultFile result(out_dir, run_case,
+                      h5::File::reopen(path, run_case.text, h5::File::Partial::keep,
+                                       PETSC_COMM_WORLD));
     h5::File& file = *result.file_;
     // Checked before anything is cut: a refused resume leaves the file as it was.
     output::require_snapshots(file, fields_group, snapshots);
@@ -98,7 +102,7 @@ void ResultFile::append(const Timeseries& series) {
 void ResultFile::add_snapshot(const Snapshot& snapshot) {
   auto group = output::create_snapshot(*file_, fields_group, std::size_t(snapshot.index),
                                        snapshot.time, snapshot.tau);
-  write_fields(group, snapshot.fields);
+  write_fields(group, snapshot.fields, snapshot.block);
   file_->flush();
   snapshot_times_.push_back({snapshot.index, snapshot.time, snapshot.tau, {}});
 }
@@ -109,13 +113,18 @@ void ResultFile::finish(const Grid& grid, const SolverReport& report) {
   auto solver = file_->create_group("solver");
   write_solver(solver, *case_, report);
   auto performance = file_->create_group("performance");
-  performance.attribute("wall_seconds", report.wall_seconds);
+  double wall_seconds = report.wall_seconds;  // rank 0's (the ranks' clocks differ)
+  MPI_Bcast(&wall_seconds, 1, MPI_DOUBLE, 0, PETSC_COMM_WORLD);
+  performance.attribute("wall_seconds", wall_seconds);
   performance.attribute("cell_updates_per_second",
-                        grid.total_cells() * double(report.steps) / report.wall_seconds);
+                        grid.total_cells() * double(report.steps) / wall_seconds);
+  series_ = {};  // its datasets closed, so that the commit closes the file on every rank
   file_->commit();
-  h5::write_file_atomically(out_dir_ / "hydro.xdmf",
-                            xdmf_text("hydro.h5", snapshot_times_, grid.dimension(), grid.cells(),
-                                      grid.cell_size(), case_->dissipative()));
+  h5::on_root(file_->access(), [&] {
+    h5::write_file_atomically(out_dir_ / "hydro.xdmf",
+                              xdmf_text("hydro.h5", snapshot_times_, grid.dimension(),
+                                        grid.cells(), grid.cell_size(), case_->dissipative()));
+  });
 }
 
 void ResultFile::abandon() {
@@ -127,11 +136,9 @@ std::optional<ResultFile> reopen_results(const std::filesystem::path& out_dir,
                                          const Case& run_case, std::size_t samples,
                                          std::size_t snapshots, Timeseries& series) {
   std::optional<ResultFile> result;
-  on_rank_zero([&] {
-    result.emplace(ResultFile::reopen(out_dir, run_case, samples, snapshots));
-    series = result->read_series();
-  }, "--resume failed on rank 0");
-  timeseries_fields().broadcast(series, PETSC_COMM_WORLD, 0);
+  result.emplace(ResultFile::reopen(out_dir, run_case, samples, snapshots));
+  series = result->read_series();
+  timeseries_fields().broadcast(series, PETSC_COMM_WORLD, 0);  // rank 0's, to the bit
   return result;
 }
 

@@ -27,7 +27,9 @@ struct SolverReport {
   double wall_seconds = 0.0;
 };
 
-// DIR/hydro.h5 written as the run goes (rank 0 only): under hydro.h5.partial, each sample's
+// DIR/hydro.h5 written as the run goes, collectively by every rank of PETSC_COMM_WORLD (each
+// call on every rank; the time series and attributes are rank 0's, each rank writes its own
+// cells of the fields): under hydro.h5.partial, each sample's
 // row appended to /timeseries and each snapshot's fields written to /fields/NNNN when taken
 // (core/time_series.hpp, core/snapshots.hpp); finish() adds the grid, /solver and
 // /performance, commits the file and writes DIR/hydro.xdmf.
@@ -57,9 +59,9 @@ class ResultFile {
   std::vector<Snapshot> snapshot_times_;  // index, time, tau (no fields) for the XDMF
 };
 
-// Collective over PETSC_COMM_WORLD: rank 0 reopens the result file of a resumed run (see
-// ResultFile::reopen) and every rank receives its time series. Throws InputError on every
-// rank if rank 0 fails.
+// Collective over PETSC_COMM_WORLD: every rank reopens the result file of a resumed run (see
+// ResultFile::reopen) and holds rank 0's time series. Throws InputError on every rank if
+// the file does not hold what the checkpoint recorded.
 std::optional<ResultFile> reopen_results(const std::filesystem::path& out_dir,
                                          const Case& run_case, std::size_t samples,
                                          std::size_t snapshots, Timeseries& series);

@@ -125,9 +125,9 @@ void Sampler::record(Vec U, double time, double tau, double energy_dissipated, b
   s.max_packing_fraction.push_back(sums.max_nu);
   s.min_temperature.push_back(sums.min_T);
   if (snapshot) {
-    const auto natural = grid_.gather_natural(U);
-    if (grid_.rank() == 0)
-      snapshots.push_back({snapshot_counter, time, tau, fields_from_natural(grid_, gas_, natural)});
+    snapshots.push_back({snapshot_counter, time, tau,
+                         fields_from_natural(grid_, gas_, grid_.owned_values(U)),
+                         grid_.owned_block()});
     ++snapshot_counter;
   }
 }

@@ -1,5 +1,5 @@
 // Sampling of a hydro state: one row of the time series (sums and extrema over all cells,
-// collective) and, at snapshot samples, the fields gathered in natural order to rank 0.
+// collective) and, at snapshot samples, each rank's block of the fields.
 #pragma once
 
 #include <petscvec.h>
@@ -22,11 +22,11 @@ class Sampler {
   Sampler(const Grid& grid, const GranularGas& gas) : grid_(grid), gas_(gas) {}
 
   // Collective. Appends a row for state U at (time, tau) to series (every rank); with
-  // `snapshot` also the fields, as snapshot number snapshot_counter (kept on rank 0).
+  // `snapshot` also this rank's block of the fields, as snapshot number snapshot_counter.
   void record(Vec U, double time, double tau, double energy_dissipated, bool snapshot);
 
   Timeseries series;               // every rank
-  std::vector<Snapshot> snapshots;  // rank 0
+  std::vector<Snapshot> snapshots;  // this rank's blocks
   int snapshot_counter = 0;
 
  private:

@@ -127,11 +127,12 @@ class Solver {
   void record_sample(bool snapshot);
   bool checkpoint_wanted() const;
   bool interrupted_ = false;  // stopped by SIGINT/SIGTERM
-  // Collective: runs `write` on rank 0; a failure ends the run on every rank (WriteError).
+  // Collective: runs `write` on every rank (the files are collective); a failure on any rank
+  // ends the run on every rank (WriteError).
   template <typename Write>
   void collective_write(const std::filesystem::path& file, Write&& write);
   void write_checkpoint();
-  void write_checkpoint_on_rank0(const std::vector<double>& natural);
+  void write_checkpoint_file();
   void resume();
   void write_results(const std::string& stop_reason);
   std::string progress_text() const;
@@ -149,7 +150,7 @@ class Solver {
   RightHandSide rhs_;
   Stepper stepper_;
   Sampler sampler_;
-  std::optional<ResultFile> results_;  // rank 0, with write_files
+  std::optional<ResultFile> results_;  // every rank, with write_files
   std::vector<Target> targets_;
   std::size_t next_target_ = 0;
   double wall_before_ = 0.0;  // wall seconds of earlier (checkpointed) parts of the run
@@ -173,23 +174,24 @@ Solver::Solver(const Case& run_case, const RunOptions& options)
 template <typename Write>
 void Solver::collective_write(const std::filesystem::path& file, Write&& write) {
   std::string message;
-  if (rank_ == 0) {
+  {
     WriteErrorCapture capture;
     try {
       write();
     } catch (const std::runtime_error& error) {
       if (dynamic_cast<const InputError*>(&error)) throw;
       message = capture.error(file, error).what();
-      if (results_) results_->abandon();
-      results_.reset();
       const auto checkpoint = checkpoint_path(options_.out_dir);
       if (std::filesystem::exists(checkpoint))
         message += fmt::format("; the last checkpoint {} is kept", checkpoint.string());
     }
   }
   int failed = message.empty() ? 0 : 1;
-  MPI_Bcast(&failed, 1, MPI_INT, 0, PETSC_COMM_WORLD);
-  if (failed) throw WriteError(rank_ == 0 ? message : "writing the output failed on rank 0");
+  MPI_Allreduce(MPI_IN_PLACE, &failed, 1, MPI_INT, MPI_MAX, PETSC_COMM_WORLD);
+  if (!failed) return;
+  if (results_) results_->abandon();  // on every rank: never closed (write_failure.hpp)
+  results_.reset();
+  throw WriteError(!message.empty() ? message : "writing the output failed on another rank");
 }
 
 void Solver::record_sample(bool snapshot) {
@@ -209,7 +211,7 @@ bool Solver::checkpoint_wanted() const {
          seconds_since(last_checkpoint_) >= run_case_.run.checkpoint_wall_seconds;
 }
 
-void Solver::write_checkpoint_on_rank0(const std::vector<double>& natural) {
+void Solver::write_checkpoint_file() {
   const StepState& s = stepper_.state();
   CheckpointScalars scalars;
   scalars.time = s.time;
@@ -223,26 +225,23 @@ void Solver::write_checkpoint_on_rank0(const std::vector<double>& natural) {
   scalars.snapshot_counter = sampler_.snapshot_counter;
   scalars.samples = std::int64_t(sampler_.series.size());
   scalars.wall_seconds = wall_before_ + std::chrono::duration<double>(last_checkpoint_ - start_).count();
-  hydro::write_checkpoint(checkpoint_path(options_.out_dir), run_case_.text, grid_.cells(),
-                          scalars, natural);
+  hydro::write_checkpoint(checkpoint_path(options_.out_dir), run_case_.text, grid_.owned_block(),
+                          grid_.dof(), scalars, grid_.owned_values(stepper_.solution()),
+                          PETSC_COMM_WORLD);
 }
 
 void Solver::write_checkpoint() {
-  // Every rank takes part in the gather and in the decision on a failed write.
-  const auto natural = grid_.gather_natural(stepper_.solution());
   last_checkpoint_ = Clock::now();
-  collective_write(checkpoint_path(options_.out_dir),
-                   [&] { write_checkpoint_on_rank0(natural); });
+  collective_write(checkpoint_path(options_.out_dir), [&] { write_checkpoint_file(); });
 }
 
 void Solver::resume() {
-  Checkpoint checkpoint = load_checkpoint(checkpoint_path(options_.out_dir), run_case_,
-                                          grid_.cells());
+  Checkpoint checkpoint = load_checkpoint(checkpoint_path(options_.out_dir), run_case_, grid_);
   const CheckpointScalars& scalars = checkpoint.scalars;
   if (auto results = reopen_results(options_.out_dir, run_case_, std::size_t(scalars.samples),
                                    std::size_t(scalars.snapshot_counter), sampler_.series))
     results_.emplace(std::move(*results));
-  grid_.scatter_natural(checkpoint.state, stepper_.solution());
+  grid_.set_owned_values(checkpoint.state, stepper_.solution());
   StepState& s = stepper_.state();
   s.time = scalars.time;
   s.steps = scalars.steps;

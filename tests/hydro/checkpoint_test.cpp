@@ -51,7 +51,7 @@ TEST(HydroCheckpoint, EveryNamedFieldRoundTrips) {
   std::vector<double> state(16 * 4);
   for (std::size_t i = 0; i < state.size(); ++i) state[i] = 0.125 * double(i) - 3.0;
   const auto path = scratch_file("roundtrip.h5");
-  write_checkpoint(path, run_case.text, {4, 4, 1}, scalars, state);
+  write_checkpoint(path, run_case.text, h5::GridBlock::whole({4, 4, 1}), 4, scalars, state);
 
   const Checkpoint read = read_checkpoint(path, run_case, {4, 4, 1});
   const CheckpointScalars& s = read.scalars;
@@ -74,7 +74,7 @@ TEST(HydroCheckpoint, RefusesMissingFileOtherPhysicsAndOtherGrid) {
   const Case run_case = testing::make_case({"hydro.cells=4"});
   const auto path = scratch_file("refuse.h5");
   EXPECT_THROW(read_checkpoint(path, run_case, {4, 4, 1}), InputError);
-  write_checkpoint(path, run_case.text, {4, 4, 1}, {}, std::vector<double>(64, 1.0));
+  write_checkpoint(path, run_case.text, h5::GridBlock::whole({4, 4, 1}), 4, {}, std::vector<double>(64, 1.0));
   EXPECT_NO_THROW(read_checkpoint(path, run_case, {4, 4, 1}));
   EXPECT_THROW(read_checkpoint(path, testing::make_case({"hydro.cells=4", "system.restitution=0.8"}),
                                {4, 4, 1}),
@@ -129,7 +129,7 @@ TEST(HydroCheckpoint, CorruptOrTruncatedCheckpointIsRefusedNeverRead) {
   std::vector<double> state(16 * 4);
   for (std::size_t i = 0; i < state.size(); ++i) state[i] = 1.0 + 0.01 * double(i);
   const auto path = scratch_file("corrupt.h5");
-  write_checkpoint(path, run_case.text, {4, 4, 1}, scalars, state);
+  write_checkpoint(path, run_case.text, h5::GridBlock::whole({4, 4, 1}), 4, scalars, state);
   const Checkpoint original = read_checkpoint(path, run_case, {4, 4, 1});
   const std::string bytes = read_bytes(path);
   ASSERT_GT(bytes.size(), 1000u);

@@ -41,6 +41,7 @@ Snapshot snapshot(int index) {
   s.tau = 0.75 * index;
   s.fields.cells = {4, 4, 1};
   s.fields.dimension = 2;
+  s.block = h5::GridBlock::whole({4, 4, 1});
   for (int c = 0; c < 16; ++c) {
     s.fields.packing_fraction.push_back(0.05 + 0.001 * c + index);
     s.fields.velocity.push_back(0.01 * c);
