@@ -234,6 +234,7 @@ class ParticleRun {
                                            state_.snapshots.size(), s.time, s.tau);
       group.write("position", position, std::size_t(case_.system.particles), D);
       group.write("velocity", velocity, std::size_t(case_.system.particles), D);
+      group.attribute("box", std::vector<double>(std::size_t(D), case_.box_side()));
       file_->flush();
     });
     state_.snapshots.push_back(s);
