@@ -201,7 +201,13 @@ void write_provenance(Group& file, bool with_created) {
 }  // namespace
 
 Access::Access(MPI_Comm communicator) : comm(communicator) {
-  if (communicator == MPI_COMM_SELF) return;
+  // A program that has not initialised MPI (a unit test without PETSc) is one process.
+  int initialized = 0;
+  MPI_Initialized(&initialized);
+  if (communicator == MPI_COMM_SELF || !initialized) {
+    comm = MPI_COMM_SELF;
+    return;
+  }
   MPI_Comm_rank(comm, &rank);
   MPI_Comm_size(comm, &size);
 }

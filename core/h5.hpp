@@ -31,7 +31,7 @@ struct Error : std::runtime_error {
 // Who writes a file: one process (size 1), or every rank of `comm` together (collective).
 struct Access {
   Access() = default;
-  explicit Access(MPI_Comm comm);  // MPI_COMM_SELF, or any communicator after MPI_Init
+  explicit Access(MPI_Comm comm);  // one process if MPI is not initialised
   MPI_Comm comm = MPI_COMM_SELF;
   int rank = 0, size = 1;
   bool collective() const { return size > 1; }

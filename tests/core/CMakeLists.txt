@@ -14,3 +14,11 @@ add_test(NAME TimeSeriesBroadcast.OnTwoRanks
 set_tests_properties(TimeSeriesBroadcast.OnTwoRanks PROPERTIES LABELS core
                      ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 freecool_test(core_crc32c_test SOURCES crc32c_test.cpp LIBS freecool_core)
+freecool_test(core_h5_collective_test SOURCES h5_collective_test.cpp LIBS freecool_core)
+add_test(NAME H5Collective.OnTwoRanks
+         COMMAND ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe ${MPIEXEC_NUMPROC_FLAG} 2
+                 $<TARGET_FILE:core_h5_collective_test>)
+set_tests_properties(H5Collective.OnTwoRanks PROPERTIES LABELS core
+                     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+freecool_test(core_provenance_test SOURCES provenance_test.cpp
+              LIBS freecool_core freecool::petsc freecool::fftw)

@@ -4,7 +4,7 @@
 # budget, grid convergence, linear mode rates against stability/, MPI = serial, the clustering
 # case, the `freecool hydro` command (bad input, resume).
 set(hydro_tests equations initial_state right_hand_side checkpoint results sample_clock cooling
-                conservation convergence modes clustering command)
+                conservation convergence modes clustering command parallel_io)
 foreach(test ${hydro_tests})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${test}_test.cpp)
     freecool_test(hydro_${test}_test SOURCES ${test}_test.cpp
