@@ -2,7 +2,7 @@
 // readers (xarray, ncdump) see `time` as the coordinate of each series and `tau` beside it.
 // A time-series group is one whose datasets all share their first length and which holds a
 // one-dimensional `time` (or, without one, `tau`): that dataset becomes the scale of the
-// first dimension of the others, which, when the scale is `time`, also name `tau` in their CF
+// other one-dimensional series, which, when the scale is `time`, also name `tau` in their CF
 // `coordinates` attribute. Other groups (structure factors over modes, snapshots) get none.
 #include <hdf5_hl.h>
 
@@ -48,7 +48,9 @@ void attach_in_group(const std::vector<Member>& datasets) {
   if (check(H5DSis_scale(scale_id), "H5DSis_scale") <= 0)
     check(H5DSset_scale(scale_id, scale->name.c_str()), "H5DSset_scale " + scale->name);
   for (const auto& member : datasets) {
-    if (&member == scale) continue;
+    // netCDF readers refuse a dataset with one labelled and one unlabelled axis: a
+    // [samples, 3] series keeps both unlabelled (netCDF's phony dimensions).
+    if (&member == scale || member.dims.size() != 1) continue;
     const hid_t id = member.dataset.id();
     if (check(H5DSis_attached(id, scale_id, 0), "H5DSis_attached") <= 0)
       check(H5DSattach_scale(id, scale_id, 0), "H5DSattach_scale " + member.name);

@@ -1,8 +1,8 @@
 // The collective mode of core/h5.hpp: every rank writes its own block of natural-order grid
 // datasets (both layouts) and the rows of a series are rank 0's; read back serially every
 // value sits at its natural index, and a collective read with another decomposition (as a
-// checkpoint of P ranks resumed on Q) returns each block's values; the time series gets its
-// dimension scale. Registered once as is (one rank: the serial path) and once under
+// checkpoint of P ranks resumed on Q) returns each block's values; the one-dimensional time
+// series get their dimension scale. Registered once as is (one rank: the serial path) and once under
 // mpiexec -n 2 (tests/core/CMakeLists.txt).
 #include <gtest/gtest.h>
 #include <hdf5_hl.h>
@@ -98,8 +98,10 @@ TEST(H5Collective, BlocksLandAtTheirNaturalIndexAndReadBackInAnotherSplit) {
     auto series = file.create_group("timeseries");
     auto time = series.create_series("time");
     auto momentum = series.create_series("momentum", 3);
+    auto temperature = series.create_series("granular_temperature");
     for (int row = 0; row < 3; ++row) {
       time.append(0.5 * row);
+      temperature.append(1.0 / (1.0 + row));
       momentum.append_row(std::vector<double>{1.0 * row, 2.0 * row, 3.0 * row});
     }
     file.write("whole", std::vector<double>{1.0, 2.0, 3.0});
@@ -120,12 +122,15 @@ TEST(H5Collective, BlocksLandAtTheirNaturalIndexAndReadBackInAnotherSplit) {
     EXPECT_EQ(file.read_doubles("whole"), (std::vector<double>{1.0, 2.0, 3.0}));
     EXPECT_EQ(file.read_double_attribute("answer"), 42.0);
     EXPECT_TRUE(file.has_attribute("git_commit"));
-    // The time series' dimension scale (core/h5_scales.cpp).
+    // The time series' dimension scale (core/h5_scales.cpp), on the one-dimensional series.
     const hid_t t = H5Dopen2(file.id(), "timeseries/time", H5P_DEFAULT);
+    const hid_t T = H5Dopen2(file.id(), "timeseries/granular_temperature", H5P_DEFAULT);
     const hid_t m = H5Dopen2(file.id(), "timeseries/momentum", H5P_DEFAULT);
     EXPECT_GT(H5DSis_scale(t), 0);
-    EXPECT_GT(H5DSis_attached(m, t, 0), 0);
+    EXPECT_GT(H5DSis_attached(T, t, 0), 0);
+    EXPECT_EQ(H5DSis_attached(m, t, 0), 0);
     H5Dclose(m);
+    H5Dclose(T);
     H5Dclose(t);
   }
   MPI_Barrier(MPI_COMM_WORLD);
