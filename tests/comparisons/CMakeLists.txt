@@ -21,3 +21,6 @@ freecool_test(comparisons_stage_runner_test
 freecool_test(comparisons_sweep_signals_test
   SOURCES sweep_signals_test.cpp
   LIBS freecool_comparisons)
+freecool_test(comparisons_result_attributes_test
+  SOURCES result_attributes_test.cpp
+  LIBS freecool_comparisons freecool::petsc freecool::fftw)
