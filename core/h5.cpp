@@ -10,11 +10,9 @@
 #include <fmt/format.h>
 
 #include <cerrno>
-#include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
-#include <ctime>
 #include <system_error>
 #include <utility>
 
@@ -75,7 +73,6 @@ Handle string_type() {
   check(H5Tset_cset(type.id(), H5T_CSET_UTF8), "H5Tset_cset");
   return type;
 }
-
 
 }  // namespace
 
