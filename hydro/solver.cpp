@@ -250,10 +250,14 @@ void Solver::resume() {
   s.sink_total = scalars.sink_total;
   s.collisions = scalars.collisions_per_particle;
   s.step_shrink = scalars.step_shrink;
-  // The clock may differ (other run.* / output.* keys): continue at the first later sample,
-  // not at the checkpoint's next_target.
+  // The clock may differ (other run.* / output.* keys): continue at the first sample not yet
+  // taken, not at the checkpoint's next_target. A target at exactly the checkpoint's time (a
+  // signal on the step that reached it) is taken unless the file already holds it.
+  const double last_sample = sampler_.series.time.empty() ? -1.0 : sampler_.series.time.back();
   next_target_ = 0;
-  while (next_target_ < targets_.size() && targets_[next_target_].time <= s.time) ++next_target_;
+  while (next_target_ < targets_.size() && (targets_[next_target_].time < s.time ||
+                                             targets_[next_target_].time <= last_sample))
+    ++next_target_;
   sampler_.snapshot_counter = int(scalars.snapshot_counter);
   wall_before_ = scalars.wall_seconds;
 }
