@@ -73,7 +73,7 @@ TEST(ParticlesFullDisk, FailedResultWriteExitsOneWithTheOsErrorAndNoFinalFile) {
   const auto case_file = freecool::testing::write_text_file(dir / "case.toml", small_case);
   // Small limits fail the first result writes, larger ones a snapshot or the end.
   bool resumed = false;
-  for (long long limit : {2000LL, 60000LL, 200000LL}) {
+  for (long long limit : {2000LL, 60000LL, 200000LL, 400000LL, 800000LL}) {
     const auto out = dir / ("out" + std::to_string(limit));
     fs::create_directories(out);
     const auto result = run_particles(
