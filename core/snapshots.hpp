@@ -1,8 +1,8 @@
 // Snapshots in a result file, written when they are taken: one group <parent>/NNNN per
 // snapshot (parent "snapshots" for particles, "fields" for the hydro) with the attributes
 // time and tau, and the datasets the caller writes into it. A resumed run cuts the groups
-// back to the number its checkpoint recorded. A collective (MPI) writer would create the same
-// groups and write each dataset's rows from every rank.
+// back to the number its checkpoint recorded. In a collective file (core/h5.hpp) every rank
+// creates the same groups and writes its own block of each dataset (the hydro's fields).
 #pragma once
 
 #include <cstddef>

@@ -101,8 +101,8 @@ class TimeSeries {
 };
 
 // A series written to a result file as it grows: extendible datasets, appended to at each
-// append() with the rows not yet written. A collective (MPI) writer would append the same
-// rows from rank 0 inside the same datasets.
+// append() with the rows not yet written. In a collective file (core/h5.hpp) every rank
+// appends and the rows written are rank 0's.
 template <class Columns>
 class SeriesAppender {
  public:
