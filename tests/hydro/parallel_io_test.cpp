@@ -1,7 +1,7 @@
 // Collective output of `freecool hydro` (hydro/fields_io.hpp, hydro/checkpoint.hpp): a
-// checkpoint written on 2 ranks resumes serially and on 2 ranks and ends where the
-// uninterrupted serial run ends (to round-off, as 2 ranks equal 1); the fields of a 2-rank run
-// carry the serial values at the same natural indices; an initial field file read on 2 ranks
+// checkpoint written on 2 ranks resumes serially and on 2 ranks, a serial one on 2 ranks, and
+// each ends where the uninterrupted serial run ends (to round-off, as 2 ranks equal 1); an
+// initial field file read on 2 ranks
 // restarts the same evolution, and a bad value in the block of rank 1 is exit 2 naming its
 // index in the grid.
 #include <gtest/gtest.h>
@@ -91,7 +91,7 @@ double final_difference(const fs::path& a, const fs::path& b) {
   return worst;
 }
 
-TEST(HydroParallelIo, ACheckpointOfTwoRanksResumesOnOneAndOnTwo) {
+TEST(HydroParallelIo, ACheckpointResumesOnAnotherNumberOfRanks) {
   const auto dir = scratch("resume");
   const auto case_file = write_case(dir);
   ASSERT_EQ(run(hydro(case_file, dir / "whole"), dir / "log1"), 0) << read_text(dir / "log1");
@@ -109,6 +109,13 @@ TEST(HydroParallelIo, ACheckpointOfTwoRanksResumesOnOneAndOnTwo) {
   EXPECT_LT(final_difference(dir / "whole" / "hydro.h5", dir / "parts1" / "hydro.h5"), 1e-10);
   EXPECT_LT(final_difference(dir / "whole" / "hydro.h5", dir / "parts2" / "hydro.h5"), 1e-10);
   EXPECT_FALSE(fs::exists(dir / "parts2" / "hydro.checkpoint.h5"));
+  // And the other way: a serial checkpoint resumed on 2 ranks.
+  ASSERT_EQ(run(hydro(case_file, dir / "parts3", "--set run.stop_temperature=0.5"), dir / "log5"),
+            0)
+      << read_text(dir / "log5");
+  ASSERT_EQ(run(mpirun + hydro(case_file, dir / "parts3", "--resume"), dir / "log6"), 0)
+      << read_text(dir / "log6");
+  EXPECT_LT(final_difference(dir / "whole" / "hydro.h5", dir / "parts3" / "hydro.h5"), 1e-10);
 }
 
 TEST(HydroParallelIo, AFieldFileIsReadByEachRankAndABadCellNamedByItsIndex) {
