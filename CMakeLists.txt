@@ -27,6 +27,7 @@ add_compile_options(-Wall -Wextra)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(FreecoolDependencies)
+include(FreecoolPython)
 
 add_subdirectory(core)
 add_subdirectory(stability)
@@ -34,6 +35,7 @@ add_subdirectory(particles)
 add_subdirectory(hydro)
 add_subdirectory(comparisons)
 add_subdirectory(apps)
+add_subdirectory(python)
 if(FREECOOL_BUILD_BENCH)
   add_subdirectory(bench)
   add_subdirectory(tools)
@@ -42,3 +44,9 @@ if(FREECOOL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# `cmake --install build --prefix PREFIX`: bin/freecool, the report scripts in
+# share/freecool/report (apps/, comparisons/), the Python package (python/), and these
+# documents (the README's links to docs/ hold in share/doc/freecool).
+install(FILES README.md CITATION.cff LICENSE CHANGELOG.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs FILES_MATCHING PATTERN "*.md")
