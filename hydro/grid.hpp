@@ -1,4 +1,4 @@
-// The grid of the hydro solver: a periodic PETSc DMDA with D + 2 dofs per cell and a box
+// The grid of the hydro solver: a periodic PETSc DMDA with D + 3 dofs per cell and a box
 // stencil of width 2, this rank's owned and ghosted blocks, the cell geometry, this rank's
 // block as a block of the natural-order (x fastest) grid of the result files, and the gather
 // of a whole state to rank 0 (for a result kept in memory, never for a file).

@@ -38,12 +38,12 @@ hydro::Fields fields_of(const hydro::Grid& grid, const std::vector<double>& dofs
   hydro::Fields f;
   f.cells = grid.cells();
   f.dimension = 2;
-  const std::size_t n = dofs.size() / 4;
+  const std::size_t dof = std::size_t(grid.dof()), n = dofs.size() / dof;
   for (std::size_t c = 0; c < n; ++c) {
-    f.packing_fraction.push_back(dofs[4 * c]);
-    f.velocity.push_back(dofs[4 * c + 1]);
-    f.velocity.push_back(dofs[4 * c + 2]);
-    f.granular_temperature.push_back(dofs[4 * c + 3]);
+    f.packing_fraction.push_back(dofs[dof * c]);
+    f.velocity.push_back(dofs[dof * c + 1]);
+    f.velocity.push_back(dofs[dof * c + 2]);
+    f.granular_temperature.push_back(dofs[dof * c + 3]);
   }
   return f;
 }
