@@ -130,9 +130,9 @@ void Sampler::record(Vec U, double time, double tau, double energy_dissipated, b
   s.min_knudsen_number.push_back(gas_.mean_free_path(sums.max_nu) / smallest_side);
   s.max_knudsen_number.push_back(gas_.mean_free_path(sums.min_nu) / smallest_side);
   if (snapshot) {
-    const auto natural = grid_.gather_natural(U);
-    if (grid_.rank() == 0)
-      snapshots.push_back({snapshot_counter, time, tau, fields_from_natural(grid_, gas_, natural)});
+    snapshots.push_back({snapshot_counter, time, tau,
+                         fields_from_natural(grid_, gas_, grid_.owned_values(U)),
+                         grid_.owned_block()});
     ++snapshot_counter;
   }
 }
