@@ -9,11 +9,13 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
 #include <cstdlib>
 #include <cstring>
 #include <deque>
 #include <fstream>
 #include <stdexcept>
+#include <thread>
 
 #include "core/case.hpp"
 #include "core/stop_signals.hpp"
@@ -37,7 +39,18 @@ std::filesystem::path freecool_executable() {
   return std::filesystem::read_symlink("/proc/self/exe");
 }
 
-int run_program(const std::vector<std::string>& arguments, const std::filesystem::path& log) {
+struct ChildProcess::Running {
+  std::string program;  // "freecool compare", for the message of Interrupted
+  pid_t pid = 0;
+  int forwarded = 0;
+  std::optional<int> exit_status;
+  // SIGINT/SIGTERM while the child runs are recorded and go on to it (a stage checkpoints and
+  // ends), and the caller ends after it instead of leaving it running or starting the next.
+  StopSignals signals{true};
+};
+
+ChildProcess ChildProcess::start(const std::vector<std::string>& arguments,
+                                 const std::filesystem::path& log) {
   std::vector<char*> argv;
   for (const auto& a : arguments) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
@@ -54,37 +67,48 @@ int run_program(const std::vector<std::string>& arguments, const std::filesystem
                                      O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW, 0644);
     posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
   }
-  // SIGINT/SIGTERM while the child runs go on to it (a stage checkpoints and ends), and this
-  // process ends after it instead of leaving it running or starting the next one.
-  const StopSignals signals(true);
-  pid_t child = 0;
+  auto running = std::make_shared<Running>();
+  running->program = std::filesystem::path(arguments[0]).filename().string();
+  if (arguments.size() > 1) running->program += " " + arguments[1];
   const int spawned =
-      posix_spawn(&child, argv[0], &actions, nullptr, argv.data(), environment.data());
+      posix_spawn(&running->pid, argv[0], &actions, nullptr, argv.data(), environment.data());
   posix_spawn_file_actions_destroy(&actions);
   if (spawned != 0)
     throw std::runtime_error("cannot start " + arguments[0] + ": " + std::strerror(spawned));
-  int status = 0, forwarded = 0;
-  auto forward = [&] {
-    if (const int signal = pending_stop_signal(); signal != 0 && signal != forwarded) {
-      ::kill(child, signal);
-      forwarded = signal;
+  return ChildProcess(std::move(running));
+}
+
+std::optional<int> ChildProcess::poll() {
+  Running& r = *running_;
+  if (!r.exit_status) {
+    if (const int signal = pending_stop_signal(); signal != 0 && signal != r.forwarded) {
+      ::kill(r.pid, signal);
+      r.forwarded = signal;
     }
-  };
-  forward();
-  while (waitpid(child, &status, 0) < 0) {
-    if (errno != EINTR) throw std::runtime_error("waitpid failed for " + arguments[0]);
-    forward();
+    int status = 0;
+    const pid_t ended = waitpid(r.pid, &status, WNOHANG);
+    if (ended < 0 && errno != EINTR) throw std::runtime_error("waitpid failed for " + r.program);
+    if (ended != r.pid) return std::nullopt;
+    r.exit_status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   }
-  const int exit_status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  if (const int signal = pending_stop_signal(); signal != 0) {
-    std::string program = std::filesystem::path(arguments[0]).filename().string();
-    if (arguments.size() > 1) program += " " + arguments[1];
+  if (const int signal = pending_stop_signal(); signal != 0)
     throw Interrupted(signal, fmt::format("{} received; it went on to {} (pid {}), which has "
                                           "ended with exit status {}",
-                                          signal == SIGINT ? "SIGINT" : "SIGTERM", program,
-                                          child, exit_status));
+                                          signal == SIGINT ? "SIGINT" : "SIGTERM", r.program,
+                                          r.pid, *r.exit_status));
+  return r.exit_status;
+}
+
+int ChildProcess::wait(double seconds) {
+  const auto pause = std::chrono::duration<double>(seconds);
+  for (;;) {
+    if (const auto status = poll()) return *status;
+    std::this_thread::sleep_for(pause);
   }
-  return exit_status;
+}
+
+int run_program(const std::vector<std::string>& arguments, const std::filesystem::path& log) {
+  return ChildProcess::start(arguments, log).wait();
 }
 
 std::string last_lines(const std::filesystem::path& file, std::size_t count) {

@@ -5,7 +5,11 @@
 // child's environment, so a child of an mpirun rank is an independent program, not a rank.
 #pragma once
 
+#include <sys/types.h>
+
 #include <filesystem>
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,6 +35,26 @@ void run_stage(const StageCommand& command);
 // process's stdout and stderr; else both go to that file (created or truncated, never
 // through a symbolic link).
 int run_program(const std::vector<std::string>& argv, const std::filesystem::path& log = {});
+
+// A program started by ChildProcess::start and polled until it ends, for a caller that does
+// other work meanwhile (the sweep's rank 0 answers its workers). While it runs, SIGINT and
+// SIGTERM are recorded (core/stop_signals.hpp) and passed on to it by poll(); once it has
+// ended after such a signal, poll() throws Interrupted. Same environment and log as
+// run_program.
+class ChildProcess {
+ public:
+  static ChildProcess start(const std::vector<std::string>& argv,
+                            const std::filesystem::path& log = {});
+  // The exit status (128 + signal when killed) once the program has ended, else nullopt.
+  std::optional<int> poll();
+  // Waits for the end (polling every `seconds`) and returns the exit status.
+  int wait(double seconds = 0.02);
+
+ private:
+  struct Running;
+  explicit ChildProcess(std::shared_ptr<Running> running) : running_(std::move(running)) {}
+  std::shared_ptr<Running> running_;
+};
 
 // The last `count` lines of a text file ("" if it cannot be read).
 std::string last_lines(const std::filesystem::path& file, std::size_t count);
