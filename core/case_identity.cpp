@@ -138,6 +138,14 @@ std::vector<KeyDifference> result_differences(std::string_view stored_text, cons
   return differences;
 }
 
+std::string result_identity(const Case& c) {
+  auto keys = flat_keys(toml::parse(c.text));
+  keys.erase("run.checkpoint_wall_seconds");
+  std::string identity;
+  for (const auto& [key, value] : keys) identity += fmt::format("{} = {}\n", key, value);
+  return identity;
+}
+
 std::string describe(const std::vector<KeyDifference>& differences) {
   std::vector<std::string> items;
   for (const auto& d : differences)

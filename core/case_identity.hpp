@@ -30,6 +30,11 @@ std::vector<KeyDifference> physics_differences(const Case& saved, const Case& no
 // in one only counts as differing; unreadable stored text is one difference named "case".
 std::vector<KeyDifference> result_differences(std::string_view stored_text, const Case& now);
 
+// The keys result_differences compares, as canonical text ("key = value" lines in key order,
+// numbers in the shortest exact form): two cases have the same text exactly when
+// result_differences finds no difference between them, so it names a result (sweep folders).
+std::string result_identity(const Case& c);
+
 // "KEY was A, is now B; ..." for a message.
 std::string describe(const std::vector<KeyDifference>& differences);
 
