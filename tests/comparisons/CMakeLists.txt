@@ -1,7 +1,8 @@
 # Tests of comparisons/: coarse-graining, structure factors, clusters, classification
 # (analysis, against exact references); the resolved cases of a comparison and of a sweep's
 # points, the identity of a stored result, the comparison.h5 writer and the cooling
-# comparison; the child processes of the stages; the compare and sweep commands end to end.
+# comparison; the child processes of the stages; the scheduling of a sweep's points over
+# ranks; the compare and sweep commands end to end.
 freecool_test(comparisons_analysis_test
   SOURCES coarse_grain_test.cpp structure_factor_test.cpp clusters_test.cpp
           classification_test.cpp linear_prediction_test.cpp
@@ -20,4 +21,16 @@ freecool_test(comparisons_stage_runner_test
   LIBS freecool_comparisons)
 freecool_test(comparisons_sweep_signals_test
   SOURCES sweep_signals_test.cpp
+  LIBS freecool_comparisons)
+freecool_test(comparisons_point_scheduler_test
+  SOURCES point_scheduler_test.cpp
+  LIBS freecool_comparisons MPI::MPI_CXX)
+add_test(NAME PointScheduler.OnTwoRanks
+         COMMAND ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe ${MPIEXEC_NUMPROC_FLAG} 2
+                 $<TARGET_FILE:comparisons_point_scheduler_test>)
+# OpenMPI keeps allocations until exit; leak reports from it are not ours (as freecool_test).
+set_tests_properties(PointScheduler.OnTwoRanks PROPERTIES LABELS comparisons
+                     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+freecool_test(comparisons_sweep_cluster_test
+  SOURCES sweep_cluster_test.cpp
   LIBS freecool_comparisons)

@@ -284,6 +284,14 @@ TEST(SweepCommand, KilledSweepResumesAndTwoRanksGiveTheSameDiagram) {
 
 namespace {
 
+// The folder of a sweep's only point under OUT/points.
+fs::path only_point(const fs::path& out) {
+  std::vector<fs::path> folders;
+  for (const auto& entry : fs::directory_iterator(out / "points")) folders.push_back(entry.path());
+  EXPECT_EQ(folders.size(), 1u);
+  return folders.empty() ? out / "points" / "none" : folders.front();
+}
+
 // Writes DIR/sweep.toml (on DIR/base.toml, the small case, with `rest` appended) and runs
 // it into DIR/out, its output in DIR/log.txt; returns the exit status.
 int sweep_small_case(const fs::path& directory, const std::string& rest) {
@@ -297,23 +305,30 @@ int sweep_small_case(const fs::path& directory, const std::string& rest) {
 
 }  // namespace
 
-TEST(SweepCommand, ReuseRedoesThePointsOfAnotherCase) {
+// A point's folder is named by its case: a changed `set` runs new points in new folders
+// and leaves the finished ones of the old case as they were.
+TEST(SweepCommand, ReuseRunsThePointsOfAnotherCaseInTheirOwnFolders) {
   const auto directory = fresh_directory("sweep_reuse");
   const auto sweep = [&](const std::string& set) {
     return sweep_small_case(directory, "restitution = [0.8, 0.9]\nset = [\"preparation."
                                        "equilibration_collisions=5\", " + set + "]\n");
   };
   ASSERT_EQ(sweep("\"run.stop_tau=1\""), 0) << read_text(directory / "log.txt");
+  std::vector<std::pair<fs::path, fs::file_time_type>> old_points;
+  for (const auto& entry : fs::directory_iterator(directory / "out" / "points"))
+    old_points.emplace_back(entry.path() / "comparison.h5",
+                            fs::last_write_time(entry.path() / "comparison.h5"));
+  ASSERT_EQ(old_points.size(), 2u);
   ASSERT_EQ(sweep("\"run.stop_tau=0.5\", \"preparation.seed=7\""), 0)
       << read_text(directory / "log.txt");
   const auto log = read_text(directory / "log.txt");
   EXPECT_NE(log.find("0 finished before"), std::string::npos) << log;
-  EXPECT_NE(log.find("preparation.seed was 1, is now 7"), std::string::npos) << log;
-  EXPECT_NE(log.find("run.stop_tau was 1, is now 0.5"), std::string::npos) << log;
+  for (const auto& [file, time] : old_points) EXPECT_EQ(fs::last_write_time(file), time) << file;
   // Every point's result is of the new case, and sweep.h5 shows it.
   freecool::h5::InputFile collected(directory / "out" / "sweep.h5");
   const auto points = collected.open_group("points");
   for (const auto& name : points.read_strings("name")) {
+    for (const auto& [file, time] : old_points) EXPECT_NE(file.parent_path().filename(), name);
     const auto c = stored_case(directory / "out" / "points" / name / "comparison.h5");
     EXPECT_EQ(c.preparation.seed, 7u) << name;
     EXPECT_EQ(c.run.stop_tau, 0.5) << name;
@@ -339,8 +354,7 @@ TEST(SweepCommand, ReuseRedoesAPointWithoutTheHydroItNowNeeds) {
   ASSERT_EQ(sweep("true"), 0) << read_text(directory / "log.txt");
   const auto log = read_text(directory / "log.txt");
   EXPECT_NE(log.find("hydro was false, is now true"), std::string::npos) << log;
-  freecool::h5::InputFile comparison(directory / "out" / "points" /
-                                     "0000_D2_N400_nu0.05_w1.5_r0.9_phi0" / "comparison.h5");
+  freecool::h5::InputFile comparison(only_point(directory / "out") / "comparison.h5");
   EXPECT_TRUE(comparison.exists("hydro_classification"));
   fs::remove_all(directory);
 }
@@ -361,7 +375,7 @@ TEST(SweepCommand, AFailedPointKeepsItsLogAndShowsItsEnd) {
   const auto log = read_text(directory / "log.txt");
   EXPECT_NE(log.find("FAILED (status 1)"), std::string::npos) << log;
   EXPECT_NE(log.find("the reason it failed"), std::string::npos) << log;
-  const auto point_log = directory / "out" / "points" / "0000_D2_N400_nu0.05_w1.5_r0.9_phi0" / "compare.log";
+  const auto point_log = only_point(directory / "out") / "compare.log";
   EXPECT_EQ(read_text(point_log), "starting\nthe reason it failed\n");
   fs::remove_all(directory);
 }

@@ -7,9 +7,13 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <set>
 #include <string>
 
+#include "comparisons/point_name.hpp"
 #include "comparisons/sweep.hpp"
+#include "comparisons/sweep_collect.hpp"
 #include "small_case.hpp"
 
 namespace fs = std::filesystem;
@@ -87,7 +91,8 @@ TEST(SweepSpec, DiagramAndPointOptionsAreCheckedAtLoad) {
             std::string::npos);
   // The analysis has no Garzo-Dufty transport in 2D (the base case is 2D).
   const auto message = load_error(folder, grid + "set = [\"hydro.transport=garzo-dufty\"]\n");
-  EXPECT_NE(message.find("point 0000_"), std::string::npos) << message;
+  EXPECT_NE(message.find("point 0 (system.restitution=0.9 potential.phi=0)"), std::string::npos)
+      << message;
   EXPECT_NE(message.find("garzo-dufty"), std::string::npos) << message;
   EXPECT_EQ(load_error(folder, grid + "set = [\"hydro.transport=enskog\"]\n"), "");
 }
@@ -113,7 +118,9 @@ set = ["run.stop_tau=3", "preparation.seed=7"]
     // The text the point's compare run reads gives back the same case.
     EXPECT_EQ(parse_case(c.text, "point.toml").text, c.text);
   }
-  EXPECT_EQ(spec.points[4].name, "0004_D2_N900_nu0.05_w1.5_r0.95_phi0");
+  const auto& name = spec.points[4].name;  // <10 hex digits of the case hash>_<stem>
+  EXPECT_EQ(name.substr(10), "_D2_N900_nu0.05_w1.5_r0.95_phi0_seed7") << name;
+  EXPECT_EQ(name.find_first_not_of("0123456789abcdef"), 10u) << name;
 }
 
 TEST(SweepSpec, AnInvalidPointIsAnInputError) {
@@ -126,4 +133,108 @@ TEST(SweepSpec, AnInvalidPointIsAnInputError) {
   EXPECT_THROW(load_sweep(folder.write("case = \"base.toml\"\nrestitution = [1.5]\nphi = [0.0]\n"),
                           false),
                InputError);
+}
+
+// The published FNV-1a 64-bit test vectors (Fowler, Noll, Vo; draft-eastlake-fnv).
+TEST(SweepPointName, HashIsFnv1a64) {
+  EXPECT_EQ(fnv1a_64(""), 0xcbf29ce484222325ull);
+  EXPECT_EQ(fnv1a_64("a"), 0xaf63dc4c8601ec8cull);
+  EXPECT_EQ(fnv1a_64("foobar"), 0x85944171f73967e8ull);
+}
+
+namespace {
+
+// name of every point, by its keys (e.g. "system.restitution=0.9 potential.phi=0").
+std::map<std::string, std::string> names_by_keys(const SweepSpec& spec) {
+  std::map<std::string, std::string> names;
+  for (const auto& p : spec.points) {
+    std::string keys;
+    for (const auto& k : p.keys) keys += k + " ";
+    names[keys] = p.name;
+  }
+  return names;
+}
+
+}  // namespace
+
+TEST(SweepPointName, InsertingGridValuesRenamesNoExistingPoint) {
+  SweepFolder folder;
+  const auto before = names_by_keys(load_sweep(
+      folder.write("case = \"base.toml\"\nrestitution = [0.7, 0.9]\nphi = [-1e-3, 1e-3]\n"), false));
+  const auto after = names_by_keys(load_sweep(
+      folder.write("case = \"base.toml\"\nrestitution = [0.6, 0.7, 0.8, 0.9]\n"
+                   "phi = [-1e-3, 0.0, 1e-3]\n"), false));
+  ASSERT_EQ(before.size(), 4u);
+  ASSERT_EQ(after.size(), 12u);
+  for (const auto& [keys, name] : before) {
+    ASSERT_TRUE(after.count(keys)) << keys;
+    EXPECT_EQ(after.at(keys), name) << keys;
+  }
+  std::set<std::string> distinct;
+  for (const auto& [keys, name] : after) distinct.insert(name);
+  EXPECT_EQ(distinct.size(), after.size());
+}
+
+// The name follows the result identity (core/case_identity.hpp): every key that can change a
+// result renames the point; run.checkpoint_wall_seconds, which cannot, does not.
+TEST(SweepPointName, FollowsTheResultIdentityOfThePointsCase) {
+  SweepFolder folder;
+  auto name_with = [&](const std::string& set) {
+    return load_sweep(folder.write(grid + "set = [" + set + "]\n"), false).points.at(0).name;
+  };
+  const auto plain = name_with("\"run.stop_tau=2\"");
+  EXPECT_EQ(name_with("\"run.stop_tau=2\", \"run.checkpoint_wall_seconds=60\""), plain);
+  EXPECT_NE(name_with("\"run.stop_tau=3\""), plain);
+  EXPECT_NE(name_with("\"run.stop_tau=2\", \"run.tc=1e-4\""), plain);
+  // The analysis clock is part of the point's compare case.
+  EXPECT_NE(load_sweep(folder.write(grid + "set = [\"run.stop_tau=2\"]\nsnapshots_per_decade = 3\n"),
+                       false).points.at(0).name, plain);
+}
+
+TEST(SweepSeeds, ACountOrValuesGiveRealisationsOfEachGridPoint) {
+  SweepFolder folder;
+  const auto counted = load_sweep(
+      folder.write("case = \"base.toml\"\nrestitution = [0.8, 0.9]\nphi = [0.0]\nseeds = 3\n"
+                   "set = [\"preparation.seed=10\"]\n"), false);
+  ASSERT_EQ(counted.points.size(), 6u);
+  EXPECT_EQ(counted.grid_points, 2u);
+  EXPECT_EQ(counted.seeds_per_point, 3u);
+  for (std::size_t i = 0; i < 6; ++i) {
+    const auto& p = counted.points[i];
+    EXPECT_EQ(p.grid_index, i / 3) << i;
+    EXPECT_EQ(p.seed, 10u + i % 3) << i;  // the base case's seed and the next ones
+    EXPECT_EQ(p.run_case.preparation.seed, p.seed) << i;
+    EXPECT_EQ(p.run_case.system.restitution, i < 3 ? 0.8 : 0.9) << i;
+  }
+  const auto listed = load_sweep(folder.write(grid + "seeds = [5, 0, 9]\n"), false);
+  ASSERT_EQ(listed.points.size(), 3u);
+  EXPECT_EQ(listed.points[1].seed, 0u);
+  EXPECT_EQ(listed.points[2].run_case.preparation.seed, 9u);
+  EXPECT_NE(listed.points[0].name, listed.points[2].name);
+}
+
+TEST(SweepSeeds, BadSeedsAreAnInputErrorNamingTheKey) {
+  SweepFolder folder;
+  for (const char* seeds : {"0", "-2", "20000", "[]", "[1, 1]", "[-1]", "[1.5]", "\"x\"", "2.5"}) {
+    const auto message = load_error(folder, grid + "seeds = " + seeds + "\n");
+    EXPECT_NE(message.find("seeds"), std::string::npos) << seeds << ": " << message;
+    EXPECT_NE(message.find("allowed"), std::string::npos) << seeds << ": " << message;
+  }
+}
+
+// The state probabilities of a grid point, against a count by hand.
+TEST(SweepSeeds, StateProbabilitiesCountTheFinishedRealisations) {
+  const auto summary = state_probabilities({"HC", "CL", "none", "HC", "SB", "HC"});
+  EXPECT_EQ(summary.realisations, 6u);
+  EXPECT_EQ(summary.finished, 5u);
+  EXPECT_DOUBLE_EQ(summary.probability[0], 3.0 / 5.0);  // HC
+  EXPECT_DOUBLE_EQ(summary.probability[1], 1.0 / 5.0);  // CL
+  EXPECT_DOUBLE_EQ(summary.probability[2], 0.0);        // SS
+  EXPECT_DOUBLE_EQ(summary.probability[3], 1.0 / 5.0);  // SB
+  EXPECT_EQ(summary.most_probable, "HC");
+  EXPECT_EQ(state_probabilities({"SS", "CL"}).most_probable, "CL");  // a tie: the earlier
+  const auto none = state_probabilities({"none", "none"});
+  EXPECT_EQ(none.finished, 0u);
+  EXPECT_EQ(none.most_probable, "none");
+  EXPECT_DOUBLE_EQ(none.probability[0], 0.0);
 }
