@@ -46,8 +46,9 @@ std::string point_needs(const comparisons::SweepSpec& spec, const comparisons::S
   double memory = particles::estimate_run_needs(point.run_case).memory_bytes;
   if (spec.hydro)
     memory = std::max(memory, hydro::estimate_run_needs(point.run_case).memory_bytes + 50.0e6);
-  return fmt::format("memory {:.0f} MB, time >= {:.0f} s", memory / 1.0e6,
-                     comparisons::estimated_particle_seconds(point.run_case));
+  const double seconds = comparisons::estimated_particle_seconds(point.run_case);
+  return fmt::format("memory {:.0f} MB, time >= {:.{}f} s", memory / 1.0e6, seconds,
+                     seconds < 10.0 ? 1 : 0);
 }
 
 void run(const Options& options) {
@@ -79,8 +80,9 @@ void run(const Options& options) {
   // Ranks that are done wait for rank 0's collection without spinning a core.
   comparisons::sleeping_barrier(MPI_COMM_WORLD);
   if (outcome.failed_here > 0)
-    throw std::runtime_error(fmt::format("{} sweep point(s) failed on this rank (see "
-                                         "points/*/compare.log)", outcome.failed_here));
+    throw std::runtime_error(fmt::format("{} sweep point(s) failed or were skipped on this rank "
+                                         "(see the lines above and points/*/compare.log)",
+                                         outcome.failed_here));
 }
 
 }  // namespace

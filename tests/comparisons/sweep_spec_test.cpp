@@ -5,6 +5,7 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -12,6 +13,7 @@
 #include <string>
 
 #include "comparisons/point_name.hpp"
+#include "comparisons/point_needs.hpp"
 #include "comparisons/sweep.hpp"
 #include "comparisons/sweep_collect.hpp"
 #include "small_case.hpp"
@@ -237,4 +239,27 @@ TEST(SweepSeeds, StateProbabilitiesCountTheFinishedRealisations) {
   EXPECT_EQ(none.finished, 0u);
   EXPECT_EQ(none.most_probable, "none");
   EXPECT_DOUBLE_EQ(none.probability[0], 0.0);
+}
+
+// Collisions per particle of homogeneous cooling, C(tau) = (2D / (1 - r^2)) ln(1 + tau)
+// (Haff's law in collision counts), to the first stop the case reaches.
+TEST(SweepPointNeeds, CollisionsFollowHaffsLawToTheFirstStop) {
+  auto with_run = [](const std::string& run) {
+    return parse_case("[system]\ndimension = 2\nparticles = 4000\npacking_fraction = 0.05\n"
+                      "restitution = 0.995\n[preparation]\nequilibration_collisions = 5\n[run]\n" +
+                          run,
+                      "needs.toml");
+  };
+  const double per_tau = 4.0 / (1.0 - 0.995 * 0.995);
+  EXPECT_NEAR(estimated_collisions_per_particle(with_run("stop_tau = 100\n")),
+              per_tau * std::log(101.0), 1e-9 * per_tau);
+  // T = (1 + tau)^-2: T = 1e-4 is tau = 99.
+  EXPECT_NEAR(estimated_collisions_per_particle(with_run("stop_temperature = 1e-4\n")),
+              per_tau * std::log(100.0), 1e-9 * per_tau);
+  EXPECT_DOUBLE_EQ(estimated_collisions_per_particle(
+                       with_run("stop_tau = 100\nstop_collisions_per_particle = 50\n")), 50.0);
+  const auto c = with_run("stop_collisions_per_particle = 95\n");
+  EXPECT_DOUBLE_EQ(estimated_particle_seconds(c),
+                   0.5 * 4000 * (95.0 + 5.0) / estimated_collisions_per_second);
+  EXPECT_DOUBLE_EQ(estimated_particle_seconds(with_run("stop_tau = 1e6\nstop_wall_seconds = 3\n")), 3.0);
 }
