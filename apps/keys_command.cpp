@@ -1,20 +1,22 @@
 // `freecool keys`: prints every case key with its type, default, allowed range and meaning
-// (the table of docs/interface.md "Case file").
+// (the table of docs/interface.md "Case file"); `--sweep` the keys of a sweep file.
 #include <fmt/core.h>
 
 #include <memory>
 
 #include "apps/common.hpp"
+#include "comparisons/sweep_keys.hpp"
 
 namespace freecool::apps {
 
 void register_keys_command(CLI::App& app) {
   auto* command = app.add_subcommand("keys", "list every case-file key with default and range");
-  auto markdown = std::make_shared<bool>(false);
+  auto markdown = std::make_shared<bool>(false), sweep = std::make_shared<bool>(false);
   command->add_flag("--markdown", *markdown, "print a Markdown table (as in docs/interface.md)");
-  command->callback([markdown] {
+  command->add_flag("--sweep", *sweep, "the keys of a sweep file instead of a case file");
+  command->callback([markdown, sweep] {
     if (*markdown) fmt::print("| key | type | default | allowed | meaning |\n|---|---|---|---|---|\n");
-    for (const auto& key : case_key_docs()) {
+    for (const auto& key : *sweep ? comparisons::sweep_key_docs() : case_key_docs()) {
       if (*markdown)
         fmt::print("| `{}` | {} | `{}` | {} | {} |\n", key.key, key.type, key.default_value,
                    key.allowed, key.doc);

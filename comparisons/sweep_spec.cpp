@@ -8,6 +8,7 @@
 
 #include <toml++/toml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -17,6 +18,7 @@
 #include "comparisons/case_keys.hpp"
 #include "comparisons/comparison_case.hpp"
 #include "comparisons/point_name.hpp"
+#include "comparisons/sweep_keys.hpp"
 #include "core/case.hpp"
 
 namespace freecool::comparisons {
@@ -89,11 +91,11 @@ Case checked_point_case(const SweepSpec& spec, const Case& base, const SweepPoin
   }
 }
 
-const std::set<std::string> top_keys = {"case",      "restitution",      "phi",
-                                        "particles", "packing_fraction", "dimension",
-                                        "set",       "hydro",            "snapshots_per_decade",
-                                        "width",     "seeds",            "diagram",
-                                        "quick"};
+// The top-level keys of sweep_keys.cpp's table, for checking and for the message.
+bool is_top_key(std::string_view key) {
+  static const auto keys = sweep_top_keys();
+  return std::find(keys.begin(), keys.end(), key) != keys.end();
+}
 
 // The sweep file as a table (its text in `text`), keys checked, [quick] applied if asked.
 toml::table read_sweep_table(const std::filesystem::path& file, bool quick, std::string& text) {
@@ -110,17 +112,19 @@ toml::table read_sweep_table(const std::filesystem::path& file, bool quick, std:
                           error.description()));
   }
   for (const auto& [key, value] : root)
-    if (!top_keys.count(std::string(key.str())))
-      bad(file, fmt::format("unknown key '{}' (allowed: case, restitution, phi, particles, "
-                            "packing_fraction, dimension, width, seeds, set, hydro, "
-                            "snapshots_per_decade, "
-                            "[diagram], [quick])", key.str()));
+    if (!is_top_key(key.str()))
+      bad(file, fmt::format("unknown key '{}' (allowed: {}; `freecool keys --sweep` lists them)",
+                            key.str(), fmt::join(sweep_top_keys(), ", ")));
+  for (const char* table : {"diagram", "quick"})
+    if (root[table] && !root[table].is_table())
+      bad(file, fmt::format("'{}' must be a table ([{}])", table, table));
   // [quick] replaces top-level keys.
   if (quick) {
     if (const auto* q = root["quick"].as_table())
       for (const auto& [key, value] : *q) {
-        if (!top_keys.count(std::string(key.str())) || key.str() == "quick" || key.str() == "diagram")
-          bad(file, fmt::format("unknown key 'quick.{}'", key.str()));
+        if (!is_top_key(key.str()) || key.str() == "quick" || key.str() == "diagram")
+          bad(file, fmt::format("unknown key 'quick.{}' (allowed: the top-level keys but quick "
+                                "and diagram)", key.str()));
         root.insert_or_assign(key.str(), value);
       }
   }
