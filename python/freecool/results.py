@@ -209,6 +209,12 @@ class SweepResult(ResultFile):
         return self.points.groups[name]
 
     @property
+    def grid(self):
+        """Table of one entry per grid point: its parameters, realisations, finished and the
+        state probabilities over its seeds (probability_HC, ..., most_probable_state)."""
+        return self.table["grid"]
+
+    @property
     def lines(self):
         return self.table["lines"]
 

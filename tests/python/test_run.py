@@ -70,6 +70,9 @@ def test_sweep_runs_points_and_draws_the_phase_diagrams(tiny_case, tmp_path):
         assert point.comparison.dominant_state == sweep.points["dominant_state"][sweep.point_names.index(name)]
         np.testing.assert_allclose(sweep.point(name)["tau"], point.comparison.classification["tau"])
     assert "r_phi" in sweep.lines.groups
+    assert list(sweep.grid["realisations"]) == [1, 1]  # one seed per grid point
+    for g, state in enumerate(sweep.grid["most_probable_state"]):
+        assert sweep.grid["probability_" + state][g] == 1.0
     assert run.report == run.directory / "phase_diagram.html"  # drawn by the report script over freecool
     assert (run.directory / "phase_diagram_r_phi.png").is_file()
 
