@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """The reference paper's two phase diagrams from a `freecool sweep` (OUT/sweep.h5):
-  (1) r-phi plane: each point marked by its dominant state (HC, CL, SS, SB), with the transition
+  (1) r-phi plane: each point marked by its dominant state (HC, CL, SS, SB; with several seeds
+      per grid point, the most probable state and its probability), with the transition
       lines phi_c = Gamma*_c(r) T_g for the sweep's temperatures (paper fig. "phase");
   (2) r-Gamma* plane: the invariant lines Gamma*_c(r) for each given r_c (paper fig. "phase2"),
       with every point's path Gamma*(t) = phi / T_g(t) coloured by its state at that time.
@@ -31,11 +32,21 @@ def save(fig, path):
     return embed(fig, alt="phase diagram", also_save=path)
 
 
-def r_phi_diagram(sweep, out_dir):
+def diagram_states(sweep):
+    """(r, phi, state, label) of each marker: every point, or with several seeds per grid point
+    each grid point with its most probable state and that state's probability."""
+    if "grid" in sweep and np.max(np.asarray(sweep["grid"]["realisations"])) > 1:
+        grid = sweep["grid"]
+        states = strings(grid["most_probable_state"])
+        labels = ["%s %.2g" % (s, grid["probability_" + s][i]) if s != "none" else s for i, s in enumerate(states)]
+        return np.asarray(grid["restitution"]), np.asarray(grid["phi"]), states, labels
     points = sweep["points"]
-    r = np.asarray(points["restitution"])
-    phi = np.asarray(points["phi"])
     states = strings(points["dominant_state"])
+    return np.asarray(points["restitution"]), np.asarray(points["phi"]), states, states
+
+
+def r_phi_diagram(sweep, out_dir):
+    r, phi, states, labels = diagram_states(sweep)
     fig, ax = plt.subplots(figsize=(7, 5))
     lines = sweep["lines/r_phi"]
     temperatures = np.asarray(sweep["lines/temperatures"])
@@ -53,7 +64,7 @@ def r_phi_diagram(sweep, out_dir):
         chosen = [i for i, s in enumerate(states) if s == state]
         if chosen:
             ax.scatter(phi[chosen], r[chosen], marker=marker, c=colour, s=60, edgecolors="k", label=state, zorder=3)
-    for x, y, s in zip(phi, r, states):
+    for x, y, s in zip(phi, r, labels):
         ax.annotate(s, (x, y), textcoords="offset points", xytext=(5, 4), fontsize=7)
     ax.set_xscale("symlog", linthresh=PHI_CUTOFF)
     ax.axvline(0.0, color="k", lw=0.6)
