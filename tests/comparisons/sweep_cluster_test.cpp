@@ -186,6 +186,19 @@ TEST(SweepCluster, InsertingAGridValueKeepsTheFinishedPoints) {
     kept.emplace_back(entry.path() / "comparison.h5", fs::last_write_time(entry.path() / "comparison.h5"));
   ASSERT_EQ(kept.size(), 4u);
   write_sweep(directory, "[-1e-3, 0.0]");
+  // --collect runs nothing: the new grid point's realisations are in sweep.h5, unfinished.
+  const auto collected = run_freecool("sweep " + sweep + out + " --collect");
+  ASSERT_EQ(collected.status, 0) << collected.output;
+  EXPECT_NE(collected.output.find("4 finished before, 4 unfinished, not run (--collect)"),
+            std::string::npos) << collected.output;
+  {
+    freecool::h5::InputFile file(directory / "out" / "sweep.h5");
+    const auto finished = file.open_group("points").read_doubles("finished");
+    EXPECT_EQ(std::count(finished.begin(), finished.end(), 0.0), 4) << collected.output;
+    const auto states = file.open_group("grid").read_strings("most_probable_state");
+    ASSERT_EQ(states.size(), 4u);  // (r, phi) = (0.8, -1e-3), (0.8, 0), (0.9, -1e-3), (0.9, 0)
+    for (std::size_t g = 0; g < 4; ++g) EXPECT_EQ(states[g] == "none", g % 2 == 1) << g;
+  }
   const auto inserted = run_freecool("sweep " + sweep + out);
   ASSERT_EQ(inserted.status, 0) << inserted.output;
   EXPECT_NE(inserted.output.find("8 points (4 grid points x 2 seeds), 4 finished before, 4 to run"),
