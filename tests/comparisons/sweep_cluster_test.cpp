@@ -1,10 +1,14 @@
 // A sweep on a cluster: the points run as `--point I` tasks, in any order, and then collected
 // give the same sweep.h5 and diagrams as `mpirun -n 2 freecool sweep`; `--list` names every
-// point; the seeds axis is summarised as state probabilities that match a count by hand;
-// inserting a grid value keeps the finished points; bad flags exit 2 naming the flag.
+// point; each point folder is locked on its own; the seeds axis is summarised as state
+// probabilities that match a count by hand; inserting a grid value keeps the finished points;
+// bad flags exit 2 naming the flag; the documented sweep-key table is the printed one.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <thread>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -259,5 +263,49 @@ TEST(SweepKeyTable, TheDocumentedTableIsTheOneFreecoolPrints) {
                                 "packing_fraction, dimension, width, seeds, set, hydro, "
                                 "snapshots_per_decade, quick, diagram"),
             std::string::npos) << unknown.output;
+  fs::remove_all(directory);
+}
+
+// Each point folder is locked on its own: while a `--point I` task runs point I, a second task
+// on it exits 2 naming the holder, and a whole sweep skips it (status 1) but runs the others.
+TEST(SweepCluster, APointHeldByATaskIsRefusedOrSkipped) {
+  const auto directory = freecool::testing::scratch_directory("freecool_sweep_lock");
+  std::ofstream(directory / "base.toml") << small_case_text;
+  // Point 0: 40000 disks to tau = 1e4, which the wall-time stop ends after 8 s; point 1 small.
+  std::ofstream(directory / "sweep.toml")
+      << "case = \"base.toml\"\nrestitution = [0.99]\nphi = [0.0]\nparticles = [40000, 400]\n"
+         "snapshots_per_decade = 1\nset = [\"preparation.equilibration_collisions=2\", "
+         "\"run.stop_tau=1e4\", \"run.stop_wall_seconds=8\"]\n";
+  const auto sweep = (directory / "sweep.toml").string();
+  const auto out = " --out " + (directory / "out").string();
+  const auto list = run_freecool("sweep " + sweep + " --list");
+  ASSERT_EQ(list.status, 0) << list.output;
+  const auto folder = list.output.substr(7, list.output.find(' ', 7) - 7);
+  const auto held = directory / "out" / "points" / folder;
+  const std::string background = std::string(FREECOOL_EXECUTABLE) + " sweep " + sweep + out +
+                                 " --point 0 > " + (directory / "task.log").string() + " 2>&1 &";
+  ASSERT_EQ(std::system(background.c_str()), 0);
+  for (int i = 0; i < 600 && !fs::exists(held / "particles.h5.partial"); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ASSERT_TRUE(fs::exists(held / "particles.h5.partial")) << folder;
+
+  const auto second = run_freecool("sweep " + sweep + out + " --point 0");
+  EXPECT_EQ(second.status, 2) << second.output;
+  EXPECT_NE(second.output.find("is in use by another freecool run"), std::string::npos)
+      << second.output;
+  const auto whole = run_freecool("sweep " + sweep + out + " --no-draw");
+  EXPECT_EQ(whole.status, 1) << whole.output;
+  EXPECT_NE(whole.output.find("point " + folder + " skipped: another freecool run holds"),
+            std::string::npos) << whole.output;
+  EXPECT_NE(whole.output.find("sweep: 2/2 points done (1 failed)"), std::string::npos)
+      << whole.output;
+  // The task ends (its wall-time stop) and the point is then finished for every later run.
+  for (int i = 0; i < 3000 && !fs::exists(held / "comparison.h5"); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  for (int i = 0; i < 500 && fs::exists(held / ".freecool.lock"); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  const auto after = run_freecool("sweep " + sweep + out + " --no-draw");
+  EXPECT_EQ(after.status, 0) << after.output;
+  EXPECT_NE(after.output.find("2 finished before, 0 to run"), std::string::npos) << after.output;
   fs::remove_all(directory);
 }
