@@ -2,8 +2,8 @@
 // (OUT/phase_diagram.html). Under `mpirun -n P` rank 0 hands out the points as ranks become
 // free; `--list` prints the points and `--point I` runs one alone (a Slurm array task), with no
 // MPI. The only subcommand that initialises MPI itself (comparisons/sweep.hpp).
-#include <mpi.h>
 #include <fmt/core.h>
+#include <mpi.h>
 
 #include <optional>
 
@@ -62,12 +62,13 @@ void run(const Options& options) {
     return;
   }
   if (options.point && (*options.point < 0 || std::size_t(*options.point) >= spec.points.size()))
-    throw InputError(fmt::format("--point {}: allowed 0..{} (the sweep has {} points; "
-                                 "`--list` prints them)", *options.point,
-                                 spec.points.size() - 1, spec.points.size()));
+    throw InputError(
+        fmt::format("--point {}: allowed 0..{} (the sweep has {} points; "
+                    "`--list` prints them)",
+                    *options.point, spec.points.size() - 1, spec.points.size()));
   const auto out = freecool::run_directory(
-      options.out_dir, std::filesystem::path(options.sweep_file).stem().string() +
-                           (options.quick ? "-quick" : ""));
+      options.out_dir,
+      std::filesystem::path(options.sweep_file).stem().string() + (options.quick ? "-quick" : ""));
   if (options.point) {
     const auto outcome = comparisons::run_sweep_point(spec, out, std::size_t(*options.point));
     if (outcome.failed_here > 0)
@@ -80,9 +81,10 @@ void run(const Options& options) {
   // Ranks that are done wait for rank 0's collection without spinning a core.
   comparisons::sleeping_barrier(MPI_COMM_WORLD);
   if (outcome.failed_here > 0)
-    throw std::runtime_error(fmt::format("{} sweep point(s) failed or were skipped on this rank "
-                                         "(see the lines above and points/*/compare.log)",
-                                         outcome.failed_here));
+    throw std::runtime_error(
+        fmt::format("{} sweep point(s) failed or were skipped on this rank "
+                    "(see the lines above and points/*/compare.log)",
+                    outcome.failed_here));
 }
 
 }  // namespace
@@ -90,12 +92,14 @@ void run(const Options& options) {
 void register_sweep_command(CLI::App& app) {
   auto options = std::make_shared<Options>();
   auto* command = app.add_subcommand(
-      "sweep", "grid of cases over r and phi (and N, nu, D, omega, seeds) -> OUT/sweep.h5 and "
-               "the phase diagrams; `mpirun -n P freecool sweep ...` hands the points to ranks "
-               "as they become free; finished points are skipped on a rerun");
+      "sweep",
+      "grid of cases over r and phi (and N, nu, D, omega, seeds) -> OUT/sweep.h5 and "
+      "the phase diagrams; `mpirun -n P freecool sweep ...` hands the points to ranks "
+      "as they become free; finished points are skipped on a rerun");
   command->add_option("sweep", options->sweep_file, "sweep file (TOML)")->required();
-  command->add_option("--out", options->out_dir,
-                      "output folder (default: runs/<sweep stem>/, runs/<stem>-quick/ with --quick)");
+  command->add_option(
+      "--out", options->out_dir,
+      "output folder (default: runs/<sweep stem>/, runs/<stem>-quick/ with --quick)");
   command->add_flag("--quick", options->quick, "apply the sweep file's [quick] table");
   command->add_flag("--no-draw", options->no_draw, "write sweep.h5 but no figures");
   command->add_flag("--list", options->list,

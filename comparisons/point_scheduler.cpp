@@ -18,9 +18,7 @@ namespace {
 constexpr int request_tag = 7101, reply_tag = 7102;
 enum Kind : int { ready = 0, done_previous = 1, leaving = 2 };
 
-void pause(double seconds) {
-  std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
-}
+void pause(double seconds) { std::this_thread::sleep_for(std::chrono::duration<double>(seconds)); }
 
 // Rank 0's state: what it has handed out, who still works, and its own task.
 struct Dispatcher {
@@ -59,8 +57,10 @@ struct Dispatcher {
       return true;
     }
     long long task = (!stopping && next < count) ? (long long)(next++) : (long long)(count);
-    if (task == (long long)(count)) --workers;
-    else ++progress.running;
+    if (task == (long long)(count))
+      --workers;
+    else
+      ++progress.running;
     MPI_Send(&task, 1, MPI_LONG_LONG, probe.MPI_SOURCE, reply_tag, comm);
     return true;
   }
@@ -87,9 +87,7 @@ struct Dispatcher {
     }
   }
 
-  bool finished() const {
-    return !local_running && workers == 0 && (stopping || next >= count);
-  }
+  bool finished() const { return !local_running && workers == 0 && (stopping || next >= count); }
 };
 
 std::vector<std::size_t> dispatch(std::size_t count, TaskRunner& runner, MPI_Comm comm,
@@ -105,8 +103,10 @@ std::vector<std::size_t> dispatch(std::size_t count, TaskRunner& runner, MPI_Com
   }
   if (d.error) std::rethrow_exception(d.error);
   if (d.left >= 0)
-    throw std::runtime_error(fmt::format("rank {} stopped with an error (see its message); no "
-                                         "more tasks were handed out", d.left));
+    throw std::runtime_error(
+        fmt::format("rank {} stopped with an error (see its message); no "
+                    "more tasks were handed out",
+                    d.left));
   return d.mine;
 }
 

@@ -2,10 +2,10 @@
 // own locked folder; then collected into sweep.h5 and drawn (see sweep.hpp).
 #include "comparisons/sweep.hpp"
 
-#include <mpi.h>
 #include <fmt/core.h>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
+#include <mpi.h>
 
 #include <chrono>
 #include <cmath>
@@ -37,10 +37,16 @@ ChildProcess start_point(const SweepSpec& spec, const SweepPoint& point,
   std::filesystem::create_directories(dir);
   const auto case_file = dir / "point.toml";
   write_case_file(case_file, point.run_case);
-  std::vector<std::string> arguments = {
-      freecool_executable().string(), "compare", case_file.string(), "--out", dir.string(),
-      "--no-report", "--no-stability", "--reuse",
-      "--snapshots-per-decade", std::to_string(spec.snapshots_per_decade)};
+  std::vector<std::string> arguments = {freecool_executable().string(),
+                                        "compare",
+                                        case_file.string(),
+                                        "--out",
+                                        dir.string(),
+                                        "--no-report",
+                                        "--no-stability",
+                                        "--reuse",
+                                        "--snapshots-per-decade",
+                                        std::to_string(spec.snapshots_per_decade)};
   if (!spec.hydro) arguments.push_back("--no-hydro");
   return ChildProcess::start(arguments, dir / "compare.log");
 }
@@ -89,15 +95,17 @@ class PointRunner : public TaskRunner {
   PointRunner(const SweepSpec& spec, std::vector<std::size_t> pending,
               std::filesystem::path points_dir, int rank, SweepOutcome& outcome,
               bool refuse_busy = false)
-      : spec_(spec), pending_(std::move(pending)), points_dir_(std::move(points_dir)),
-        rank_(rank), outcome_(outcome), refuse_busy_(refuse_busy) {}
+      : spec_(spec), pending_(std::move(pending)), points_dir_(std::move(points_dir)), rank_(rank),
+        outcome_(outcome), refuse_busy_(refuse_busy) {}
 
   void start(std::size_t task) override {
     point_ = &spec_.points[pending_.at(task)];
     result_.reset();
     const auto dir = points_dir_ / point_->name;
-    if (refuse_busy_) lock_.emplace(RunLock::acquire(dir));
-    else lock_ = RunLock::try_acquire(dir);
+    if (refuse_busy_)
+      lock_.emplace(RunLock::acquire(dir));
+    else
+      lock_ = RunLock::try_acquire(dir);
     if (!lock_) {
       ++outcome_.failed_here;
       result_ = 1;
@@ -182,8 +190,8 @@ std::string duration_text(double seconds) {
 // the points still to run take as long as those done, on as many ranks.
 std::string progress_text(const ScheduleProgress& p, double elapsed) {
   const double eta = p.done == 0 ? INFINITY : elapsed / double(p.done) * double(p.tasks - p.done);
-  return fmt::format("sweep: {}/{} points done{}, {} running, {} elapsed, ETA {}", p.done,
-                     p.tasks, p.failed ? fmt::format(" ({} failed)", p.failed) : "", p.running,
+  return fmt::format("sweep: {}/{} points done{}, {} running, {} elapsed, ETA {}", p.done, p.tasks,
+                     p.failed ? fmt::format(" ({} failed)", p.failed) : "", p.running,
                      duration_text(elapsed), duration_text(eta));
 }
 
@@ -232,10 +240,11 @@ SweepOutcome run_sweep(const SweepSpec& spec, const std::filesystem::path& out_d
   const auto pending = pending_points(spec, points_dir, rank);
   outcome.finished_before = spec.points.size() - pending.size();
   if (rank == 0)
-    fmt::print("sweep: {} points ({} grid points x {} seeds), {} finished before, {} {} on {} "
-               "rank(s)\n", outcome.points, spec.grid_points, spec.seeds_per_point,
-               outcome.finished_before, pending.size(),
-               run_points ? "to run" : "unfinished, not run (--collect)", size);
+    fmt::print(
+        "sweep: {} points ({} grid points x {} seeds), {} finished before, {} {} on {} "
+        "rank(s)\n",
+        outcome.points, spec.grid_points, spec.seeds_per_point, outcome.finished_before,
+        pending.size(), run_points ? "to run" : "unfinished, not run (--collect)", size);
   std::fflush(stdout);
   if (run_points) run_pending(spec, pending, points_dir, rank, outcome);
   if (rank != 0) return outcome;

@@ -6,8 +6,8 @@
 
 #include "comparisons/classification.hpp"
 #include "core/h5.hpp"
-#include "stability/lines.hpp"
 #include "stability/linear.hpp"
+#include "stability/lines.hpp"
 
 namespace freecool::comparisons {
 

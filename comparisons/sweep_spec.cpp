@@ -53,7 +53,8 @@ void require_distinct(const std::filesystem::path& file, const std::string& key,
     for (std::size_t j = 0; j < i; ++j)
       if (values[i] == values[j])
         bad(file, fmt::format("'{}' lists {} twice: the grid would have duplicate points; give "
-                              "each value once", key, values[i]));
+                              "each value once",
+                              key, values[i]));
 }
 
 // An axis of counts (dimension, particles): whole numbers only, never rounded.
@@ -86,8 +87,8 @@ Case checked_point_case(const SweepSpec& spec, const Case& base, const SweepPoin
     comparison_case(c, spec.snapshots_per_decade);
     return c;
   } catch (const InputError& error) {
-    bad(spec.sweep_file, fmt::format("point {} ({}): {}", point.index,
-                                     fmt::join(point.keys, " "), error.what()));
+    bad(spec.sweep_file,
+        fmt::format("point {} ({}): {}", point.index, fmt::join(point.keys, " "), error.what()));
   }
 }
 
@@ -124,7 +125,8 @@ toml::table read_sweep_table(const std::filesystem::path& file, bool quick, std:
       for (const auto& [key, value] : *q) {
         if (!is_top_key(key.str()) || key.str() == "quick" || key.str() == "diagram")
           bad(file, fmt::format("unknown key 'quick.{}' (allowed: the top-level keys but quick "
-                                "and diagram)", key.str()));
+                                "and diagram)",
+                                key.str()));
         root.insert_or_assign(key.str(), value);
       }
   }
@@ -171,16 +173,19 @@ void read_run_options(const std::filesystem::path& file, const toml::table& root
         for (double rc : spec.gamma_critical_restitutions)
           if (!(rc > 0.0 && rc < 1.0))
             bad(file, fmt::format("diagram.gamma_critical_restitutions = {}: each r_c of the "
-                                  "r-Gamma* lines must be in (0, 1)", rc));
+                                  "r-Gamma* lines must be in (0, 1)",
+                                  rc));
       } else if (k == "temperatures") {
         spec.temperatures = number_list(file, value, "diagram." + k);
         for (double t : spec.temperatures)
           if (!(t > 0.0 && std::isfinite(t)))
             bad(file, fmt::format("diagram.temperatures = {}: each granular temperature T_g "
-                                  "must be > 0 (phi_c = Gamma*_c T_g)", t));
+                                  "must be > 0 (phi_c = Gamma*_c T_g)",
+                                  t));
       } else {
         bad(file, fmt::format("unknown key 'diagram.{}' (allowed: critical_restitution, "
-                              "gamma_critical_restitutions, temperatures)", k));
+                              "gamma_critical_restitutions, temperatures)",
+                              k));
       }
     }
   }
@@ -198,11 +203,13 @@ std::vector<std::uint64_t> read_seeds(const std::filesystem::path& file, const t
   std::vector<std::uint64_t> seeds;
   if (const auto count = node->value_exact<std::int64_t>()) {
     if (*count < 1 || *count > 10000) bad(file, fmt::format("seeds = {}: {}", *count, allowed));
-    for (std::int64_t k = 0; k < *count; ++k) seeds.push_back(base.preparation.seed + std::uint64_t(k));
+    for (std::int64_t k = 0; k < *count; ++k)
+      seeds.push_back(base.preparation.seed + std::uint64_t(k));
     return seeds;
   }
   const auto* array = node->as_array();
-  if (!array || array->empty()) bad(file, "'seeds' must be a count or an array of seeds; " + allowed);
+  if (!array || array->empty())
+    bad(file, "'seeds' must be a count or an array of seeds; " + allowed);
   for (const auto& element : *array) {
     const auto seed = element.value_exact<std::int64_t>();
     if (!seed || *seed < 0)
@@ -235,7 +242,8 @@ GridAxes read_axes(const SweepSpec& spec, const toml::table& root, const Case& b
   axes.particle_counts = optional_axis("particles", double(base.system.particles));
   require_integers(spec.sweep_file, "dimension", axes.dimensions);
   for (double d : axes.dimensions)
-    if (d != 2.0 && d != 3.0) bad(spec.sweep_file, fmt::format("dimension = {}: allowed 2 or 3", d));
+    if (d != 2.0 && d != 3.0)
+      bad(spec.sweep_file, fmt::format("dimension = {}: allowed 2 or 3", d));
   require_integers(spec.sweep_file, "particles", axes.particle_counts);
   axes.packings = optional_axis("packing_fraction", base.system.packing_fraction);
   axes.widths = optional_axis("width", base.potential.width);
@@ -264,10 +272,10 @@ void add_point(SweepSpec& spec, const toml::table& root, const Case& base, Sweep
   point.index = spec.points.size();
   point.keys = point_keys(point, root);
   point.run_case = checked_point_case(spec, base, point, root);
-  const auto stem = fmt::format("D{}_N{}_nu{}_w{}_r{}_phi{}_seed{}", point.dimension,
-                                point.particles, number_text(point.packing_fraction),
-                                number_text(point.width), number_text(point.restitution),
-                                number_text(point.phi), point.seed);
+  const auto stem =
+      fmt::format("D{}_N{}_nu{}_w{}_r{}_phi{}_seed{}", point.dimension, point.particles,
+                  number_text(point.packing_fraction), number_text(point.width),
+                  number_text(point.restitution), number_text(point.phi), point.seed);
   point.name = point_folder_name(comparison_case(point.run_case, spec.snapshots_per_decade), stem);
   spec.points.push_back(std::move(point));
 }
@@ -299,7 +307,8 @@ void add_points(SweepSpec& spec, const toml::table& root, const Case& base, cons
   for (const auto& p : spec.points)
     if (auto [it, fresh] = seen.emplace(p.name.substr(0, p.name.find('_')), p.index); !fresh)
       bad(spec.sweep_file, fmt::format("points {} and {} have the same case hash {}: change a "
-                                       "value slightly", it->second, p.index, it->first));
+                                       "value slightly",
+                                       it->second, p.index, it->first));
 }
 
 }  // namespace

@@ -8,12 +8,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
-#include <thread>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "core/h5.hpp"
@@ -61,8 +61,8 @@ std::string sweep_datasets(const fs::path& file) {
     text << "\n";
   };
   const auto points = sweep.open_group("points");
-  for (const char* name : {"restitution", "phi", "width", "packing_fraction", "particles",
-                           "dimension", "finished"})
+  for (const char* name :
+       {"restitution", "phi", "width", "packing_fraction", "particles", "dimension", "finished"})
     doubles(points, name);
   for (const char* name : {"seed", "grid_index"}) integers(points, name);
   for (const char* name : {"name", "dominant_state"}) strings(points, name);
@@ -90,8 +90,8 @@ TEST(SweepCluster, PointTasksInAnyOrderGiveTheSameSweepAndDiagramsAsTwoRanks) {
   const auto directory = freecool::testing::scratch_directory("freecool_sweep_cluster");
   const auto sweep = write_sweep(directory).string();
   const auto mpi = directory / "mpi", tasks = directory / "tasks";
-  const auto two_ranks = run_freecool_with(
-      "mpirun --allow-run-as-root --oversubscribe -n 2", "sweep " + sweep + " --out " + mpi.string());
+  const auto two_ranks = run_freecool_with("mpirun --allow-run-as-root --oversubscribe -n 2",
+                                           "sweep " + sweep + " --out " + mpi.string());
   ASSERT_EQ(two_ranks.status, 0) << two_ranks.output;
   EXPECT_NE(two_ranks.output.find("8 to run on 2 rank(s)"), std::string::npos) << two_ranks.output;
   EXPECT_NE(two_ranks.output.find("sweep: 8/8 points done"), std::string::npos) << two_ranks.output;
@@ -113,7 +113,8 @@ TEST(SweepCluster, PointTasksInAnyOrderGiveTheSameSweepAndDiagramsAsTwoRanks) {
     folders.push_back(folder);
   }
   ASSERT_EQ(folders.size(), 8u) << list.output;
-  for (const auto& folder : folders) EXPECT_TRUE(fs::exists(mpi / "points" / folder / "comparison.h5"));
+  for (const auto& folder : folders)
+    EXPECT_TRUE(fs::exists(mpi / "points" / folder / "comparison.h5"));
 
   // The tasks of an array, last first; then the plain sweep only collects and draws.
   for (std::size_t i = folders.size(); i-- > 0;) {
@@ -128,11 +129,12 @@ TEST(SweepCluster, PointTasksInAnyOrderGiveTheSameSweepAndDiagramsAsTwoRanks) {
   EXPECT_NE(again.output.find("is finished"), std::string::npos) << again.output;
   const auto collect = run_freecool("sweep " + sweep + " --out " + tasks.string());
   ASSERT_EQ(collect.status, 0) << collect.output;
-  EXPECT_NE(collect.output.find("8 finished before, 0 to run"), std::string::npos) << collect.output;
+  EXPECT_NE(collect.output.find("8 finished before, 0 to run"), std::string::npos)
+      << collect.output;
 
   EXPECT_EQ(sweep_datasets(tasks / "sweep.h5"), sweep_datasets(mpi / "sweep.h5"));
-  for (const char* figure : {"phase_diagram_r_phi.png", "phase_diagram_r_gamma.png",
-                             "sweep_cooling_kurtosis.png"}) {
+  for (const char* figure :
+       {"phase_diagram_r_phi.png", "phase_diagram_r_gamma.png", "sweep_cooling_kurtosis.png"}) {
     ASSERT_TRUE(fs::exists(mpi / figure)) << figure;
     EXPECT_EQ(read_bytes(tasks / figure), read_bytes(mpi / figure)) << figure;
   }
@@ -187,14 +189,16 @@ TEST(SweepCluster, InsertingAGridValueKeepsTheFinishedPoints) {
   ASSERT_EQ(first.status, 0) << first.output;
   std::vector<std::pair<fs::path, fs::file_time_type>> kept;
   for (const auto& entry : fs::directory_iterator(directory / "out" / "points"))
-    kept.emplace_back(entry.path() / "comparison.h5", fs::last_write_time(entry.path() / "comparison.h5"));
+    kept.emplace_back(entry.path() / "comparison.h5",
+                      fs::last_write_time(entry.path() / "comparison.h5"));
   ASSERT_EQ(kept.size(), 4u);
   write_sweep(directory, "[-1e-3, 0.0]");
   // --collect runs nothing: the new grid point's realisations are in sweep.h5, unfinished.
   const auto collected = run_freecool("sweep " + sweep + out + " --collect");
   ASSERT_EQ(collected.status, 0) << collected.output;
   EXPECT_NE(collected.output.find("4 finished before, 4 unfinished, not run (--collect)"),
-            std::string::npos) << collected.output;
+            std::string::npos)
+      << collected.output;
   {
     freecool::h5::InputFile file(directory / "out" / "sweep.h5");
     const auto finished = file.open_group("points").read_doubles("finished");
@@ -206,7 +210,8 @@ TEST(SweepCluster, InsertingAGridValueKeepsTheFinishedPoints) {
   const auto inserted = run_freecool("sweep " + sweep + out);
   ASSERT_EQ(inserted.status, 0) << inserted.output;
   EXPECT_NE(inserted.output.find("8 points (4 grid points x 2 seeds), 4 finished before, 4 to run"),
-            std::string::npos) << inserted.output;
+            std::string::npos)
+      << inserted.output;
   for (const auto& [file, time] : kept) EXPECT_EQ(fs::last_write_time(file), time) << file;
   fs::remove_all(directory);
 }
@@ -262,7 +267,8 @@ TEST(SweepKeyTable, TheDocumentedTableIsTheOneFreecoolPrints) {
   EXPECT_NE(unknown.output.find("unknown key 'seed' (allowed: case, restitution, phi, particles, "
                                 "packing_fraction, dimension, width, seeds, set, hydro, "
                                 "snapshots_per_decade, quick, diagram"),
-            std::string::npos) << unknown.output;
+            std::string::npos)
+      << unknown.output;
   fs::remove_all(directory);
 }
 
@@ -296,7 +302,8 @@ TEST(SweepCluster, APointHeldByATaskIsRefusedOrSkipped) {
   const auto whole = run_freecool("sweep " + sweep + out + " --no-draw");
   EXPECT_EQ(whole.status, 1) << whole.output;
   EXPECT_NE(whole.output.find("point " + folder + " skipped: another freecool run holds"),
-            std::string::npos) << whole.output;
+            std::string::npos)
+      << whole.output;
   EXPECT_NE(whole.output.find("sweep: 2/2 points done (1 failed)"), std::string::npos)
       << whole.output;
   // The task ends (its wall-time stop) and the point is then finished for every later run.
