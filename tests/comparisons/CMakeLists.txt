@@ -1,7 +1,9 @@
 # Tests of comparisons/: coarse-graining, structure factors, clusters, classification
 # (analysis, against exact references); the resolved cases of a comparison and of a sweep's
-# points, the "auto" hydro grid against the closed-form mean free path, the identity of a stored result, the comparison.h5 writer and the cooling
-# comparison; the child processes of the stages; the compare and sweep commands end to end.
+# points, the "auto" hydro grid against the closed-form mean free path, the identity of a
+# stored result, the comparison.h5 writer and the cooling comparison; the child processes of the
+# stages; the scheduling of a sweep's points over ranks; result-file provenance and units; the
+# compare and sweep commands end to end.
 freecool_test(comparisons_analysis_test
   SOURCES coarse_grain_test.cpp structure_factor_test.cpp clusters_test.cpp
           classification_test.cpp linear_prediction_test.cpp
@@ -24,3 +26,15 @@ freecool_test(comparisons_sweep_signals_test
 freecool_test(comparisons_result_attributes_test
   SOURCES result_attributes_test.cpp
   LIBS freecool_comparisons freecool::petsc freecool::fftw)
+freecool_test(comparisons_point_scheduler_test
+  SOURCES point_scheduler_test.cpp
+  LIBS freecool_comparisons MPI::MPI_CXX)
+add_test(NAME PointScheduler.OnTwoRanks
+         COMMAND ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe ${MPIEXEC_NUMPROC_FLAG} 2
+                 $<TARGET_FILE:comparisons_point_scheduler_test>)
+# OpenMPI keeps allocations until exit; leak reports from it are not ours (as freecool_test).
+set_tests_properties(PointScheduler.OnTwoRanks PROPERTIES LABELS comparisons
+                     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+freecool_test(comparisons_sweep_cluster_test
+  SOURCES sweep_cluster_test.cpp
+  LIBS freecool_comparisons)
