@@ -91,6 +91,17 @@ const std::map<std::string, std::string, std::less<>>& table() {
       {"hydro_tau", one},
       {"hydro_q_haff", one},
       {"predicted_tau", one},
+      // sweep.h5: realisations of a grid point and their state probabilities.
+      {"seed", one},
+      {"grid_index", one},
+      {"realisations", one},
+      {"probability_HC", one},
+      {"probability_CL", one},
+      {"probability_SS", one},
+      {"probability_SB", one},
+      // hydro.h5: the local Knudsen number, mean free path over cell size.
+      {"min_knudsen_number", one},
+      {"max_knudsen_number", one},
       // stability.h5: rates per collision (scaled time s), velocities in thermal speeds.
       {"dispersion/shear", per_collision},
       {"dispersion/longitudinal_real", per_collision},
