@@ -37,25 +37,31 @@ double shoulder_tau(double theta, double gamma0) {
 struct CoolingCase {
   int dimension;
   double phi;
+  std::string diffusion;  // -hydro_diffusion: the step differs, the state must not
 };
 
 std::string name_of(const ::testing::TestParamInfo<CoolingCase>& info) {
   const double phi = info.param.phi;
   return std::to_string(info.param.dimension) + "D_" +
-         (phi == 0.0 ? "hard" : (phi > 0.0 ? "shoulder" : "well"));
+         (phi == 0.0 ? "hard" : (phi > 0.0 ? "shoulder" : "well")) + "_" + info.param.diffusion;
 }
 
 class HomogeneousCooling : public ::testing::TestWithParam<CoolingCase> {};
 
 TEST_P(HomogeneousCooling, FollowsMeanFieldOdeToOnePartPerMillion) {
-  const auto [dimension, phi] = GetParam();
+  const auto [dimension, phi, diffusion] = GetParam();
   const Case run_case = testing::make_case(
       {"system.dimension=" + std::to_string(dimension), "potential.phi=" + std::to_string(phi),
        "run.stop_tau=10", "hydro.cells=4", "hydro.cfl=0.01",
        // A large box makes the cells wide, so the step is set by the sink (the cooling
        // itself) rather than by sound or diffusion across a (here empty) cell.
        "system.particles=1000000"});
-  const auto summary = run_hydro(run_case, testing::quiet_options());
+  auto options = testing::quiet_options();
+  options.petsc_args = {"-hydro_diffusion", diffusion};
+  // The Euler part and the sink go through SSP RK3 (explicit, rkl2) or the explicit part of
+  // ARKIMEX 2e (imex, second order): 1e-6 and 1e-5 at cfl = 0.01.
+  const double tolerance = diffusion == "imex" ? 1e-5 : 1e-6;
+  const auto summary = run_hydro(run_case, options);
   const auto& s = summary.timeseries;
   ASSERT_GT(s.size(), 20u);
   EXPECT_DOUBLE_EQ(s.tau.back(), 10.0);
@@ -76,7 +82,7 @@ TEST_P(HomogeneousCooling, FollowsMeanFieldOdeToOnePartPerMillion) {
     const double relative =
         std::abs(s.granular_temperature[i] / ode.granular_temperature[i] - 1.0);
     worst = std::max(worst, relative);
-    EXPECT_LT(relative, 1e-6) << "tau = " << s.tau[i];
+    EXPECT_LT(relative, tolerance) << "tau = " << s.tau[i];
     // The field stays homogeneous: no flow appears.
     EXPECT_LT(s.flow_kinetic_energy[i], 1e-24);
   }
@@ -88,18 +94,22 @@ TEST_P(HomogeneousCooling, FollowsMeanFieldOdeToOnePartPerMillion) {
   for (std::size_t i = 1; i < s.size(); ++i) {
     const double theta = s.granular_temperature[i];
     if (phi == 0.0) {
-      EXPECT_NEAR(theta / kinetic::haff_temperature(s.tau[i]), 1.0, 1e-6) << "tau = " << s.tau[i];
+      EXPECT_NEAR(theta / kinetic::haff_temperature(s.tau[i]), 1.0, tolerance)
+          << "tau = " << s.tau[i];
     } else if (phi > 0.0) {
-      EXPECT_NEAR(shoulder_tau(theta, phi) / s.tau[i], 1.0, 1e-6) << "tau = " << s.tau[i];
+      EXPECT_NEAR(shoulder_tau(theta, phi) / s.tau[i], 1.0, tolerance) << "tau = " << s.tau[i];
     }
   }
   RecordProperty("worst_relative_error", std::to_string(worst));
 }
 
 INSTANTIATE_TEST_SUITE_P(HydroVersusMeanField, HomogeneousCooling,
-                         ::testing::Values(CoolingCase{2, 0.0}, CoolingCase{2, 0.3},
-                                           CoolingCase{2, -0.3}, CoolingCase{3, 0.0},
-                                           CoolingCase{3, 0.3}, CoolingCase{3, -0.3}),
+                         ::testing::Values(CoolingCase{2, 0.0, "rkl2"}, CoolingCase{2, 0.3, "rkl2"},
+                                           CoolingCase{2, -0.3, "rkl2"}, CoolingCase{3, 0.0, "rkl2"},
+                                           CoolingCase{3, 0.3, "rkl2"}, CoolingCase{3, -0.3, "rkl2"},
+                                           CoolingCase{2, -0.3, "explicit"},
+                                           CoolingCase{3, 0.3, "explicit"},
+                                           CoolingCase{2, 0.3, "imex"}, CoolingCase{3, -0.3, "imex"}),
                          name_of);
 
 }  // namespace
