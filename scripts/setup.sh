@@ -19,6 +19,7 @@ packages=(
   python3-matplotlib python3-h5py              # report figures (/usr/bin/python3)
   python3-numpy python3-setuptools python3-gsd # the Python package (python/), GSD export
   python3-pytest python3-yaml                  # its tests (pytest, CITATION.cff)
+  python3-jsonschema                           # tests: freecool keys --json-schema
   python3-mdanalysis                           # tests: MDAnalysis opens the GSD export
 )
 missing=()

@@ -4,6 +4,7 @@
 freecool_require_python_module(pytest python3-pytest)
 freecool_require_python_module(gsd.hoomd python3-gsd)
 freecool_require_python_module(yaml python3-yaml)
+freecool_require_python_module(jsonschema python3-jsonschema)
 
 file(GLOB python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.py)
 foreach(test_file ${python_tests})
