@@ -7,6 +7,7 @@
 #include <string>
 
 #include "comparisons/case_keys.hpp"
+#include "comparisons/hydro_grid.hpp"
 #include "core/clock.hpp"
 #include "stability/analysis.hpp"
 #include "stability/cooling.hpp"
@@ -48,7 +49,9 @@ void require_comparable(const Case& user_case) {
 Case comparison_case(const Case& user_case, int snapshots_per_decade) {
   const auto taus =
       analysis_snapshot_taus(user_case, snapshots_per_decade, analysis_clock_end(user_case));
-  return with_case_keys(user_case, {{"output.snapshots_tau", taus}});
+  // hydro.cells = "auto" becomes its count, so a stored comparison (and a sweep's check of
+  // its finished points) compares the grid the stages used.
+  return with_case_keys(with_resolved_cells(user_case), {{"output.snapshots_tau", taus}});
 }
 
 Case hydro_case(const Case& comparison_case, const std::filesystem::path& initial_file) {

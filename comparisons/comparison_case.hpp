@@ -26,7 +26,8 @@ std::vector<double> analysis_snapshot_taus(const Case& user_case, int per_decade
 // dimension (stability/analysis.hpp base_state). Checked before any stage runs.
 void require_comparable(const Case& user_case);
 
-// The user's case with those snapshot times.
+// The user's case with those snapshot times and hydro.cells = "auto" resolved to its count
+// (hydro_grid.hpp).
 Case comparison_case(const Case& user_case, int snapshots_per_decade);
 
 // The comparison case with hydro started from the fields in `initial_file` (which must exist).

@@ -8,6 +8,7 @@
 #include <numbers>
 #include <string>
 
+#include "comparisons/comparison_case.hpp"
 #include "comparisons/hydro_grid.hpp"
 #include "core/case.hpp"
 
@@ -119,4 +120,12 @@ TEST(CaseKeys, HydroCellsTakesAnIntegerOrAuto) {
       EXPECT_NE(std::string(error.what()).find("hydro." + key), std::string::npos) << error.what();
     }
   }
+}
+
+// A comparison's case (what its stages and a sweep's finished-point check read) holds the count.
+TEST(AutoHydroGrid, ComparisonCaseResolvesAuto) {
+  const Case resolved = comparison_case(gas(2, 6400, 0.057, 0.99), 5);
+  EXPECT_EQ(resolved.hydro.cells, 66);
+  const Case given = parse_case(gas(2, 6400, 0.057, 0.99).text, "x.toml", {"hydro.cells=40"});
+  EXPECT_EQ(comparison_case(given, 5).hydro.cells, 40);
 }
