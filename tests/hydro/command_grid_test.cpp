@@ -15,6 +15,7 @@
 #include <numbers>
 #include <string>
 
+#include "command_test_support.hpp"
 #include "core/h5.hpp"
 #include "hydro_test_support.hpp"
 
@@ -26,18 +27,13 @@ constexpr double pi = std::numbers::pi;
 
 const std::string executable = FREECOOL_EXECUTABLE;
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() /
-                       ("freecool_hydro_grid_" + name + "_" + std::to_string(getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+namespace support = freecool::hydro::testing;
+
+fs::path scratch(const std::string& name) { return support::scratch("grid", name); }
 
 // The paper's 2D system (L = 297, lambda = 4.443), a short run.
 fs::path write_case(const fs::path& dir) {
-  const fs::path file = dir / "case.toml";
-  std::ofstream(file) << R"(
+  return support::write_case_file(dir, R"(
 [system]
 dimension = 2
 particles = 6400
@@ -51,14 +47,10 @@ samples_per_decade = 5
 cells = "auto"
 initial = "random"
 perturbation = 0.01
-)";
-  return file;
+)");
 }
 
-std::string read_text(const fs::path& file) {
-  std::ifstream in(file);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
+using support::read_text;
 
 // Runs `freecool hydro CASE --out DIR REST`; stdout and stderr to separate files.
 int run_hydro_command(const fs::path& dir, const std::string& rest) {

@@ -22,6 +22,7 @@
 #include <thread>
 #include <vector>
 
+#include "command_test_support.hpp"
 #include "core/h5.hpp"
 
 namespace {
@@ -30,58 +31,17 @@ namespace fs = std::filesystem;
 
 const std::string executable = FREECOOL_EXECUTABLE;
 
-// The scratch directories of this process, removed when it exits.
-struct ScratchDirectories {
-  std::vector<fs::path> paths;
-  ~ScratchDirectories() {
-    std::error_code ignored;
-    for (const auto& path : paths) fs::remove_all(path, ignored);
-  }
-};
-ScratchDirectories scratch_directories;
+namespace support = freecool::hydro::testing;
 
-// A fresh directory of this process (runs of the suite from other build trees may share /tmp).
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() /
-                       ("freecool_hydro_command_" + name + "_" + std::to_string(getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  scratch_directories.paths.push_back(dir);
-  return dir;
-}
+fs::path scratch(const std::string& name) { return support::scratch("command", name); }
 
 fs::path write_case(const fs::path& dir, const std::string& extra = "") {
-  const fs::path file = dir / "case.toml";
-  std::ofstream(file) << R"(
-[system]
-dimension = 2
-particles = 6400
-packing_fraction = 0.057
-restitution = 0.9
-[potential]
-phi = -0.1
-[run]
-stop_tau = 1.0
-[output]
-samples_per_decade = 5
-snapshots_tau = [0.1, 1.0]
-[hydro]
-cells = 32
-initial = "random"
-perturbation = 0.02
-)" << extra;
-  return file;
+  return support::write_case_file(dir, support::random_case_text, extra);
 }
 
+using support::read_text;
 int run(const std::string& arguments, const fs::path& log) {
-  const std::string command = arguments + " > " + log.string() + " 2>&1";
-  const int status = std::system(command.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-std::string read_text(const fs::path& file) {
-  std::ifstream in(file);
-  return std::string(std::istreambuf_iterator<char>(in), {});
+  return support::run_logged(arguments, log);
 }
 
 std::string hydro(const fs::path& case_file, const fs::path& out, const std::string& rest = "") {

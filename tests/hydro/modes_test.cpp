@@ -16,6 +16,7 @@
 #include <cstdio>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include "core/kinetic.hpp"
 #include "hydro_test_support.hpp"
@@ -91,6 +92,17 @@ struct ModeCase {
   std::string diffusion;  // -hydro_diffusion
 };
 
+// A growing and a decaying case (restitutions on either side of the threshold) with each
+// -hydro_diffusion integrator.
+std::vector<ModeCase> mode_cases(double growing, double decaying) {
+  std::vector<ModeCase> cases;
+  for (const char* diffusion : {"explicit", "rkl2", "imex"}) {
+    cases.push_back({growing, true, diffusion});
+    cases.push_back({decaying, false, diffusion});
+  }
+  return cases;
+}
+
 std::string mode_case_name(const ::testing::TestParamInfo<ModeCase>& info) {
   return std::string(info.param.grows ? "Grows_" : "Decays_") + info.param.diffusion;
 }
@@ -112,13 +124,7 @@ TEST_P(ShearMode, RateMatchesStabilityEigenvalueWithinTwoPercent) {
   EXPECT_NEAR(measured / expected.shear, 1.0, 0.02);
 }
 
-INSTANTIATE_TEST_SUITE_P(Hydro, ShearMode,
-                         ::testing::Values(ModeCase{0.9, true, "explicit"},
-                                           ModeCase{0.995, false, "explicit"},
-                                           ModeCase{0.9, true, "rkl2"},
-                                           ModeCase{0.995, false, "rkl2"},
-                                           ModeCase{0.9, true, "imex"},
-                                           ModeCase{0.995, false, "imex"}),
+INSTANTIATE_TEST_SUITE_P(Hydro, ShearMode, ::testing::ValuesIn(mode_cases(0.9, 0.995)),
                          mode_case_name);
 
 class HeatMode : public ::testing::TestWithParam<ModeCase> {};
@@ -157,13 +163,7 @@ TEST_P(HeatMode, RateMatchesStabilityEigenvalueWithinTwoPercent) {
   EXPECT_NEAR(measured / lambda, 1.0, 0.02);
 }
 
-INSTANTIATE_TEST_SUITE_P(Hydro, HeatMode,
-                         ::testing::Values(ModeCase{0.9, true, "explicit"},
-                                           ModeCase{0.99, false, "explicit"},
-                                           ModeCase{0.9, true, "rkl2"},
-                                           ModeCase{0.99, false, "rkl2"},
-                                           ModeCase{0.9, true, "imex"},
-                                           ModeCase{0.99, false, "imex"}),
+INSTANTIATE_TEST_SUITE_P(Hydro, HeatMode, ::testing::ValuesIn(mode_cases(0.9, 0.99)),
                          mode_case_name);
 
 class ShearModeWithPotential : public ::testing::TestWithParam<double> {};

@@ -15,6 +15,7 @@
 #include <fstream>
 #include <string>
 
+#include "command_test_support.hpp"
 #include "core/h5.hpp"
 
 namespace {
@@ -24,45 +25,17 @@ namespace fs = std::filesystem;
 const std::string executable = FREECOOL_EXECUTABLE;
 const std::string mpirun = "mpirun --allow-run-as-root --oversubscribe -n 2 ";
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() /
-                       ("freecool_hydro_parallel_io_" + name + "_" + std::to_string(getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+namespace support = freecool::hydro::testing;
+
+fs::path scratch(const std::string& name) { return support::scratch("parallel_io", name); }
 
 fs::path write_case(const fs::path& dir) {
-  const fs::path file = dir / "case.toml";
-  std::ofstream(file) << R"(
-[system]
-dimension = 2
-particles = 6400
-packing_fraction = 0.057
-restitution = 0.9
-[potential]
-phi = -0.1
-[run]
-stop_tau = 1.0
-[output]
-samples_per_decade = 5
-snapshots_tau = [0.1, 1.0]
-[hydro]
-cells = 32
-initial = "random"
-perturbation = 0.02
-)";
-  return file;
+  return support::write_case_file(dir, support::random_case_text);
 }
 
-std::string read_text(const fs::path& file) {
-  std::ifstream in(file);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
+using support::read_text;
 int run(const std::string& arguments, const fs::path& log) {
-  const int status = std::system((arguments + " > " + log.string() + " 2>&1").c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return support::run_logged(arguments, log);
 }
 
 std::string hydro(const fs::path& case_file, const fs::path& out, const std::string& rest = "") {
