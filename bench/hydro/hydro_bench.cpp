@@ -4,11 +4,12 @@
 // loop's wall time, all ranks together and per rank; also cell-updates per second (one
 // accepted time step of one cell: 4 SSP-RK3 stages and the step inspection). Set-up and output
 // are excluded. Usage:
-//   hydro_bench [steps_2d=40] [steps_3d=10]            (serial)
+//   hydro_bench [steps_2d=40] [steps_3d=10]            (serial; steps >= 1)
 //   mpirun -n 2 hydro_bench                             (2 ranks)
 #include <fmt/core.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 
@@ -36,6 +37,8 @@ perturbation = 0.01
   options.write_files = false;
   options.progress = false;
   options.max_steps = steps;
+  // The figure is the explicit scheme's: every evaluation the whole right-hand side.
+  options.petsc_args = {"-hydro_diffusion", "explicit"};
   return freecool::hydro::run_hydro(run_case, options);
 }
 
@@ -44,6 +47,10 @@ perturbation = 0.01
 int main(int argc, char** argv) {
   const long steps_2d = argc > 1 ? std::atol(argv[1]) : 40;
   const long steps_3d = argc > 2 ? std::atol(argv[2]) : 10;
+  if (steps_2d < 1 || steps_3d < 1) {
+    std::fprintf(stderr, "hydro_bench: steps must be >= 1 (0 would run to tau = 1000)\n");
+    return 2;
+  }
   freecool::hydro::ensure_petsc_initialized();
   const int rank = freecool::hydro::world_rank();
   const int ranks = freecool::hydro::world_size();
