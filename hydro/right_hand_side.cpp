@@ -23,7 +23,8 @@ FluxScheme flux_scheme_from_options() {
 }
 
 RightHandSide::RightHandSide(const Grid& grid, const GranularGas& gas, FluxScheme scheme)
-    : grid_(grid), gas_(gas), scheme_(scheme), cells_(grid.ghosted_count()) {
+    : grid_(grid), gas_(gas), scheme_(scheme), cells_(grid.ghosted_count()),
+      primitives_(grid.ghosted_count() * std::size_t(grid.dimension() + 2)) {
   check(DMCreateLocalVector(grid_.dm(), &U_local_), "DMCreateLocalVector");
 }
 
@@ -96,7 +97,7 @@ void RightHandSide::fill_cell_states() {
   const PetscScalar* local;
   check(VecGetArrayRead(U_local_, &local), "VecGetArrayRead");
   const double V = gas_.particle_volume();
-  const int dof = grid_.dof();
+  const int dof = grid_.dof(), nw = grid_.dimension() + 2;
   for (std::size_t c = 0; c < cells_.size(); ++c) {
     CellState& cell = cells_[c];
     if (!gas_.primitive(&local[c * dof], cell)) {
@@ -110,6 +111,11 @@ void RightHandSide::fill_cell_states() {
         if (!std::isfinite(cell.u[a])) cell.u[a] = 0.0;
     }
     gas_.fill(cell);
+    // The reconstructed variables, packed: n, u_1..u_D, T.
+    double* w = &primitives_[c * nw];
+    w[0] = cell.n;
+    for (int a = 0; a < grid_.dimension(); ++a) w[1 + a] = cell.u[a];
+    w[nw - 1] = cell.T;
   }
   check(VecRestoreArrayRead(U_local_, &local), "VecRestoreArrayRead");
 }
@@ -127,25 +133,22 @@ void RightHandSide::euler_flux(int a, std::size_t L, std::size_t R, double* flux
   const int dimension = grid_.dimension();
   const auto stride = grid_.ghost_stride();
   const int nw = dimension + 2;  // reconstructed: n, u_1..u_D, T
-  const auto primitive_value = [&](const CellState& cell, int v) {
-    return v == 0 ? cell.n : (v == nw - 1 ? cell.T : cell.u[v - 1]);
-  };
-  const CellState& cL = cells_[L];
-  const CellState& cR = cells_[R];
-  const CellState& cLL = cells_[L - stride[a]];
-  const CellState& cRR = cells_[R + stride[a]];
+  const double* cL = &primitives_[L * nw];
+  const double* cR = &primitives_[R * nw];
+  const double* cLL = &primitives_[(L - stride[a]) * nw];
+  const double* cRR = &primitives_[(R + stride[a]) * nw];
   // Limited MUSCL reconstruction of (n, u, T) to the face.
   double wL[max_dof] = {}, wR[max_dof] = {};
   for (int v = 0; v < nw; ++v) {
-    const double l = primitive_value(cL, v), r = primitive_value(cR, v);
-    wL[v] = l + 0.5 * limited_slope(l - primitive_value(cLL, v), r - l, scheme_.limiter);
-    wR[v] = r - 0.5 * limited_slope(r - l, primitive_value(cRR, v) - r, scheme_.limiter);
+    const double l = cL[v], r = cR[v];
+    wL[v] = l + 0.5 * limited_slope(l - cLL[v], r - l, scheme_.limiter);
+    wR[v] = r - 0.5 * limited_slope(r - l, cRR[v] - r, scheme_.limiter);
   }
   if (!gas_.admissible(wL[0], wL[nw - 1]) || !gas_.admissible(wR[0], wR[nw - 1])) {
     // Only possible with the unlimited slope: fall back to first order here.
     for (int v = 0; v < nw; ++v) {
-      wL[v] = primitive_value(cL, v);
-      wR[v] = primitive_value(cR, v);
+      wL[v] = cL[v];
+      wR[v] = cR[v];
     }
   }
   gas_.riemann_flux(a, scheme_.riemann, wL[0], &wL[1], wL[nw - 1], wR[0], &wR[1], wR[nw - 1],

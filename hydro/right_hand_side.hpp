@@ -72,6 +72,7 @@ class RightHandSide {
   FluxScheme scheme_;
   Vec U_local_ = nullptr;
   std::vector<CellState> cells_;  // ghosted primitive states
+  std::vector<double> primitives_;  // the same (n, u_1..u_D, T), packed for the reconstruction
   bool domain_error_ = false;
   Terms ts_terms_ = Terms::all;
   std::int64_t evaluations_ = 0;
