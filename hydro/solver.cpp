@@ -173,8 +173,8 @@ class Solver {
   std::size_t next_target_ = 0;
   double wall_before_ = 0.0;  // wall seconds of earlier (checkpointed) parts of the run
   Clock::time_point start_, last_checkpoint_;
-  double progress_start_ = 0.0;      // the progress variable when this session's stepping began
-  std::int64_t steps_at_start_ = 0;  // steps of earlier sessions (a resumed run)
+  double progress_start_ = 0.0;      // the progress variable when this process began stepping
+  std::int64_t steps_at_start_ = 0;  // steps before this process (a resumed run)
 };
 
 Solver::Solver(const Case& run_case, const RunOptions& options)
@@ -380,7 +380,7 @@ std::string Solver::step_to_the_end() {
   return stop_reason;
 }
 
-// Wall seconds to the first stop the clock or the case sets, at this session's mean rate of
+// Wall seconds to the first stop the clock or the case sets, at this process's mean rate of
 // progress (infinite before any progress; the wall-time stop caps it).
 double Solver::remaining_seconds() const {
   const double session = seconds_since(start_);

@@ -24,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "support/source_commit.hpp"
 #include "core/h5.hpp"
 
 namespace fs = std::filesystem;
@@ -33,22 +34,7 @@ namespace {
 const std::string executable = FREECOOL_EXECUTABLE;
 const fs::path source = FREECOOL_SOURCE_DIR;
 
-std::string output_of(const std::string& command) {
-  std::string text;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (!pipe) return text;
-  std::array<char, 256> buffer{};
-  while (std::fgets(buffer.data(), int(buffer.size()), pipe)) text += buffer.data();
-  if (::pclose(pipe) != 0) return "";
-  while (!text.empty() && text.back() == '\n') text.pop_back();
-  return text;
-}
-
-std::string expected_commit() {
-  const std::string top = output_of("git -C '" + source.string() + "' rev-parse --show-toplevel 2>/dev/null");
-  if (top.empty() || fs::canonical(top) != fs::canonical(source)) return "unknown";
-  return output_of("git -C '" + source.string() + "' rev-parse HEAD");
-}
+std::string expected_commit() { return freecool::testing::expected_commit(source); }
 
 std::string version(int major, int minor, int patch) {
   return std::to_string(major) + "." + std::to_string(minor) + "." + std::to_string(patch);

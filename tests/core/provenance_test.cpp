@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <string>
 
+#include "support/source_commit.hpp"
 #include "core/h5.hpp"
 #include "core/provenance.hpp"
 #include "core/units.hpp"
@@ -25,23 +26,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The output of a shell command, without its trailing newline; "" if it fails.
-std::string output_of(const std::string& command) {
-  std::string text;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (!pipe) return text;
-  std::array<char, 256> buffer{};
-  while (std::fgets(buffer.data(), int(buffer.size()), pipe)) text += buffer.data();
-  if (::pclose(pipe) != 0) return "";
-  while (!text.empty() && text.back() == '\n') text.pop_back();
-  return text;
-}
-
 std::string expected_commit() {
-  const std::string source = FREECOOL_SOURCE_DIR;
-  const std::string top = output_of("git -C '" + source + "' rev-parse --show-toplevel 2>/dev/null");
-  if (top.empty() || fs::canonical(top) != fs::canonical(source)) return "unknown";
-  return output_of("git -C '" + source + "' rev-parse HEAD");
+  return freecool::testing::expected_commit(FREECOOL_SOURCE_DIR);
 }
 
 TEST(Provenance, EveryResultFileRecordsWhereItCameFrom) {

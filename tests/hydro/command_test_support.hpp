@@ -1,5 +1,5 @@
 // Helpers shared by the tests that run the `freecool hydro` command (command, command_grid,
-// parallel_io): scratch folders removed at exit, the usual case file, running a command line
+// parallel_io), beside support/command.hpp: scratch folders removed at exit, the usual case file, running a command line
 // with its output in a log, reading a file back.
 #pragma once
 
@@ -13,6 +13,8 @@
 #include <string>
 #include <system_error>
 #include <vector>
+
+#include "support/command.hpp"
 
 namespace freecool::hydro::testing {
 
@@ -61,9 +63,7 @@ perturbation = 0.02
 // DIR/case.toml with `text` (and `extra` appended).
 inline fs::path write_case_file(const fs::path& dir, const std::string& text,
                                 const std::string& extra = "") {
-  const fs::path file = dir / "case.toml";
-  std::ofstream(file) << text << extra;
-  return file;
+  return freecool::testing::write_text_file(dir / "case.toml", text + extra);
 }
 
 // Runs `arguments` with stdout and stderr in `log`; the exit status (-1 if signalled).
