@@ -56,8 +56,9 @@ TEST_P(Conservation, ParticlesAndMomentumToRoundOffEnergyBudgetCloses) {
   const double lost = s.total_energy.front() - s.total_energy.back();
   EXPECT_GT(lost, 0.5 * s.total_energy.front());  // tau = 1: T falls to ~1/4
   const double coarse_residual = residual(s);
-  // The stated tolerance at the default hydro.cfl (hydro/README.md): 5e-4 of the energy lost.
-  EXPECT_LT(coarse_residual, 5e-4 * lost);
+  // The stated tolerance at the default hydro.cfl (hydro/README.md): 1e-4 of the energy lost
+  // with the explicit step, 5e-4 with the advective step of rkl2 and imex (2.5x longer).
+  EXPECT_LT(coarse_residual, (diffusion == "explicit" ? 1e-4 : 5e-4) * lost);
   // The residual is the quadrature error, O(dt^2): half the step, a quarter of the residual.
   const auto fine = run_random(dimension, 0.9, 0.2, diffusion);
   const double fine_residual = residual(fine.timeseries);
