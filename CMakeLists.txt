@@ -12,7 +12,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(FREECOOL_SANITIZE "Build with -fsanitize=address,undefined" OFF)
-option(FREECOOL_NATIVE "Build with -O3 -march=native (benchmarks)" OFF)
+option(FREECOOL_NATIVE "Build with -O3 -march=native for the building machine; OFF for a portable binary" ON)
 option(FREECOOL_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FREECOOL_BUILD_BENCH "Build the benchmarks in bench/" ON)
 
@@ -21,7 +21,8 @@ if(FREECOOL_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(FREECOOL_NATIVE)
-  add_compile_options(-O3 -march=native)
+  # No fused multiply-adds where the machine has them: results round as in a portable build.
+  add_compile_options(-O3 -march=native -ffp-contract=off)
 endif()
 add_compile_options(-Wall -Wextra)
 
