@@ -9,7 +9,8 @@ foreach(source ${FREECOOL_COMMAND_SOURCES})
 endforeach()
 file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/commands.inc CONTENT "${FREECOOL_COMMAND_LIST}")
 
-add_executable(freecool main.cpp common.cpp json_schema.cpp ${FREECOOL_COMMAND_SOURCES})
+add_executable(freecool main.cpp common.cpp classification_options.cpp json_schema.cpp
+                        ${FREECOOL_COMMAND_SOURCES})
 target_include_directories(freecool PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(freecool PRIVATE freecool_core freecool_stability freecool_particles
                                        freecool_hydro freecool_comparisons CLI11::CLI11 fmt::fmt)

@@ -3,6 +3,7 @@
 // (comparisons/compare.hpp tells the story of a run).
 #include <fmt/core.h>
 
+#include "apps/classification_options.hpp"
 #include "apps/common.hpp"
 #include "comparisons/compare.hpp"
 
@@ -33,13 +34,7 @@ void register_compare_command(CLI::App& app) {
   command->add_option("--contact-distance", compare->analysis.contact_distance,
                       "cluster criterion: centres closer than this (diameters, default 1.1)")
       ->check(CLI::PositiveNumber);
-  command->add_option("--cluster-threshold", compare->analysis.criteria.cluster_threshold,
-                      "S(k)/S_hom over |n| <= 2 at which a sample is CL/SB (default 4)");
-  command->add_option("--shear-threshold", compare->analysis.criteria.shear_threshold,
-                      "S_T over |n| <= 2 at which a sample is SS (default 4)");
-  command->add_option("--band-threshold", compare->analysis.criteria.band_threshold,
-                      "band anisotropy (strongest k_min-scale density direction over the strongest "
-                      "perpendicular one) at which a clustered sample is SB (default 10)");
+  add_classification_options(*command, compare->analysis.criteria);
   command->add_option("--petsc", compare->hydro_petsc_args,
                       "PETSc options for the hydro stage (repeatable, e.g. --petsc=-ts_type)");
   command->callback([options, compare, no_hydro, no_report, no_stability] {

@@ -7,6 +7,7 @@
 
 #include <optional>
 
+#include "apps/classification_options.hpp"
 #include "apps/common.hpp"
 #include "comparisons/point_needs.hpp"
 #include "comparisons/point_scheduler.hpp"
@@ -38,6 +39,8 @@ struct Options {
   bool quick = false, no_draw = false, list = false, collect = false;
   long long point_index = -1;
   std::optional<long long> point;
+  comparisons::CollectOptions collect_options;
+  std::string result_file;
 };
 
 // "memory 12 MB, time >= 3 s" of a point: its particle run's peak memory (and its hydro's, the
@@ -77,7 +80,9 @@ void run(const Options& options) {
     return;
   }
   MpiSession mpi;
-  const auto outcome = comparisons::run_sweep(spec, out, !options.no_draw, !options.collect);
+  auto collect = options.collect_options;
+  collect.result_file = options.result_file;
+  const auto outcome = comparisons::run_sweep(spec, out, !options.no_draw, !options.collect, collect);
   // Ranks that are done wait for rank 0's collection without spinning a core.
   comparisons::sleeping_barrier(MPI_COMM_WORLD);
   if (outcome.failed_here > 0)
@@ -109,6 +114,11 @@ void register_sweep_command(CLI::App& app) {
       "run point I of --list alone (no MPI; a Slurm array or GNU parallel task)");
   command->add_flag("--collect", options->collect,
                     "run no point: collect the finished ones into sweep.h5 and draw");
+  add_classification_options(*command, options->collect_options.criteria);
+  command->add_option("--result", options->result_file,
+                      "write sweep.h5 (and the figures, beside it) to FILE instead of "
+                      "OUT/sweep.h5: with --collect and other criteria, a finished sweep "
+                      "classified again, leaving OUT as it is");
   command->callback([options, point] {
     if (point->count() > 0) options->point = options->point_index;
     run(*options);

@@ -92,9 +92,12 @@ std::vector<SampleAnalysis> analyse_hydro_fields(const std::vector<HydroFieldSam
         dimension, cells, box_side, particles, momentum, sample.granular_temperature,
         0.5 * twice_kinetic, false, options.spectrum.max_harmonic);
     sample.measures = measure_state(sample.spectrum, packing_fraction, options.criteria);
-    sample.state = classify(sample.measures, options.criteria);
     fill_first_shell(sample);
     samples.push_back(std::move(sample));
+  }
+  for (auto& sample : samples) {
+    sample.growth = growth_factors(sample.measures, samples.front().measures);
+    sample.state = classify_growth(sample.growth, sample.measures.band_anisotropy, options.criteria);
   }
   return samples;
 }
@@ -196,12 +199,16 @@ double first_crossing(const std::vector<double>& tau, const std::vector<double>&
 
 namespace {
 
+// `growth`: the hydro's measures, the growth factors (analyse_hydro_fields).
 double measured_onset(const std::vector<SampleAnalysis>& samples, bool shear,
-                      const ClassificationCriteria& criteria) {
+                      const ClassificationCriteria& criteria, bool growth = false) {
   std::vector<double> tau, value;
   for (const auto& s : samples) {
     tau.push_back(s.tau);
-    value.push_back(shear ? s.measures.shear_enhancement : s.measures.density_enhancement);
+    if (growth)
+      value.push_back(shear ? s.growth.shear : s.growth.density);
+    else
+      value.push_back(shear ? s.measures.shear_enhancement : s.measures.density_enhancement);
   }
   return first_crossing(tau, value, shear ? criteria.shear_threshold : criteria.cluster_threshold);
 }
@@ -218,8 +225,8 @@ OnsetTimes onset_times(const std::vector<SampleAnalysis>& particle_samples,
   onset.particles = {measured_onset(particle_samples, true, criteria),
                      measured_onset(particle_samples, false, criteria)};
   if (!hydro_samples.empty())
-    onset.hydro = {measured_onset(hydro_samples, true, criteria),
-                   measured_onset(hydro_samples, false, criteria)};
+    onset.hydro = {measured_onset(hydro_samples, true, criteria, true),
+                   measured_onset(hydro_samples, false, criteria, true)};
   return onset;
 }
 

@@ -28,6 +28,8 @@ struct SampleAnalysis {
   StructureSpectrum spectrum;
   StateMeasures measures;
   CoolingState state = CoolingState::homogeneous;
+  // Hydro only: the enhancements over their first-sample values, which decide `state`.
+  GrowthFactors growth;
   // Particles only:
   std::size_t clusters = 0, largest_cluster = 0;
   ClusterSizeDistribution cluster_sizes;
@@ -41,7 +43,8 @@ std::vector<SampleAnalysis> analyse_particle_snapshots(const std::vector<Snapsho
 
 // Hydro fields of a cells^D grid of side L. The particle content of cell c is
 // nu_c h^D / V_particle, its momentum that times u_c, and T_g the total kinetic energy per
-// particle (flow + thermal) times 2/D, as for the particles.
+// particle (flow + thermal) times 2/D, as for the particles. States from the growth of the
+// enhancements against the first sample (classification.hpp classify_growth).
 std::vector<SampleAnalysis> analyse_hydro_fields(const std::vector<HydroFieldSample>& samples,
                                                  int dimension, int cells, double box_side,
                                                  double packing_fraction,
@@ -69,8 +72,9 @@ double first_crossing(const std::vector<double>& tau, const std::vector<double>&
                       double threshold);
 
 // Onset times of the two instabilities (first tau at which shear_enhancement, resp.
-// density_enhancement, reaches its threshold; -1 = not within the run): predicted by the
-// linear theory, measured on the particles and on the hydro fields (-1 without hydro).
+// density_enhancement, reaches its threshold; for hydro the growth factors, as its states;
+// -1 = not within the run): predicted by the linear theory, measured on the particles and on
+// the hydro fields (-1 without hydro).
 struct OnsetTimes {
   static constexpr std::array<const char*, 2> kinds = {"shear", "clustering"};
   std::array<double, 2> predicted{-1.0, -1.0}, particles{-1.0, -1.0}, hydro{-1.0, -1.0};

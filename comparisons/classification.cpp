@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace freecool::comparisons {
@@ -84,25 +85,28 @@ CoolingState classify(const StateMeasures& measures, const ClassificationCriteri
   return CoolingState::homogeneous;
 }
 
-CoolingState dominant_state(const std::vector<CoolingState>& states) {
-  std::array<int, 4> counts{};
-  std::array<std::size_t, 4> first{states.size(), states.size(), states.size(), states.size()};
-  for (std::size_t i = 0; i < states.size(); ++i) {
-    const int s = int(states[i]);
-    ++counts[s];
-    first[s] = std::min(first[s], i);
-  }
-  const int clustering = int(CoolingState::clustering), bands = int(CoolingState::shear_bands);
-  if (counts[clustering] + counts[bands] > 0) {
-    if (counts[clustering] != counts[bands])
-      return counts[clustering] > counts[bands] ? CoolingState::clustering
-                                                : CoolingState::shear_bands;
-    return first[clustering] < first[bands] ? CoolingState::clustering : CoolingState::shear_bands;
-  }
-  for (std::size_t i = 1; i < states.size(); ++i)
-    if (states[i] == CoolingState::strong_shear && states[i - 1] == CoolingState::strong_shear)
-      return CoolingState::strong_shear;
-  return CoolingState::homogeneous;
+namespace {
+
+double growth(double value, double initial) {
+  if (initial > 0.0) return value / initial;
+  return value > 0.0 ? std::numeric_limits<double>::infinity() : 1.0;
+}
+
+}  // namespace
+
+GrowthFactors growth_factors(const StateMeasures& measures, const StateMeasures& initial) {
+  return {growth(measures.density_enhancement, initial.density_enhancement),
+          growth(measures.longitudinal_enhancement, initial.longitudinal_enhancement),
+          growth(measures.shear_enhancement, initial.shear_enhancement)};
+}
+
+CoolingState classify_growth(const GrowthFactors& growth, double band_anisotropy,
+                             const ClassificationCriteria& criteria) {
+  StateMeasures as_measures;
+  as_measures.density_enhancement = growth.density;
+  as_measures.shear_enhancement = growth.shear;
+  as_measures.band_anisotropy = band_anisotropy;
+  return classify(as_measures, criteria);
 }
 
 }  // namespace freecool::comparisons

@@ -24,7 +24,15 @@
 // many random phases), so the mean over the 6 (2D) or 18+ (3D) modes exceeds 4 with
 // probability < 1e-5; a developed cluster or shear mode gives 10-1000. Near the shear
 // instability the transverse modes of a homogeneous gas are enhanced (the mean reaches 2-5),
-// hence the persistence rule of dominant_state.
+// hence the persistence rule over a run's samples (state_history.hpp).
+//
+// Hydro fields have no thermal-noise level (nothing replenishes fluctuations, so a stable mode
+// decays below its start and S/S_hom is no reference): their state is decided by the same rule
+// on the growth factors of each enhancement against its own value at the first sample (the
+// initial perturbation, the coarse-grained particle state): density_growth >= cluster_threshold
+// -> SB if band_anisotropy >= band_threshold (a ratio within one field, noise-free) else CL;
+// else shear_growth >= shear_threshold -> SS; else HC. For the particles the enhancements are
+// growth over the thermal level, which is also their value at tau = 0 (comparisons/README.md).
 #pragma once
 
 #include <string>
@@ -39,11 +47,15 @@ enum class CoolingState { homogeneous, clustering, strong_shear, shear_bands };
 std::string state_label(CoolingState state);  // "HC", "CL", "SS", "SB"
 CoolingState state_from_label(const std::string& label);
 
+// The span of tau, in decades, over which a state must hold to count (state_history.hpp).
+inline constexpr double default_persistence_decades = 0.25;
+
 struct ClassificationCriteria {
   int modes = 2;                  // modes with 0 < |n| <= modes enter the enhancements
   double cluster_threshold = 4.0;
   double shear_threshold = 4.0;
   double band_threshold = 10.0;  // on band_anisotropy
+  double persistence_decades = default_persistence_decades;
 };
 
 struct StateMeasures {
@@ -60,15 +72,13 @@ StateMeasures measure_state(const StructureSpectrum& spectrum, double packing_fr
                             const ClassificationCriteria& criteria = {});
 CoolingState classify(const StateMeasures& measures, const ClassificationCriteria& criteria = {});
 
-// A summary of a time series of states, used for phase-diagram points: the most developed
-// structure seen. Density structure (CL or SB, whichever has more samples; ties: the earlier)
-// ranks above shear (SS), which ranks above HC: the shear mode grows first and turns into
-// clusters or bands (McNamara & Young 1996; the paper's figs. 55-57), and a transient cluster
-// phase (the repulsive case) is what marks such a system in the paper's phase diagram.
-// SS counts only when it holds in two consecutive samples: near the shear instability the
-// transverse modes of a gas that still cools homogeneously are enhanced and fluctuate, and a
-// single sample can pass the threshold (the paper's 2D system at r = 0.99, above its
-// r_c = 0.97, does so at one sample in 2 of 6 realizations); a developed shear state holds.
-CoolingState dominant_state(const std::vector<CoolingState>& states);
+// Hydro: each enhancement over its value at the first sample (initial <= 0: infinity if the
+// value grew from zero, else 1).
+struct GrowthFactors {
+  double density = 1.0, longitudinal = 1.0, shear = 1.0;
+};
+GrowthFactors growth_factors(const StateMeasures& measures, const StateMeasures& initial);
+CoolingState classify_growth(const GrowthFactors& growth, double band_anisotropy,
+                             const ClassificationCriteria& criteria = {});
 
 }  // namespace freecool::comparisons

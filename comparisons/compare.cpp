@@ -216,6 +216,17 @@ HydroRun run_hydro(const Comparison& comparison, const Snapshot& initial) {
           read_series_group(comparison.file("hydro.h5"), "timeseries")};
 }
 
+StateHistory history_of(const std::vector<SampleAnalysis>& samples,
+                        const ClassificationCriteria& criteria) {
+  std::vector<double> tau;
+  std::vector<CoolingState> states;
+  for (const auto& s : samples) {
+    tau.push_back(s.tau);
+    states.push_back(s.state);
+  }
+  return state_history(tau, states, criteria.persistence_decades);
+}
+
 // 6. Structure factors, states, clusters, the linear prediction, onsets and cooling.
 ComparisonResults analyse(const Comparison& comparison, const SeriesTable& theory,
                           const ParticleRun& particles, const HydroRun& hydro) {
@@ -231,9 +242,8 @@ ComparisonResults analyse(const Comparison& comparison, const SeriesTable& theor
       analyse_particle_snapshots(particles.snapshots, c.system.packing_fraction, analysis);
   results.prediction =
       predict_linear_growth(c, theory, results.particles.front(), analysis.criteria);
-  std::vector<CoolingState> states;
-  for (const auto& s : results.particles) states.push_back(s.state);
-  results.dominant = dominant_state(states);
+  results.particle_history = history_of(results.particles, analysis.criteria);
+  results.hydro_history = history_of(results.hydro, analysis.criteria);
   const auto& hydro_T = series(hydro.series, "kinetic_temperature").empty()
                             ? series(hydro.series, "granular_temperature")
                             : series(hydro.series, "kinetic_temperature");
@@ -258,16 +268,21 @@ std::filesystem::path write_report(const Comparison& comparison) {
 }
 
 void print_summary(const ComparisonResults& results, Clock::time_point started) {
-  fmt::print("{:>10} {:>12} {:>6} {:>10} {:>10} {:>10}\n", "tau", "T_g", "state", "S/S_hom",
-             "S_T", "band_aniso");
-  for (const auto& s : results.particles)
-    fmt::print("{:10.4g} {:12.5g} {:>6} {:10.3g} {:10.3g} {:10.3g}\n", s.tau,
-               s.granular_temperature, state_label(s.state), s.measures.density_enhancement,
+  fmt::print("{:>10} {:>12} {:>6} {:>10} {:>10} {:>10} {:>10}\n", "tau", "T_g", "state",
+             "persistent", "S/S_hom", "S_T", "band_aniso");
+  const auto& history = results.particle_history;
+  for (std::size_t i = 0; i < results.particles.size(); ++i) {
+    const auto& s = results.particles[i];
+    fmt::print("{:10.4g} {:12.5g} {:>6} {:>10} {:10.3g} {:10.3g} {:10.3g}\n", s.tau,
+               s.granular_temperature, state_label(s.state),
+               persistent_label(history.persistent[i]), s.measures.density_enhancement,
                s.measures.shear_enhancement, s.measures.band_anisotropy);
+  }
   const auto& cooling = results.cooling;
-  fmt::print("dominant state: {}; max |T/T_particles - 1| while homogeneous (tau <= {:.3g}): "
+  fmt::print("states: {} (final {}); max |T/T_particles - 1| while homogeneous (tau <= {:.3g}): "
              "hydro {:.3g} (compared to tau {:.3g}), theory {:.3g} (to tau {:.3g}); wall {:.1f} s\n",
-             state_label(results.dominant), cooling.homogeneous_until_tau,
+             history.sequence_text(), persistent_label(history.final_state),
+             cooling.homogeneous_until_tau,
              cooling.hydro_max_relative_deviation, cooling.hydro_compared_until_tau,
              cooling.theory_max_relative_deviation, cooling.theory_compared_until_tau,
              seconds_since(started));
@@ -281,7 +296,7 @@ CompareSummary summary_of(const Comparison& comparison, const ComparisonResults&
     summary.tau.push_back(s.tau);
     summary.states.push_back(s.state);
   }
-  summary.dominant = results.dominant;
+  summary.history = results.particle_history;
   summary.hydro_temperature_deviation = results.cooling.hydro_max_relative_deviation;
   summary.theory_temperature_deviation = results.cooling.theory_max_relative_deviation;
   return summary;

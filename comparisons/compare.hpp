@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "comparisons/analysis.hpp"
+#include "comparisons/state_history.hpp"
 
 namespace freecool::comparisons {
 
@@ -39,7 +40,7 @@ struct CompareSummary {
   std::filesystem::path directory, comparison_file, report_file;
   std::vector<double> tau;
   std::vector<CoolingState> states;    // particles, per snapshot
-  CoolingState dominant = CoolingState::homogeneous;
+  StateHistory history;                // of those states (state_history.hpp)
   double hydro_temperature_deviation = -1.0;   // max |T_hydro/T_particles - 1| while HC
   double theory_temperature_deviation = -1.0;  // max |T_theory/T_particles - 1| while HC
 };

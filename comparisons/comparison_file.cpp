@@ -12,11 +12,40 @@ namespace freecool::comparisons {
 
 namespace {
 
+// The persistent states, their sequence and the states at the T_g lines (state_history.hpp).
+void write_history(h5::Group& group, const std::vector<SampleAnalysis>& samples,
+                   const StateHistory& history, double persistence_decades,
+                   const std::vector<double>& temperatures) {
+  std::vector<double> tau, temperature;
+  std::vector<std::string> persistent;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    tau.push_back(samples[i].tau);
+    temperature.push_back(samples[i].granular_temperature);
+    persistent.push_back(persistent_label(history.persistent.at(i)));
+  }
+  group.write("persistent_state", persistent);
+  std::vector<double> crossing_tau;
+  std::vector<std::string> crossing_state;
+  for (const auto& c : states_at_temperatures(tau, temperature, history, temperatures)) {
+    crossing_tau.push_back(c.tau);
+    crossing_state.push_back(persistent_label(c.state));
+  }
+  group.write("temperature_lines", temperatures);
+  group.write("state_at_temperature", crossing_state);
+  group.write("tau_at_temperature", crossing_tau);
+  group.attribute("persistence_decades", persistence_decades);
+  group.attribute("state_sequence", history.sequence_text());
+  group.attribute("state_sequence_tau", history.sequence_tau);
+  group.attribute("final_state", persistent_label(history.final_state));
+  group.attribute("transient", history.transient() ? 1 : 0);
+}
+
 void write_samples(h5::Group group, const std::vector<SampleAnalysis>& samples,
-                   const ClassificationCriteria& criteria, const std::string& source) {
+                   const StateHistory& history, const ClassificationCriteria& criteria,
+                   const std::vector<double>& temperatures, bool hydro) {
   std::vector<double> tau, time, temperature, density, longitudinal, shear, band, anisotropy, energy;
+  std::vector<double> density_growth, longitudinal_growth, shear_growth;
   std::vector<std::string> states;
-  std::vector<CoolingState> sequence;
   for (const auto& s : samples) {
     tau.push_back(s.tau);
     time.push_back(s.time);
@@ -27,8 +56,10 @@ void write_samples(h5::Group group, const std::vector<SampleAnalysis>& samples,
     band.push_back(s.measures.band_fraction);
     anisotropy.push_back(s.measures.band_anisotropy);
     energy.push_back(s.measures.shear_energy_fraction);
+    density_growth.push_back(s.growth.density);
+    longitudinal_growth.push_back(s.growth.longitudinal);
+    shear_growth.push_back(s.growth.shear);
     states.push_back(state_label(s.state));
-    sequence.push_back(s.state);
   }
   group.write("tau", tau);
   group.write("time", time);
@@ -40,7 +71,12 @@ void write_samples(h5::Group group, const std::vector<SampleAnalysis>& samples,
   group.write("band_fraction", band);
   group.write("band_anisotropy", anisotropy);
   group.write("shear_energy_fraction", energy);
-  group.attribute("source", source);
+  if (hydro) {
+    group.write("density_growth", density_growth);
+    group.write("longitudinal_growth", longitudinal_growth);
+    group.write("shear_growth", shear_growth);
+  }
+  group.attribute("source", hydro ? "hydro.h5 fields" : "particles.h5 snapshots");
   group.attribute("modes", criteria.modes);
   group.attribute("cluster_threshold", criteria.cluster_threshold);
   group.attribute("shear_threshold", criteria.shear_threshold);
@@ -48,11 +84,14 @@ void write_samples(h5::Group group, const std::vector<SampleAnalysis>& samples,
   if (!samples.empty())
     group.attribute("homogeneous_structure_factor",
                     samples.front().measures.homogeneous_structure_factor);
-  group.attribute(
-      "rule",
-      "density_enhancement >= cluster_threshold: SB if band_anisotropy >= band_threshold else CL; "
-      "else shear_enhancement >= shear_threshold: SS; else HC (comparisons/classification.hpp)");
-  group.attribute("dominant_state", state_label(dominant_state(sequence)));
+  const std::string density_measure = hydro ? "density_growth" : "density_enhancement";
+  const std::string shear_measure = hydro ? "shear_growth" : "shear_enhancement";
+  group.attribute("rule", density_measure + " >= cluster_threshold: SB if band_anisotropy >= "
+                          "band_threshold else CL; else " + shear_measure +
+                          " >= shear_threshold: SS; else HC (comparisons/classification.hpp)" +
+                          (hydro ? "; *_growth = *_enhancement / its value at the first sample"
+                                 : ""));
+  write_history(group, samples, history, criteria.persistence_decades, temperatures);
 }
 
 void write_spectra(h5::Group group, const std::vector<SampleAnalysis>& samples) {
@@ -171,7 +210,8 @@ void write_onset(h5::Group onset, const OnsetTimes& times) {
 
 void write_case_attributes(h5::File& file, const Case& run_case, const ComparisonResults& results) {
   file.attribute("analysis_seconds", results.analysis_seconds);
-  file.attribute("dominant_state", state_label(results.dominant));
+  file.attribute("final_state", persistent_label(results.particle_history.final_state));
+  file.attribute("state_sequence", results.particle_history.sequence_text());
   file.attribute("dimension", run_case.system.dimension);
   file.attribute("box_side", run_case.box_side());
   file.attribute("particles", std::int64_t(run_case.system.particles));
@@ -186,11 +226,12 @@ void write_comparison_file(const std::filesystem::path& path, const Case& run_ca
                            const ComparisonResults& results) {
   auto file = h5::File::create(path, run_case.text);
   const auto& criteria = results.analysis.criteria;
-  write_samples(file.create_group("classification"), results.particles, criteria,
-                "particles.h5 snapshots");
+  const auto& lines = run_case.stability.temperatures;
+  write_samples(file.create_group("classification"), results.particles,
+                results.particle_history, criteria, lines, false);
   if (!results.hydro.empty())
-    write_samples(file.create_group("hydro_classification"), results.hydro, criteria,
-                  "hydro.h5 fields");
+    write_samples(file.create_group("hydro_classification"), results.hydro,
+                  results.hydro_history, criteria, lines, true);
   auto spectra = file.create_group("structure_factor");
   write_spectra(spectra.create_group("particles"), results.particles);
   if (!results.hydro.empty()) write_spectra(spectra.create_group("hydro"), results.hydro);

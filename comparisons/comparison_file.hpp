@@ -8,6 +8,7 @@
 
 #include "comparisons/analysis.hpp"
 #include "comparisons/cooling_comparison.hpp"
+#include "comparisons/state_history.hpp"
 #include "core/case.hpp"
 
 namespace freecool::comparisons {
@@ -20,12 +21,14 @@ struct ComparisonResults {
   KurtosisSeries kurtosis;
   OnsetTimes onset;
   AnalysisOptions analysis;               // the criteria and cluster contact distance used
-  CoolingState dominant = CoolingState::homogeneous;  // of the particles
+  StateHistory particle_history;  // of results.particles' states (state_history.hpp)
+  StateHistory hydro_history;     // of results.hydro's; empty without hydro
   double analysis_seconds = 0.0;
 };
 
 // Writes `file` (under its .partial name until complete; core/h5.hpp) with the case text
-// and the case's system as root attributes.
+// and the case's system as root attributes; the states at the T_g lines are those at the
+// case's stability.temperatures.
 void write_comparison_file(const std::filesystem::path& file, const Case& run_case,
                            const ComparisonResults& results);
 

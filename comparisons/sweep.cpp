@@ -229,7 +229,7 @@ void run_pending(const SweepSpec& spec, const std::vector<std::size_t>& pending,
 }  // namespace
 
 SweepOutcome run_sweep(const SweepSpec& spec, const std::filesystem::path& out_dir, bool draw,
-                       bool run_points) {
+                       bool run_points, const CollectOptions& collect) {
   int rank = 0, size = 1;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   MPI_Comm_size(MPI_COMM_WORLD, &size);
@@ -250,12 +250,16 @@ SweepOutcome run_sweep(const SweepSpec& spec, const std::filesystem::path& out_d
   if (rank != 0) return outcome;
 
   // Rank 0: collect, write the lines, draw (every handle closed before the script opens it).
-  outcome.result_file = std::filesystem::absolute(out_dir) / "sweep.h5";
-  write_sweep_file(outcome.result_file, spec, points_dir, size);
+  outcome.result_file = std::filesystem::absolute(
+      collect.result_file.empty() ? out_dir / "sweep.h5" : collect.result_file);
+  std::filesystem::create_directories(outcome.result_file.parent_path());
+  write_sweep_file(outcome.result_file, spec, points_dir, size, collect.criteria);
   fmt::print("sweep: collected {} points into {}\n", spec.points.size(),
              outcome.result_file.string());
   std::fflush(stdout);
-  if (draw) run_report_script("phase_diagram.py", {std::filesystem::absolute(out_dir).string()});
+  if (draw)
+    run_report_script("phase_diagram.py", {std::filesystem::absolute(out_dir).string(),
+                                           outcome.result_file.string()});
   return outcome;
 }
 

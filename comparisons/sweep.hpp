@@ -13,6 +13,7 @@
 #include <functional>
 #include <string>
 
+#include "comparisons/classification.hpp"
 #include "comparisons/sweep_spec.hpp"
 
 namespace freecool::comparisons {
@@ -22,11 +23,19 @@ struct SweepOutcome {
   std::filesystem::path result_file;  // rank 0: OUT/sweep.h5
 };
 
+// How rank 0 collects: the criteria its states are decided with (from each point's stored
+// spectra, sweep_collect.hpp), and where sweep.h5 goes (empty: OUT/sweep.h5; the figures go
+// beside it), so that a finished sweep can be classified again elsewhere, leaving it as it is.
+struct CollectOptions {
+  ClassificationCriteria criteria{};
+  std::filesystem::path result_file;
+};
+
 // Runs the sweep on this rank of MPI_COMM_WORLD (MPI must be initialised), then rank 0
 // collects and draws. `draw` = false skips the Python figures (sweep.h5 is still written).
 // `run_points` = false only collects what has finished (`--collect`).
 SweepOutcome run_sweep(const SweepSpec& spec, const std::filesystem::path& out_dir, bool draw,
-                       bool run_points = true);
+                       bool run_points = true, const CollectOptions& collect = {});
 
 // Runs point `index` alone (no MPI), in its folder under OUT/points locked for the run
 // (InputError if another run holds it); returns the outcome of this one point. A finished

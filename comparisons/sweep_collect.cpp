@@ -5,26 +5,28 @@
 #include <fmt/format.h>
 
 #include "comparisons/classification.hpp"
+#include "comparisons/reclassification.hpp"
+#include "comparisons/state_history.hpp"
 #include "core/h5.hpp"
 #include "stability/linear.hpp"
 #include "stability/lines.hpp"
 
 namespace freecool::comparisons {
 
-StateProbabilities state_probabilities(const std::vector<std::string>& dominant) {
+StateProbabilities state_probabilities(const std::vector<std::string>& labels) {
   StateProbabilities summary;
-  summary.realisations = dominant.size();
+  summary.realisations = labels.size();
   std::array<std::size_t, 4> counts{};
-  for (const auto& label : dominant)
+  for (const auto& label : labels)
     for (std::size_t s = 0; s < sweep_states.size(); ++s)
       if (label == sweep_states[s]) {
         ++counts[s];
-        ++summary.finished;
+        ++summary.classified;
       }
-  if (summary.finished == 0) return summary;
+  if (summary.classified == 0) return summary;
   std::size_t best = 0;
   for (std::size_t s = 0; s < sweep_states.size(); ++s) {
-    summary.probability[s] = double(counts[s]) / double(summary.finished);
+    summary.probability[s] = double(counts[s]) / double(summary.classified);
     if (counts[s] > counts[best]) best = s;
   }
   summary.most_probable = sweep_states[best];
@@ -33,35 +35,79 @@ StateProbabilities state_probabilities(const std::vector<std::string>& dominant)
 
 namespace {
 
-// One finished point's classification over time -> /points/<name>; returns its dominant state.
-std::string collect_point(h5::Group& points_group, const SweepPoint& point,
-                          const std::filesystem::path& comparison) {
-  h5::InputFile input(comparison);
-  const auto classification = input.open_group("classification");
-  const auto labels = classification.read_strings("state");
-  std::vector<CoolingState> states;
-  for (const auto& l : labels) states.push_back(state_from_label(l));
+// What the grid needs of one point ("none" throughout for an unfinished one).
+struct PointSummary {
+  bool finished = false, transient = false;
+  std::string final_state = "none", sequence = "none";
+  std::vector<std::string> at_temperature;  // one per sweep temperature line
+};
+
+void write_criteria(h5::Group& group, const ClassificationCriteria& criteria) {
+  group.attribute("modes", criteria.modes);
+  group.attribute("cluster_threshold", criteria.cluster_threshold);
+  group.attribute("shear_threshold", criteria.shear_threshold);
+  group.attribute("band_threshold", criteria.band_threshold);
+  group.attribute("persistence_decades", criteria.persistence_decades);
+  group.attribute("classification_source",
+                  "each point's /structure_factor/particles, states decided again with these "
+                  "criteria (comparisons/reclassification.hpp, state_history.hpp)");
+}
+
+// One finished point's classification over time, decided with `criteria` -> /points/<name>.
+PointSummary collect_point(h5::Group& points_group, const SweepSpec& spec, const SweepPoint& point,
+                           const std::filesystem::path& comparison,
+                           const ClassificationCriteria& criteria) {
+  const auto samples = reclassify_particles(comparison, criteria);
+  const auto history = state_history(samples.tau, samples.states, criteria.persistence_decades);
+  const auto crossings = states_at_temperatures(samples.tau, samples.granular_temperature, history,
+                                                spec.temperatures);
+  std::vector<std::string> states, persistent;
+  std::vector<double> density, shear, band, anisotropy;
+  for (std::size_t i = 0; i < samples.states.size(); ++i) {
+    states.push_back(state_label(samples.states[i]));
+    persistent.push_back(persistent_label(history.persistent[i]));
+    density.push_back(samples.measures[i].density_enhancement);
+    shear.push_back(samples.measures[i].shear_enhancement);
+    band.push_back(samples.measures[i].band_fraction);
+    anisotropy.push_back(samples.measures[i].band_anisotropy);
+  }
+  PointSummary summary{true, history.transient(), persistent_label(history.final_state),
+                       history.sequence_text(), {}};
+  std::vector<double> crossing_tau;
+  for (const auto& c : crossings) {
+    summary.at_temperature.push_back(persistent_label(c.state));
+    crossing_tau.push_back(c.tau);
+  }
   auto g = points_group.create_group(point.name);
-  g.write("tau", classification.read_doubles("tau"));
-  g.write("granular_temperature", classification.read_doubles("granular_temperature"));
-  g.write("state", labels);
-  g.write("density_enhancement", classification.read_doubles("density_enhancement"));
-  g.write("shear_enhancement", classification.read_doubles("shear_enhancement"));
-  g.write("band_fraction", classification.read_doubles("band_fraction"));
-  g.write("band_anisotropy", classification.read_doubles("band_anisotropy"));
+  g.write("tau", samples.tau);
+  g.write("granular_temperature", samples.granular_temperature);
+  g.write("state", states);
+  g.write("persistent_state", persistent);
+  g.write("density_enhancement", density);
+  g.write("shear_enhancement", shear);
+  g.write("band_fraction", band);
+  g.write("band_anisotropy", anisotropy);
+  g.write("state_at_temperature", summary.at_temperature);
+  g.write("tau_at_temperature", crossing_tau);
   g.attribute("restitution", point.restitution);
   g.attribute("phi", point.phi);
   g.attribute("width", point.width);
   g.attribute("seed", std::int64_t(point.seed));
-  return state_label(dominant_state(states));
+  g.attribute("state_sequence", summary.sequence);
+  g.attribute("state_sequence_tau", history.sequence_tau);
+  g.attribute("final_state", summary.final_state);
+  g.attribute("transient", summary.transient ? 1 : 0);
+  return summary;
 }
 
-// /points: every point's parameters, whether it finished, and its dominant state (returned).
-std::vector<std::string> collect_points(h5::File& file, const SweepSpec& spec,
-                                        const std::filesystem::path& points_dir) {
+// /points: every point's parameters, whether it finished, and its summary (returned).
+std::vector<PointSummary> collect_points(h5::File& file, const SweepSpec& spec,
+                                         const std::filesystem::path& points_dir,
+                                         const ClassificationCriteria& criteria) {
   std::vector<double> restitution, phi, packing, particles, dimension, width, finished;
-  std::vector<std::int64_t> seed, grid_index;
-  std::vector<std::string> dominant, names;
+  std::vector<std::int64_t> seed, grid_index, transient;
+  std::vector<std::string> names, final_state, sequence;
+  std::vector<PointSummary> summaries;
   auto points_group = file.create_group("points");
   for (const auto& point : spec.points) {
     restitution.push_back(point.restitution);
@@ -74,9 +120,15 @@ std::vector<std::string> collect_points(h5::File& file, const SweepSpec& spec,
     grid_index.push_back(std::int64_t(point.grid_index));
     names.push_back(point.name);
     const auto comparison = points_dir / point.name / "comparison.h5";
-    const bool done = std::filesystem::exists(comparison);
-    finished.push_back(done ? 1.0 : 0.0);
-    dominant.push_back(done ? collect_point(points_group, point, comparison) : "none");
+    PointSummary summary;
+    summary.at_temperature.assign(spec.temperatures.size(), "none");
+    if (std::filesystem::exists(comparison))
+      summary = collect_point(points_group, spec, point, comparison, criteria);
+    finished.push_back(summary.finished ? 1.0 : 0.0);
+    final_state.push_back(summary.final_state);
+    sequence.push_back(summary.sequence);
+    transient.push_back(summary.transient ? 1 : 0);
+    summaries.push_back(std::move(summary));
   }
   points_group.write("name", names);
   points_group.write("restitution", restitution);
@@ -88,23 +140,53 @@ std::vector<std::string> collect_points(h5::File& file, const SweepSpec& spec,
   points_group.write("seed", seed);
   points_group.write("grid_index", grid_index);
   points_group.write("finished", finished);
-  points_group.write("dominant_state", dominant);
-  return dominant;
+  points_group.write("final_state", final_state);
+  points_group.write("state_sequence", sequence);
+  points_group.write("transient", transient);
+  write_criteria(points_group, criteria);
+  return summaries;
+}
+
+// The probabilities of `labels[g]` (one label per realisation of grid point g) into `group`.
+void write_probabilities(h5::Group& group, const std::vector<std::vector<std::string>>& labels) {
+  std::vector<std::int64_t> classified;
+  std::array<std::vector<double>, 4> probability;
+  std::vector<std::string> most_probable;
+  for (const auto& of_point : labels) {
+    const auto summary = state_probabilities(of_point);
+    classified.push_back(std::int64_t(summary.classified));
+    for (std::size_t s = 0; s < sweep_states.size(); ++s)
+      probability[s].push_back(summary.probability[s]);
+    most_probable.push_back(summary.most_probable);
+  }
+  group.write("classified", classified);
+  for (std::size_t s = 0; s < sweep_states.size(); ++s)
+    group.write(std::string("probability_") + sweep_states[s], probability[s]);
+  group.write("most_probable_state", most_probable);
 }
 
 // /grid: one entry per grid point, its parameters and the state probabilities over its
-// realisations (the points with that grid_index).
-void collect_grid(h5::File& file, const SweepSpec& spec, const std::vector<std::string>& dominant) {
-  std::vector<std::vector<std::string>> labels(spec.grid_points);
+// realisations (the points with that grid_index): of the final state, and under
+// /grid/at_temperature/NN of the state at each temperature line.
+void collect_grid(h5::File& file, const SweepSpec& spec, const std::vector<PointSummary>& points) {
+  const std::size_t lines = spec.temperatures.size();
+  std::vector<std::vector<std::string>> final_labels(spec.grid_points);
+  std::vector<std::vector<std::vector<std::string>>> line_labels(
+      lines, std::vector<std::vector<std::string>>(spec.grid_points));
   std::vector<const SweepPoint*> first(spec.grid_points, nullptr);
+  std::vector<std::int64_t> realisations(spec.grid_points), finished(spec.grid_points);
+  std::vector<double> transient(spec.grid_points);
   for (const auto& point : spec.points) {
-    labels[point.grid_index].push_back(dominant[point.index]);
-    if (!first[point.grid_index]) first[point.grid_index] = &point;
+    const auto& summary = points[point.index];
+    const std::size_t g = point.grid_index;
+    final_labels[g].push_back(summary.final_state);
+    for (std::size_t l = 0; l < lines; ++l) line_labels[l][g].push_back(summary.at_temperature[l]);
+    ++realisations[g];
+    finished[g] += summary.finished;
+    transient[g] += summary.transient;
+    if (!first[g]) first[g] = &point;
   }
   std::vector<double> restitution, phi, packing, particles, dimension, width;
-  std::vector<std::int64_t> realisations, finished;
-  std::array<std::vector<double>, 4> probability;
-  std::vector<std::string> most_probable;
   for (std::size_t g = 0; g < spec.grid_points; ++g) {
     const SweepPoint& p = *first[g];
     restitution.push_back(p.restitution);
@@ -113,12 +195,7 @@ void collect_grid(h5::File& file, const SweepSpec& spec, const std::vector<std::
     particles.push_back(double(p.particles));
     dimension.push_back(p.dimension);
     width.push_back(p.width);
-    const auto summary = state_probabilities(labels[g]);
-    realisations.push_back(std::int64_t(summary.realisations));
-    finished.push_back(std::int64_t(summary.finished));
-    for (std::size_t s = 0; s < sweep_states.size(); ++s)
-      probability[s].push_back(summary.probability[s]);
-    most_probable.push_back(summary.most_probable);
+    transient[g] = finished[g] > 0 ? transient[g] / double(finished[g]) : 0.0;
   }
   auto grid = file.create_group("grid");
   grid.write("restitution", restitution);
@@ -129,9 +206,13 @@ void collect_grid(h5::File& file, const SweepSpec& spec, const std::vector<std::
   grid.write("width", width);
   grid.write("realisations", realisations);
   grid.write("finished", finished);
-  for (std::size_t s = 0; s < sweep_states.size(); ++s)
-    grid.write(std::string("probability_") + sweep_states[s], probability[s]);
-  grid.write("most_probable_state", most_probable);
+  grid.write("transient_fraction", transient);
+  write_probabilities(grid, final_labels);
+  for (std::size_t l = 0; l < lines; ++l) {
+    auto at = grid.create_group(fmt::format("at_temperature/{:02d}", l));
+    write_probabilities(at, line_labels[l]);
+    at.attribute("granular_temperature", spec.temperatures[l]);
+  }
 }
 
 // The r_c of the r-phi lines: the sweep file's, else the theory's shear r_c at k_min of the
@@ -181,10 +262,11 @@ void write_lines(h5::File& file, const SweepSpec& spec) {
 }  // namespace
 
 void write_sweep_file(const std::filesystem::path& result_file, const SweepSpec& spec,
-                      const std::filesystem::path& points_dir, int ranks) {
+                      const std::filesystem::path& points_dir, int ranks,
+                      const ClassificationCriteria& criteria) {
   auto file = h5::File::create(result_file, spec.text);
-  const auto dominant = collect_points(file, spec, points_dir);
-  collect_grid(file, spec, dominant);
+  const auto points = collect_points(file, spec, points_dir, criteria);
+  collect_grid(file, spec, points);
   write_lines(file, spec);
   file.attribute("ranks", ranks);
   file.commit();

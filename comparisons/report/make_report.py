@@ -173,7 +173,12 @@ def figure_classification(comparison):
         tau = data(g, "tau")
         states = strings(data(g, "state"))
         keep = tau > 0
-        axes[0].plot(tau[keep], np.array([STATE_LEVEL[s] for s in states])[keep], style, ms=4, drawstyle="steps-post", label=label)
+        axes[0].plot(tau[keep], np.array([STATE_LEVEL[s] for s in states])[keep], style, ms=4, drawstyle="steps-post", label=label + " (sample)", alpha=0.5)
+        persistent = np.array([STATE_LEVEL.get(s, np.nan) for s in strings(data(g, "persistent_state"))])
+        axes[0].plot(tau[keep], persistent[keep], "-", lw=2.5, drawstyle="steps-post", label="%s persistent: %s" % (label, g.attrs["state_sequence"]))
+        if name == "hydro_classification":
+            axes[1].plot(tau[keep], data(g, "density_growth")[keep], "s--", ms=3, label=r"hydro $S/S(0)$")
+            axes[1].plot(tau[keep], data(g, "shear_growth")[keep], "v--", ms=3, label=r"hydro $S_T/S_T(0)$")
         if name == "classification":
             axes[1].plot(tau[keep], data(g, "density_enhancement")[keep], "o-", ms=3, label=r"$S/S_{\rm hom}$ (|n| $\leq$ 2)")
             axes[1].plot(tau[keep], data(g, "shear_enhancement")[keep], "^-", ms=3, label=r"$S_T$ (|n| $\leq$ 2)")
@@ -183,13 +188,13 @@ def figure_classification(comparison):
             axes[1].axhline(g.attrs["band_threshold"], color="C2", ls=":", lw=0.8)
     axes[0].set_yticks(list(STATE_LEVEL.values()))
     axes[0].set_yticklabels(list(STATE_LEVEL.keys()))
-    axes[0].legend()
-    axes[0].set_title("state over time")
+    axes[0].legend(fontsize=8)
+    axes[0].set_title("state over time (thick: persistent, over >= %.3g decade of tau)" % comparison["classification"].attrs["persistence_decades"])
     axes[1].set_xscale("log")
     axes[1].set_yscale("log")
     axes[1].set_xlabel(r"$\tau$")
     axes[1].legend(fontsize=8)
-    axes[1].set_title("measured numbers behind the decision (particles; thresholds dotted)")
+    axes[1].set_title("measured numbers behind the decision (hydro: growth over the first sample; thresholds dotted)")
     return embed(fig)
 
 
@@ -239,18 +244,24 @@ def main(run_dir):
 
     classification = comparison["classification"]
     state_rows = "".join(
-        "<tr><td>%.4g</td><td>%s</td><td>%.3g</td><td>%.3g</td><td>%.3g</td><td>%.3g</td></tr>" % row
-        for row in zip(data(classification, "tau"), strings(data(classification, "state")), data(classification, "density_enhancement"),
-                       data(classification, "shear_enhancement"), data(classification, "band_anisotropy"), data(classification, "shear_energy_fraction")))
+        "<tr><td>%.4g</td><td>%s</td><td>%s</td><td>%.3g</td><td>%.3g</td><td>%.3g</td><td>%.3g</td></tr>" % row
+        for row in zip(data(classification, "tau"), strings(data(classification, "state")), strings(data(classification, "persistent_state")),
+                       data(classification, "density_enhancement"), data(classification, "shear_enhancement"),
+                       data(classification, "band_anisotropy"), data(classification, "shear_energy_fraction")))
+    lines = "; ".join("T<sub>g</sub> &lt; %.3g: %s" % (t, s) + (" (&tau; = %.3g)" % tau if tau >= 0 else " (not reached)")
+                      for t, s, tau in zip(data(classification, "temperature_lines"), strings(data(classification, "state_at_temperature")),
+                                           data(classification, "tau_at_temperature")))
 
     body = ["<h1>freecool compare: %s</h1>" % html.escape(os.path.basename(os.path.abspath(run_dir))),
-            "<p>Dominant state (particles): <b>%s</b>. freecool %s, created %s.</p>"
-            % (comparison.attrs["dominant_state"], comparison.attrs.get("freecool_version", "?"), comparison.attrs.get("created", "?"))]
+            "<p>States (particles, each holding over &ge; %.3g decade of &tau;): <b>%s</b>, final state <b>%s</b>; at the T<sub>g</sub> lines: %s. "
+            "freecool %s, created %s.</p>"
+            % (classification.attrs["persistence_decades"], html.escape(comparison.attrs["state_sequence"]), comparison.attrs["final_state"], lines,
+               comparison.attrs.get("freecool_version", "?"), comparison.attrs.get("created", "?"))]
     for title, image, caption in sections:
         body.append("<h2>%s</h2>%s<p>%s</p>" % (title, image, caption))
     body.append("<h2>Onset times (&tau;)</h2>" + table)
     body.append(critical)
-    body.append("<h2>Classification, sample by sample</h2><table><tr><th>&tau;</th><th>state</th><th>S/S<sub>hom</sub></th>"
+    body.append("<h2>Classification, sample by sample</h2><table><tr><th>&tau;</th><th>state</th><th>persistent</th><th>S/S<sub>hom</sub></th>"
                 "<th>S<sub>T</sub></th><th>band anisotropy</th><th>shear energy fraction</th></tr>%s</table>" % state_rows)
     body.append("<h2>Case</h2><pre>%s</pre>" % html.escape(case_text))
     page = ("<!DOCTYPE html><html><head><meta charset='utf-8'><title>freecool report</title><style>"

@@ -5,7 +5,7 @@ export particle trajectories in a standard format.
     r = freecool.load("runs/demo")
     r.particles.timeseries["granular_temperature"]   # numpy array, one value per sample
     r.particles.snapshots[-1].box                    # the periodic box of a snapshot
-    r.comparison.dominant_state                      # the report's classification
+    r.comparison.state_sequence                      # the persistent states, e.g. HC>CL>HC
     freecool.run("cases/demo.toml", set={"system.restitution": 0.8}, out="runs/r0.8",
                  subcommand="particles")
 

@@ -155,8 +155,9 @@ class ComparisonResult(ResultFile):
 
     @property
     def classification(self):
-        """Per analysed particle snapshot: tau, state ("HC", "CL", "SS", "SB") and the
-        measured numbers behind each decision."""
+        """Per analysed particle snapshot: tau, state ("HC", "CL", "SS", "SB"), the
+        persistent state ("none" before any state persisted) and the measured numbers behind
+        each decision; the sequence and the states at the T_g lines."""
         return self.table["classification"]
 
     @property
@@ -164,8 +165,14 @@ class ComparisonResult(ResultFile):
         return self.group("hydro_classification")
 
     @property
-    def dominant_state(self):
-        return self.attrs["dominant_state"]
+    def final_state(self):
+        """The particles' last persistent state: "HC", "CL", "SS", "SB" or "none"."""
+        return self.attrs["final_state"]
+
+    @property
+    def state_sequence(self):
+        """The particles' persistent states in order, e.g. "HC>CL>HC" ("none" if none)."""
+        return self.attrs["state_sequence"]
 
     @property
     def box(self):
@@ -197,7 +204,8 @@ class SweepResult(ResultFile):
 
     @property
     def points(self):
-        """Table of one entry per point: name, restitution, phi, ..., dominant_state."""
+        """Table of one entry per point: name, restitution, phi, ..., final_state,
+        state_sequence, transient."""
         return self.table["points"]
 
     @property
@@ -211,7 +219,8 @@ class SweepResult(ResultFile):
     @property
     def grid(self):
         """Table of one entry per grid point: its parameters, realisations, finished and the
-        state probabilities over its seeds (probability_HC, ..., most_probable_state)."""
+        state probabilities over its seeds (probability_HC, ..., most_probable_state) of the
+        final state, and in `grid.groups["at_temperature"]` of the state at each T_g line."""
         return self.table["grid"]
 
     @property

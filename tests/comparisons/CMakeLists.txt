@@ -6,7 +6,7 @@
 # compare and sweep commands end to end.
 freecool_test(comparisons_analysis_test
   SOURCES coarse_grain_test.cpp structure_factor_test.cpp clusters_test.cpp
-          classification_test.cpp linear_prediction_test.cpp
+          classification_test.cpp state_history_test.cpp linear_prediction_test.cpp
   LIBS freecool_comparisons freecool_stability)
 freecool_test(comparisons_comparison_file_test
   SOURCES comparison_file_test.cpp cooling_comparison_test.cpp

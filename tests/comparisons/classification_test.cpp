@@ -109,22 +109,46 @@ TEST(Classification, ThreeDimensionalGasAndBlob) {
             fc::CoolingState::clustering);
 }
 
-TEST(Classification, LabelsAndDominantState) {
+TEST(Classification, Labels) {
   using S = fc::CoolingState;
   for (S s : {S::homogeneous, S::clustering, S::strong_shear, S::shear_bands})
     EXPECT_EQ(fc::state_from_label(fc::state_label(s)), s);
   EXPECT_THROW(fc::state_from_label("XX"), std::invalid_argument);
-  EXPECT_EQ(fc::dominant_state({S::homogeneous, S::homogeneous}), S::homogeneous);
-  EXPECT_EQ(fc::dominant_state({S::homogeneous, S::strong_shear, S::clustering, S::clustering}),
-            S::clustering);
-  EXPECT_EQ(fc::dominant_state({S::strong_shear, S::clustering}), S::clustering);
-  EXPECT_EQ(fc::dominant_state({S::strong_shear, S::strong_shear, S::strong_shear, S::clustering}),
-            S::clustering);
-  EXPECT_EQ(fc::dominant_state({S::clustering, S::shear_bands, S::shear_bands}), S::shear_bands);
-  // Shear must hold in two consecutive samples; a single excursion is a fluctuation.
-  EXPECT_EQ(fc::dominant_state({S::homogeneous, S::strong_shear, S::homogeneous}), S::homogeneous);
-  EXPECT_EQ(fc::dominant_state({S::strong_shear, S::homogeneous, S::strong_shear}), S::homogeneous);
-  EXPECT_EQ(fc::dominant_state({S::homogeneous, S::strong_shear, S::strong_shear, S::homogeneous}),
-            S::strong_shear);
-  EXPECT_EQ(fc::dominant_state({}), S::homogeneous);
+}
+
+// Hydro states come from growth against the first sample: a field whose density modes start
+// below the hard-core level (smoothed) and grow fivefold is CL although S/S_hom stays below 4;
+// a field whose modes decay is HC; shear that grows fivefold is SS; a plane wave that grows is
+// SB (its anisotropy is a ratio within one field).
+TEST(Classification, HydroStatesFromGrowthAgainstTheInitialPerturbation) {
+  using S = fc::CoolingState;
+  fc::StateMeasures initial;
+  initial.density_enhancement = 0.3;
+  initial.longitudinal_enhancement = 0.8;
+  initial.shear_enhancement = 0.5;
+  fc::StateMeasures grown = initial;
+  grown.density_enhancement = 1.5;
+  grown.band_anisotropy = 2.0;
+  const auto growth = fc::growth_factors(grown, initial);
+  EXPECT_DOUBLE_EQ(growth.density, 5.0);
+  EXPECT_DOUBLE_EQ(growth.longitudinal, 1.0);
+  EXPECT_DOUBLE_EQ(growth.shear, 1.0);
+  EXPECT_EQ(fc::classify(grown), S::homogeneous);  // S/S_hom = 1.5: not clustered by level
+  EXPECT_EQ(fc::classify_growth(growth, grown.band_anisotropy), S::clustering);
+  EXPECT_EQ(fc::classify_growth(growth, 50.0), S::shear_bands);
+  fc::StateMeasures decayed = initial;
+  decayed.density_enhancement = 0.01;
+  decayed.shear_enhancement = 0.02;
+  EXPECT_EQ(fc::classify_growth(fc::growth_factors(decayed, initial), 1.0), S::homogeneous);
+  fc::StateMeasures sheared = initial;
+  sheared.shear_enhancement = 2.5;
+  EXPECT_EQ(fc::classify_growth(fc::growth_factors(sheared, initial), 1.0), S::strong_shear);
+  // The thresholds apply to the growth factor.
+  fc::ClassificationCriteria strict;
+  strict.cluster_threshold = 6.0;
+  EXPECT_EQ(fc::classify_growth(growth, 1.0, strict), S::homogeneous);
+  // Growth from nothing is unbounded; nothing from nothing is no growth.
+  fc::StateMeasures zero;
+  EXPECT_TRUE(std::isinf(fc::growth_factors(grown, zero).density));
+  EXPECT_DOUBLE_EQ(fc::growth_factors(zero, zero).density, 1.0);
 }

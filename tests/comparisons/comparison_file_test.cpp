@@ -78,7 +78,12 @@ ComparisonResults synthetic_results() {
   r.onset.predicted = {1.5, -1.0};
   r.onset.particles = {1.4, -1.0};
   r.onset.hydro = {-1.0, -1.0};
-  r.dominant = CoolingState::strong_shear;
+  // Every run counts (persistence 0): the particles go HC>SS, the hydro stays HC.
+  r.particle_history = state_history({0.0, 1.0, 2.0},
+                                     {CoolingState::homogeneous, CoolingState::homogeneous,
+                                      CoolingState::strong_shear}, 0.0);
+  r.hydro_history = state_history({0.0, 1.0, 2.0}, std::vector<CoolingState>(3), 0.0);
+  r.analysis.criteria.persistence_decades = 0.0;
   return r;
 }
 
@@ -98,14 +103,17 @@ TEST(ComparisonFile, WritesEveryNameItsReadersUse) {
   write_comparison_file(directory / "comparison.h5", run_case, synthetic_results());
   h5::InputFile file(directory / "comparison.h5");
 
-  for (const char* attribute : {"case", "dimension", "box_side", "dominant_state",
+  for (const char* attribute : {"case", "dimension", "box_side", "final_state", "state_sequence",
                                 "particles", "packing_fraction", "restitution", "phi"})
     EXPECT_TRUE(file.has_attribute(attribute)) << attribute;
   const std::vector<std::pair<std::string, std::vector<std::string>>> datasets = {
       {"classification", {"tau", "time", "granular_temperature", "state", "density_enhancement",
                           "longitudinal_enhancement", "shear_enhancement", "band_fraction",
-                          "band_anisotropy", "shear_energy_fraction"}},
-      {"hydro_classification", {"tau", "state", "density_enhancement", "shear_enhancement"}},
+                          "band_anisotropy", "shear_energy_fraction", "persistent_state",
+                          "temperature_lines", "state_at_temperature", "tau_at_temperature"}},
+      {"hydro_classification", {"tau", "state", "persistent_state", "density_enhancement",
+                                "shear_enhancement", "density_growth", "longitudinal_growth",
+                                "shear_growth", "state_at_temperature"}},
       {"structure_factor/particles", {"tau", "harmonic", "wave_number", "density", "longitudinal",
                                       "transverse", "density_kmin", "longitudinal_kmin",
                                       "transverse_kmin"}},
@@ -123,7 +131,9 @@ TEST(ComparisonFile, WritesEveryNameItsReadersUse) {
     for (const auto& name : names) EXPECT_TRUE(file.exists(group + "/" + name)) << group << "/" << name;
   const std::vector<std::pair<std::string, std::vector<std::string>>> attributes = {
       {"classification", {"homogeneous_structure_factor", "rule", "cluster_threshold",
-                          "shear_threshold", "band_threshold", "dominant_state"}},
+                          "shear_threshold", "band_threshold", "persistence_decades",
+                          "state_sequence", "state_sequence_tau", "final_state", "transient"}},
+      {"hydro_classification", {"rule", "state_sequence", "final_state", "transient"}},
       {"clusters", {"contact_distance"}},
       {"clusters/0000", {"tau", "granular_temperature"}},
       {"kurtosis", {"maxwell_speed", "cooling_component"}},
@@ -139,18 +149,39 @@ TEST(ComparisonFile, WritesEveryNameItsReadersUse) {
 
 TEST(ComparisonFile, ValuesComeBackAsGiven) {
   const auto directory = fresh_directory();
-  const Case run_case = parse_case(small_case_text, "small.toml");
+  const Case run_case = parse_case(std::string(small_case_text) +
+                                       "[stability]\ntemperatures = [0.5, 0.2, 1e-3]\n",
+                                   "small.toml");
   write_comparison_file(directory / "comparison.h5", run_case, synthetic_results());
   h5::InputFile file(directory / "comparison.h5");
   EXPECT_EQ(file.read_string_attribute("case"), run_case.text);
-  EXPECT_EQ(file.read_string_attribute("dominant_state"), "SS");
+  EXPECT_EQ(file.read_string_attribute("final_state"), "SS");
+  EXPECT_EQ(file.read_string_attribute("state_sequence"), "HC>SS");
   EXPECT_EQ(file.read_integer_attribute("particles"), 400);
   EXPECT_DOUBLE_EQ(file.read_double_attribute("box_side"), run_case.box_side());
   const auto classification = file.open_group("classification");
   EXPECT_EQ(classification.read_doubles("tau"), (std::vector<double>{0.0, 1.0, 2.0}));
   EXPECT_EQ(classification.read_strings("state"), (std::vector<std::string>{"HC", "HC", "SS"}));
   EXPECT_EQ(classification.read_doubles("shear_enhancement"), (std::vector<double>{1.0, 3.0, 5.0}));
-  EXPECT_EQ(file.open_group("hydro_classification").read_string_attribute("dominant_state"), "HC");
+  EXPECT_EQ(classification.read_strings("persistent_state"),
+            (std::vector<std::string>{"HC", "HC", "SS"}));
+  EXPECT_EQ(classification.read_string_attribute("state_sequence"), "HC>SS");
+  EXPECT_EQ(classification.read_doubles_attribute("state_sequence_tau"),
+            (std::vector<double>{0.0, 2.0}));
+  EXPECT_EQ(classification.read_integer_attribute("transient"), 0);
+  EXPECT_EQ(classification.read_double_attribute("persistence_decades"), 0.0);
+  // The case's stability.temperatures against T_g = 1, 1/4, 1/9: T_g < 0.5 first at tau = 1
+  // (HC), < 0.2 at tau = 2 (SS), never below 1e-3.
+  EXPECT_EQ(classification.read_doubles("temperature_lines"),
+            (std::vector<double>{0.5, 0.2, 1e-3}));
+  EXPECT_EQ(classification.read_strings("state_at_temperature"),
+            (std::vector<std::string>{"HC", "SS", "none"}));
+  EXPECT_EQ(classification.read_doubles("tau_at_temperature"),
+            (std::vector<double>{1.0, 2.0, -1.0}));
+  const auto hydro = file.open_group("hydro_classification");
+  EXPECT_EQ(hydro.read_string_attribute("final_state"), "HC");
+  EXPECT_NE(hydro.read_string_attribute("rule").find("density_growth >= cluster_threshold"),
+            std::string::npos);
   // Spectra: samples x modes, row-major.
   const auto spectrum = file.open_group("structure_factor/particles");
   EXPECT_EQ(spectrum.shape("density"), (std::vector<hsize_t>{3, 3}));

@@ -225,10 +225,10 @@ TEST(SweepSeeds, BadSeedsAreAnInputErrorNamingTheKey) {
 }
 
 // The state probabilities of a grid point, against a count by hand.
-TEST(SweepSeeds, StateProbabilitiesCountTheFinishedRealisations) {
+TEST(SweepSeeds, StateProbabilitiesCountTheClassifiedRealisations) {
   const auto summary = state_probabilities({"HC", "CL", "none", "HC", "SB", "HC"});
   EXPECT_EQ(summary.realisations, 6u);
-  EXPECT_EQ(summary.finished, 5u);
+  EXPECT_EQ(summary.classified, 5u);
   EXPECT_DOUBLE_EQ(summary.probability[0], 3.0 / 5.0);  // HC
   EXPECT_DOUBLE_EQ(summary.probability[1], 1.0 / 5.0);  // CL
   EXPECT_DOUBLE_EQ(summary.probability[2], 0.0);        // SS
@@ -236,7 +236,7 @@ TEST(SweepSeeds, StateProbabilitiesCountTheFinishedRealisations) {
   EXPECT_EQ(summary.most_probable, "HC");
   EXPECT_EQ(state_probabilities({"SS", "CL"}).most_probable, "CL");  // a tie: the earlier
   const auto none = state_probabilities({"none", "none"});
-  EXPECT_EQ(none.finished, 0u);
+  EXPECT_EQ(none.classified, 0u);
   EXPECT_EQ(none.most_probable, "none");
   EXPECT_DOUBLE_EQ(none.probability[0], 0.0);
 }

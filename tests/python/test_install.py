@@ -46,13 +46,13 @@ def test_install_puts_binary_scripts_package_and_citation_under_the_prefix(prefi
 
 def test_the_installed_package_imports_with_pythonpath(prefix, compare_run, tmp_path):
     code = ("import freecool; r = freecool.load(%r); print(freecool.__file__); "
-            "print(r.comparison.dominant_state, r.particles.timeseries['granular_temperature'][0])" % str(compare_run.directory))
+            "print(r.comparison.final_state, r.particles.timeseries['granular_temperature'][0])" % str(compare_run.directory))
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=tmp_path,
                           env=clean_environment(PYTHONPATH=str(prefix / PYTHON_DIR)))
     assert done.returncode == 0, done.stderr
     location, summary = done.stdout.splitlines()
     assert Path(location).resolve().is_relative_to(prefix.resolve())
-    assert summary.split()[0] == compare_run.comparison.dominant_state
+    assert summary.split()[0] == compare_run.comparison.final_state
 
 
 def test_the_installed_binary_runs_the_installed_report_over_the_installed_package(prefix, tiny_case, tmp_path):

@@ -131,11 +131,15 @@ def test_comparison_gives_the_reports_classification(compare_run):
     comparison = compare_run.comparison
     classification = comparison.classification
     assert set(classification["state"]) <= STATES
-    assert comparison.dominant_state in STATES
+    assert comparison.final_state in STATES | {"none"}
+    assert set(classification["persistent_state"]) <= STATES | {"none"}
     with h5py.File(comparison.path, "r") as handle:
-        assert comparison.dominant_state == handle.attrs["dominant_state"]
+        assert comparison.final_state == handle.attrs["final_state"]
+        assert comparison.state_sequence == handle.attrs["state_sequence"]
         stored = [s.decode() if isinstance(s, bytes) else s for s in handle["classification/state"][()]]
     assert list(classification["state"]) == stored
+    assert comparison.state_sequence.split(">")[-1] == comparison.final_state
+    assert len(classification["state_at_temperature"]) == len(classification["temperature_lines"])
     # one classification per analysed particle snapshot
     np.testing.assert_allclose(classification["tau"], [s.tau for s in compare_run.particles.snapshots])
     assert comparison.box == compare_run.particles.box
@@ -150,7 +154,7 @@ def test_run_case_and_report(compare_run):
     assert compare_run.case["output"]["snapshots_tau"][0] == 0.0
     assert compare_run.report == compare_run.directory / "report" / "index.html"
     page = compare_run.report.read_text()
-    assert "Dominant state (particles): <b>%s</b>" % compare_run.comparison.dominant_state in page
+    assert "final state <b>%s</b>" % compare_run.comparison.final_state in page
     assert compare_run.hydro_initial["packing_fraction"].mean() == pytest.approx(0.05, rel=1e-10)
 
 

@@ -62,12 +62,14 @@ def test_sweep_runs_points_and_draws_the_phase_diagrams(tiny_case, tmp_path):
     assert len(sweep.point_names) == 2
     assert list(sweep.points.name) == sweep.point_names  # a dataset, also by attribute
     np.testing.assert_allclose(sorted(sweep.points["phi"]), [-1e-3, 0.0])
-    assert set(sweep.points["dominant_state"]) <= {"HC", "CL", "SS", "SB"}
+    assert set(sweep.points["final_state"]) <= {"HC", "CL", "SS", "SB", "none"}
     assert sweep.case["restitution"] == [0.8]  # the sweep file
     for name in sweep.point_names:
         point = run.points[name]
         assert point.comparison is not None and point.hydro is None
-        assert point.comparison.dominant_state == sweep.points["dominant_state"][sweep.point_names.index(name)]
+        index = sweep.point_names.index(name)
+        assert point.comparison.final_state == sweep.points["final_state"][index]
+        assert point.comparison.state_sequence == sweep.points["state_sequence"][index]
         np.testing.assert_allclose(sweep.point(name)["tau"], point.comparison.classification["tau"])
     assert "r_phi" in sweep.lines.groups
     assert list(sweep.grid["realisations"]) == [1, 1]  # one seed per grid point
