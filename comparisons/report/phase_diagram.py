@@ -1,15 +1,22 @@
 #!/usr/bin/python3
 """The reference paper's two phase diagrams from a `freecool sweep` (OUT/sweep.h5):
-  (1) r-phi plane: each point marked by its dominant state (HC, CL, SS, SB; with several seeds
-      per grid point, the most probable state and its probability), with the transition
-      lines phi_c = Gamma*_c(r) T_g for the sweep's temperatures (paper fig. "phase");
+  (1) r-phi plane: each point marked by its final persistent state (HC, CL, SS, SB; with
+      several seeds per grid point, the most probable one and its probability), a point whose
+      states went through a transient structure (e.g. HC>CL>HC) ringed and labelled with its
+      sequence, with the transition lines phi_c = Gamma*_c(r) T_g for the sweep's temperatures
+      (paper fig. "phase"); and one panel per temperature line with the state of each point
+      when its T_g first fell below that line, beside that line alone;
   (2) r-Gamma* plane: the invariant lines Gamma*_c(r) for each given r_c (paper fig. "phase2"),
-      with every point's path Gamma*(t) = phi / T_g(t) coloured by its state at that time.
-Writes OUT/phase_diagram_r_phi.png, OUT/phase_diagram_r_gamma.png and OUT/phase_diagram.html
-(figures embedded, readable offline). Reads the files with the freecool Python package.
+      with every point's path Gamma*(t) = phi / T_g(t) coloured by its persistent state.
+States and their persistence: comparisons/state_history.hpp. Writes phase_diagram_r_phi.png,
+phase_diagram_temperatures.png, phase_diagram_r_gamma.png, sweep_cooling_kurtosis.png and
+phase_diagram.html (figures embedded, readable offline) beside the sweep file. Reads the files
+with the freecool Python package.
 
-Usage: PYTHON phase_diagram.py OUT   (with the freecool package importable: `freecool sweep`
-runs it so; by hand, PYTHONPATH=python/ from the source tree, or an installed freecool)
+Usage: PYTHON phase_diagram.py OUT [SWEEP_FILE]   (SWEEP_FILE: default OUT/sweep.h5, e.g. a
+reclassification written by `freecool sweep --collect --result FILE`; with the freecool
+package importable: `freecool sweep` runs it so; by hand, PYTHONPATH=python/ from the source
+tree, or an installed freecool)
 """
 import html
 import os
@@ -33,21 +40,40 @@ def save(fig, path):
 
 
 def diagram_states(sweep):
-    """(r, phi, state, label) of each marker: every point, or with several seeds per grid point
-    each grid point with its most probable state and that state's probability."""
+    """(r, phi, state, label, transient) of each marker: every point with its final state (and
+    its sequence when it had a transient), or with several seeds per grid point each grid point
+    with its most probable final state, that state's probability and the fraction of
+    realisations with a transient."""
     if "grid" in sweep and np.max(np.asarray(sweep["grid"]["realisations"])) > 1:
         grid = sweep["grid"]
         states = strings(grid["most_probable_state"])
+        transient = np.asarray(grid["transient_fraction"])
         labels = ["%s %.2g" % (s, grid["probability_" + s][i]) if s != "none" else s for i, s in enumerate(states)]
-        return np.asarray(grid["restitution"]), np.asarray(grid["phi"]), states, labels
+        labels = [label + (", transient %.2g" % t if t > 0 else "") for label, t in zip(labels, transient)]
+        return np.asarray(grid["restitution"]), np.asarray(grid["phi"]), states, labels, transient > 0
     points = sweep["points"]
-    states = strings(points["dominant_state"])
-    return np.asarray(points["restitution"]), np.asarray(points["phi"]), states, states
+    states = strings(points["final_state"])
+    transient = np.asarray(points["transient"]) > 0
+    labels = [q if t else "" for q, t in zip(strings(points["state_sequence"]), transient)]
+    return np.asarray(points["restitution"]), np.asarray(points["phi"]), states, labels, transient
 
 
-def r_phi_diagram(sweep, out_dir):
-    r, phi, states, labels = diagram_states(sweep)
-    fig, ax = plt.subplots(figsize=(7, 5))
+def temperature_states(sweep, line):
+    """(r, phi, state) of each marker at temperature line `line`: the state of every point when
+    its T_g first fell below the line ("none": not reached), or the most probable over seeds."""
+    if "grid" in sweep and np.max(np.asarray(sweep["grid"]["realisations"])) > 1:
+        grid = sweep["grid"]
+        at = grid["at_temperature/%02d" % line]
+        return np.asarray(grid["restitution"]), np.asarray(grid["phi"]), strings(at["most_probable_state"])
+    points = sweep["points"]
+    states = []
+    for name in strings(points["name"]):
+        group = points.groups.get(name)
+        states.append(strings(group["state_at_temperature"])[line] if group is not None else "none")
+    return np.asarray(points["restitution"]), np.asarray(points["phi"]), states
+
+
+def draw_lines(ax, sweep, rows):
     lines = sweep["lines/r_phi"]
     temperatures = np.asarray(sweep["lines/temperatures"])
     for sign in ("shoulder", "well"):
@@ -56,23 +82,60 @@ def r_phi_diagram(sweep, out_dir):
         g = lines[sign]
         rr = np.asarray(g["restitution"])
         phis = np.asarray(g["phi"])
-        for row, temperature in enumerate(temperatures):
-            label = r"$T_g = 10^{%d}$" % round(np.log10(temperature)) if sign == "shoulder" else None
+        for row in rows:
+            label = r"$T_g = 10^{%d}$" % round(np.log10(temperatures[row])) if sign == "shoulder" else None
             keep = np.abs(phis[row]) >= PHI_CUTOFF
             ax.plot(phis[row][keep], rr[keep], color=LINE_COLOURS[row % len(LINE_COLOURS)], label=label)
+
+
+def draw_states(ax, r, phi, states, size=60):
     for state, (marker, colour) in STATE_STYLE.items():
         chosen = [i for i, s in enumerate(states) if s == state]
         if chosen:
-            ax.scatter(phi[chosen], r[chosen], marker=marker, c=colour, s=60, edgecolors="k", label=state, zorder=3)
-    for x, y, s in zip(phi, r, labels):
-        ax.annotate(s, (x, y), textcoords="offset points", xytext=(5, 4), fontsize=7)
+            edges = {} if marker == "x" else {"edgecolors": "k"}  # "x" has no face to edge
+            ax.scatter(phi[chosen], r[chosen], marker=marker, c=colour, s=size, label=state, zorder=3, **edges)
+
+
+def phi_axes(ax):
     ax.set_xscale("symlog", linthresh=PHI_CUTOFF)
     ax.axvline(0.0, color="k", lw=0.6)
     ax.set_xlabel(r"$\phi$ (step height / $T_0$; $<0$ well, $>0$ shoulder)")
     ax.set_ylabel(r"restitution $r$")
-    ax.set_title(r"r-$\phi$ phase diagram, lines $\phi_c = \Gamma^*_c T_g$ for $r_c$ = %.4g" % lines.attrs["critical_restitution"])
+
+
+def r_phi_diagram(sweep, out_dir):
+    r, phi, states, labels, transient = diagram_states(sweep)
+    fig, ax = plt.subplots(figsize=(7, 5))
+    draw_lines(ax, sweep, range(len(np.asarray(sweep["lines/temperatures"]))))
+    draw_states(ax, r, phi, states)
+    if np.any(transient):
+        ax.scatter(phi[transient], r[transient], marker="o", s=220, facecolors="none", edgecolors="#333333",
+                   linewidths=1.2, label="transient (e.g. HC>CL>HC)", zorder=2)
+    for x, y, s in zip(phi, r, labels):
+        if s:
+            ax.annotate(s, (x, y), textcoords="offset points", xytext=(5, 4), fontsize=7)
+    phi_axes(ax)
+    ax.set_title(r"r-$\phi$ phase diagram: final persistent states, lines $\phi_c = \Gamma^*_c T_g$ for $r_c$ = %.4g"
+                 % sweep["lines/r_phi"].attrs["critical_restitution"], fontsize=9)
     ax.legend(fontsize=8, loc="lower left")
     return save(fig, os.path.join(out_dir, "phase_diagram_r_phi.png"))
+
+
+def temperature_diagrams(sweep, out_dir):
+    """One r-phi panel per temperature line: the states when T_g first fell below it, beside
+    that line: the paper's diagram read at each of its times."""
+    temperatures = np.asarray(sweep["lines/temperatures"])
+    if len(temperatures) == 0:
+        return ""
+    fig, axes = plt.subplots(1, len(temperatures), figsize=(5 * len(temperatures), 4.5), squeeze=False, sharex=True, sharey=True)
+    for line, ax in enumerate(axes[0]):
+        r, phi, states = temperature_states(sweep, line)
+        draw_lines(ax, sweep, [line])
+        draw_states(ax, r, phi, states, size=45)
+        phi_axes(ax)
+        ax.set_title(r"state when $T_g$ first < %.3g (x: not reached)" % temperatures[line], fontsize=9)
+        ax.legend(fontsize=7, loc="lower left")
+    return save(fig, os.path.join(out_dir, "phase_diagram_temperatures.png"))
 
 
 def r_gamma_diagram(sweep, out_dir):
@@ -96,7 +159,7 @@ def r_gamma_diagram(sweep, out_dir):
             continue  # Gamma* = 0 at every time
         gamma = phi / np.maximum(np.asarray(g["granular_temperature"]), 1e-300)
         r = np.full_like(gamma, g.attrs["restitution"])
-        labels = strings(g["state"])
+        labels = strings(g["persistent_state"])
         ax.plot(r, gamma, color="#bbbbbb", lw=0.8, zorder=1)
         for state, (marker, colour) in STATE_STYLE.items():
             chosen = [i for i, s in enumerate(labels) if s == state]
@@ -108,7 +171,7 @@ def r_gamma_diagram(sweep, out_dir):
     ax.axhline(0.0, color="k", lw=0.6)
     ax.set_xlabel(r"restitution $r$")
     ax.set_ylabel(r"$\Gamma^* = \phi / T_g$")
-    ax.set_title(r"r-$\Gamma^*$ phase diagram: lines for given $r_c$, paths of the sweep points")
+    ax.set_title(r"r-$\Gamma^*$ phase diagram: lines for given $r_c$, paths of the sweep points (persistent states)", fontsize=9)
     ax.legend(fontsize=8)
     return save(fig, os.path.join(out_dir, "phase_diagram_r_gamma.png"))
 
@@ -117,7 +180,7 @@ def point_label(group):
     return r"r=%.3g, $\phi$=%.3g, $\omega$=%.3g" % (group.attrs["restitution"], group.attrs["phi"], group.attrs.get("width", 1.5))
 
 
-def overlays(sweep, out_dir):
+def overlays(sweep, out_dir, figure_dir):
     """T/T_Haff vs tau and kurtosis vs 1/Gamma of every point, overlaid like the paper's
     cooling (coolingAtt, cooling2and3d, denseCoolingW) and kurtosis (gammaKurtosisAtt/Rep) figures."""
     points = sweep["points"]
@@ -153,29 +216,50 @@ def overlays(sweep, out_dir):
     axes[1].set_ylabel(r"speed kurtosis $\mu_4/\mu_2^2$")
     for ax in axes:
         ax.legend(fontsize=7)
-    return save(fig, os.path.join(out_dir, "sweep_cooling_kurtosis.png"))
+    return save(fig, os.path.join(figure_dir, "sweep_cooling_kurtosis.png"))
 
 
-def main(out_dir):
-    sweep = freecool.read_result(os.path.join(out_dir, "sweep.h5"))
-    first = r_phi_diagram(sweep, out_dir)
-    second = r_gamma_diagram(sweep, out_dir)
-    third = overlays(sweep, out_dir)
+def points_table(sweep):
     points = sweep["points"]
-    rows = "".join("<tr><td>%s</td><td>%.4g</td><td>%.4g</td><td>%s</td></tr>" % (html.escape(n), r, p, s)
-                   for n, r, p, s in zip(strings(points["name"]), points["restitution"], points["phi"], strings(points["dominant_state"])))
+    temperatures = np.asarray(sweep["lines/temperatures"])
+    head = "".join("<th>T<sub>g</sub> &lt; %.3g</th>" % t for t in temperatures)
+    rows = []
+    for name, r, p, final, sequence in zip(strings(points["name"]), points["restitution"], points["phi"],
+                                           strings(points["final_state"]), strings(points["state_sequence"])):
+        group = points.groups.get(name)
+        at = strings(group["state_at_temperature"]) if group is not None else ["none"] * len(temperatures)
+        rows.append("<tr><td>%s</td><td>%.4g</td><td>%.4g</td><td>%s</td><td>%s</td>%s</tr>"
+                    % (html.escape(name), r, p, final, html.escape(sequence), "".join("<td>%s</td>" % s for s in at)))
+    return ("<table><tr><th>point</th><th>r</th><th>phi</th><th>final state</th><th>sequence</th>%s</tr>%s</table>"
+            % (head, "".join(rows)))
+
+
+def main(out_dir, sweep_file=None):
+    sweep_file = sweep_file or os.path.join(out_dir, "sweep.h5")
+    figure_dir = os.path.dirname(os.path.abspath(sweep_file))
+    sweep = freecool.read_result(sweep_file)
+    first = r_phi_diagram(sweep, figure_dir)
+    at_lines = temperature_diagrams(sweep, figure_dir)
+    second = r_gamma_diagram(sweep, figure_dir)
+    third = overlays(sweep, out_dir, figure_dir)
+    criteria = sweep["points"].attrs
     text = sweep.case_text
     page = ("<!DOCTYPE html><html><head><meta charset='utf-8'><title>freecool phase diagram</title><style>"
             "body{font-family:sans-serif;max-width:1000px;margin:auto}table{border-collapse:collapse}td,th{border:1px solid #bbb;padding:2px 6px}"
             "img{max-width:100%%}</style></head><body><h1>Phase diagrams</h1>"
-            "<p>State of a point: the most developed structure seen over its run: CL/SB (whichever has more samples) over SS over HC (comparisons/classification.hpp dominant_state); r_c of the r-phi lines: %s.</p>"
-            "%s%s<h2>Cooling and kurtosis of every point</h2>%s<h2>Points</h2><table><tr><th>point</th><th>r</th><th>phi</th><th>state</th></tr>%s</table>"
+            "<p>State of a point: its final persistent state, a state counting once it holds over consecutive samples spanning "
+            "&ge; %.3g decade of &tau; (comparisons/state_history.hpp); ringed: its sequence of persistent states went through a "
+            "structure it left again (a transient). Criteria: cluster threshold %.3g, shear threshold %.3g, band threshold %.3g, "
+            "modes |n| &le; %d. r_c of the r-phi lines: %s.</p>"
+            "%s<h2>The state at each temperature line</h2>%s%s<h2>Cooling and kurtosis of every point</h2>%s<h2>Points</h2>%s"
             "<h2>Sweep file</h2><pre>%s</pre></body></html>"
-            % (html.escape(str(sweep["lines/r_phi"].attrs.get("critical_restitution_source", ""))), first, second, third, rows, html.escape(text)))
-    write_page(os.path.join(out_dir, "phase_diagram.html"), page)
+            % (criteria["persistence_decades"], criteria["cluster_threshold"], criteria["shear_threshold"], criteria["band_threshold"],
+               criteria["modes"], html.escape(str(sweep["lines/r_phi"].attrs.get("critical_restitution_source", ""))),
+               first, at_lines, second, third, points_table(sweep), html.escape(text)))
+    write_page(os.path.join(figure_dir, "phase_diagram.html"), page)
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 2:
+    if len(sys.argv) not in (2, 3):
         sys.exit(__doc__)
-    main(sys.argv[1])
+    main(*sys.argv[1:])

@@ -35,6 +35,9 @@ add_test(NAME PointScheduler.OnTwoRanks
 # OpenMPI keeps allocations until exit; leak reports from it are not ours (as freecool_test).
 set_tests_properties(PointScheduler.OnTwoRanks PROPERTIES LABELS comparisons
                      ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+freecool_test(comparisons_reclassification_test
+  SOURCES reclassification_test.cpp
+  LIBS freecool_comparisons)
 freecool_test(comparisons_sweep_cluster_test
   SOURCES sweep_cluster_test.cpp
   LIBS freecool_comparisons)

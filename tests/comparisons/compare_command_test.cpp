@@ -190,7 +190,7 @@ critical_restitution = 0.97
 }
 
 struct SweepResult {
-  std::vector<std::string> dominant;
+  std::vector<std::string> final_state;
   std::vector<std::vector<std::string>> states;
 };
 
@@ -198,7 +198,7 @@ SweepResult read_sweep(const fs::path& file) {
   freecool::h5::InputFile sweep(file);
   const auto points = sweep.open_group("points");
   SweepResult result;
-  result.dominant = points.read_strings("dominant_state");
+  result.final_state = points.read_strings("final_state");
   for (const auto& name : points.read_strings("name"))
     result.states.push_back(points.open_group(name).read_strings("state"));
   return result;
@@ -217,7 +217,7 @@ TEST(SweepCommand, KilledSweepResumesAndTwoRanksGiveTheSameDiagram) {
             0)
       << read_text(directory / "one.log");
   const auto reference = read_sweep(directory / "one" / "sweep.h5");
-  ASSERT_EQ(reference.dominant.size(), 4u);
+  ASSERT_EQ(reference.final_state.size(), 4u);
   EXPECT_TRUE(fs::exists(directory / "one" / "phase_diagram.html"));
   EXPECT_TRUE(fs::exists(directory / "one" / "phase_diagram_r_phi.png"));
   EXPECT_TRUE(fs::exists(directory / "one" / "phase_diagram_r_gamma.png"));
@@ -267,7 +267,7 @@ TEST(SweepCommand, KilledSweepResumesAndTwoRanksGiveTheSameDiagram) {
   EXPECT_NE(log.find("on 2 rank(s)"), std::string::npos) << log;
   for (const auto& [file, time] : kept) EXPECT_EQ(fs::last_write_time(file), time) << file;
   const auto resumed = read_sweep(killed / "sweep.h5");
-  EXPECT_EQ(resumed.dominant, reference.dominant);
+  EXPECT_EQ(resumed.final_state, reference.final_state);
   EXPECT_EQ(resumed.states, reference.states);
 
   // A fresh two-rank sweep gives the same diagram as one rank.
@@ -277,7 +277,7 @@ TEST(SweepCommand, KilledSweepResumesAndTwoRanksGiveTheSameDiagram) {
             0)
       << read_text(directory / "two.log");
   const auto two = read_sweep(directory / "two" / "sweep.h5");
-  EXPECT_EQ(two.dominant, reference.dominant);
+  EXPECT_EQ(two.final_state, reference.final_state);
   EXPECT_EQ(two.states, reference.states);
   fs::remove_all(directory);
 }
@@ -418,7 +418,7 @@ cells = 64
   struct Expectation {
     const char* name;
     std::string overrides;
-    const char* dominant;
+    const char* final_state;
   };
   for (const auto& expected :
        {Expectation{"hc", "--set system.restitution=0.99 --set potential.phi=1e-5", "HC"},
@@ -430,7 +430,7 @@ cells = 64
                                 (directory / "log.txt").string() + " 2>&1";
     ASSERT_EQ(shell(command), 0) << read_text(directory / "log.txt");
     freecool::h5::InputFile comparison(out / "comparison.h5");
-    EXPECT_EQ(comparison.read_string_attribute("dominant_state"), expected.dominant)
+    EXPECT_EQ(comparison.read_string_attribute("final_state"), expected.final_state)
         << expected.name << "\n" << read_text(directory / "log.txt");
     const auto states = comparison.open_group("classification").read_strings("state");
     EXPECT_EQ(states.front(), "HC") << expected.name;  // both start homogeneous

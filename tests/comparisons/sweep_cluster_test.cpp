@@ -65,7 +65,7 @@ std::string sweep_datasets(const fs::path& file) {
        {"restitution", "phi", "width", "packing_fraction", "particles", "dimension", "finished"})
     doubles(points, name);
   for (const char* name : {"seed", "grid_index"}) integers(points, name);
-  for (const char* name : {"name", "dominant_state"}) strings(points, name);
+  for (const char* name : {"name", "final_state", "state_sequence"}) strings(points, name);
   for (const auto& name : points.read_strings("name")) {
     const auto point = points.open_group(name);
     text << name << "\n";
@@ -73,6 +73,8 @@ std::string sweep_datasets(const fs::path& file) {
                                "shear_enhancement", "band_fraction", "band_anisotropy"})
       doubles(point, series);
     strings(point, "state");
+    strings(point, "persistent_state");
+    strings(point, "state_at_temperature");
   }
   const auto grid = sweep.open_group("grid");
   for (const char* name : {"restitution", "phi", "probability_HC", "probability_CL",
@@ -80,6 +82,8 @@ std::string sweep_datasets(const fs::path& file) {
     doubles(grid, name);
   for (const char* name : {"realisations", "finished"}) integers(grid, name);
   strings(grid, "most_probable_state");
+  for (const auto& line : grid.open_group("at_temperature").children())
+    strings(grid.open_group("at_temperature/" + line), "most_probable_state");
   doubles(sweep.open_group("lines/r_phi/well"), "phi");
   return text.str();
 }
@@ -142,7 +146,7 @@ TEST(SweepCluster, PointTasksInAnyOrderGiveTheSameSweepAndDiagramsAsTwoRanks) {
 }
 
 // /grid: each grid point's probabilities are the fractions of its realisations (the /points
-// with its grid_index) in each dominant state, counted here by hand. Strongly inelastic
+// with its grid_index) in each final persistent state, counted here by hand. Strongly inelastic
 // gases (r = 0.3, 0.6) of 400 disks to tau = 10 end in different states from seed to seed.
 TEST(SweepCluster, GridStateProbabilitiesCountTheRealisations) {
   const auto directory = freecool::testing::scratch_directory("freecool_sweep_seeds");
@@ -155,9 +159,9 @@ TEST(SweepCluster, GridStateProbabilitiesCountTheRealisations) {
   ASSERT_EQ(result.status, 0) << result.output;
   freecool::h5::InputFile file(directory / "out" / "sweep.h5");
   const auto points = file.open_group("points"), grid = file.open_group("grid");
-  const auto dominant = points.read_strings("dominant_state");
+  const auto final_state = points.read_strings("final_state");
   const auto grid_index = points.read_integers("grid_index");
-  ASSERT_EQ(dominant.size(), 8u);
+  ASSERT_EQ(final_state.size(), 8u);
   EXPECT_EQ(points.read_integers("seed"), (std::vector<std::int64_t>{1, 2, 3, 4, 1, 2, 3, 4}));
   EXPECT_EQ(grid.read_integers("realisations"), (std::vector<std::int64_t>{4, 4}));
   EXPECT_EQ(grid.read_integers("finished"), (std::vector<std::int64_t>{4, 4}));
@@ -166,13 +170,15 @@ TEST(SweepCluster, GridStateProbabilitiesCountTheRealisations) {
     const auto probability = grid.read_doubles(std::string("probability_") + state);
     ASSERT_EQ(probability.size(), 2u);
     for (std::size_t g = 0; g < 2; ++g) {
-      int count = 0, realisations = 0;
-      for (std::size_t p = 0; p < dominant.size(); ++p)
+      int count = 0, classified = 0;
+      for (std::size_t p = 0; p < final_state.size(); ++p)
         if (grid_index[p] == std::int64_t(g)) {
-          ++realisations;
-          count += dominant[p] == state;
+          classified += final_state[p] != "none";
+          count += final_state[p] == state;
         }
-      EXPECT_EQ(probability[g], double(count) / realisations) << state << " grid point " << g;
+      ASSERT_GT(classified, 0) << "grid point " << g;
+      EXPECT_EQ(grid.read_integers("classified")[g], classified);
+      EXPECT_EQ(probability[g], double(count) / classified) << state << " grid point " << g;
       mixed += probability[g] > 0.0 && probability[g] < 1.0;
     }
   }

@@ -36,7 +36,7 @@ def clean_environment(**extra):
 
 def test_install_puts_binary_scripts_package_and_citation_under_the_prefix(prefix):
     assert os.access(prefix / "bin" / "freecool", os.X_OK)
-    for script in ("make_report.py", "phase_diagram.py", "report_common.py"):
+    for script in ("make_report.py", "phase_diagram.py", "report_common.py", "classification_robustness.py"):
         assert (prefix / "share" / "freecool" / "report" / script).is_file()
     package = prefix / PYTHON_DIR / "freecool"
     assert sorted(p.name for p in package.glob("*.py")) == sorted(p.name for p in (SOURCE_DIR / "python" / "freecool").glob("*.py"))
