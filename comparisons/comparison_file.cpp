@@ -6,39 +6,12 @@
 #include <cstdint>
 #include <string>
 
+#include "comparisons/state_history_file.hpp"
 #include "core/h5.hpp"
 
 namespace freecool::comparisons {
 
 namespace {
-
-// The persistent states, their sequence and the states at the T_g lines (state_history.hpp).
-void write_history(h5::Group& group, const std::vector<SampleAnalysis>& samples,
-                   const StateHistory& history, double persistence_decades,
-                   const std::vector<double>& temperatures) {
-  std::vector<double> tau, temperature;
-  std::vector<std::string> persistent;
-  for (std::size_t i = 0; i < samples.size(); ++i) {
-    tau.push_back(samples[i].tau);
-    temperature.push_back(samples[i].granular_temperature);
-    persistent.push_back(persistent_label(history.persistent.at(i)));
-  }
-  group.write("persistent_state", persistent);
-  std::vector<double> crossing_tau;
-  std::vector<std::string> crossing_state;
-  for (const auto& c : states_at_temperatures(tau, temperature, history, temperatures)) {
-    crossing_tau.push_back(c.tau);
-    crossing_state.push_back(persistent_label(c.state));
-  }
-  group.write("temperature_lines", temperatures);
-  group.write("state_at_temperature", crossing_state);
-  group.write("tau_at_temperature", crossing_tau);
-  group.attribute("persistence_decades", persistence_decades);
-  group.attribute("state_sequence", history.sequence_text());
-  group.attribute("state_sequence_tau", history.sequence_tau);
-  group.attribute("final_state", persistent_label(history.final_state));
-  group.attribute("transient", history.transient() ? 1 : 0);
-}
 
 void write_samples(h5::Group group, const std::vector<SampleAnalysis>& samples,
                    const StateHistory& history, const ClassificationCriteria& criteria,
@@ -91,7 +64,9 @@ void write_samples(h5::Group group, const std::vector<SampleAnalysis>& samples,
                           " >= shear_threshold: SS; else HC (comparisons/classification.hpp)" +
                           (hydro ? "; *_growth = *_enhancement / its value at the first sample"
                                  : ""));
-  write_history(group, samples, history, criteria.persistence_decades, temperatures);
+  write_state_history(group, history,
+                      states_at_temperatures(tau, temperature, history, temperatures),
+                      criteria.persistence_decades);
 }
 
 void write_spectra(h5::Group group, const std::vector<SampleAnalysis>& samples) {

@@ -7,6 +7,7 @@
 #include "comparisons/classification.hpp"
 #include "comparisons/reclassification.hpp"
 #include "comparisons/state_history.hpp"
+#include "comparisons/state_history_file.hpp"
 #include "core/h5.hpp"
 #include "stability/linear.hpp"
 #include "stability/lines.hpp"
@@ -61,11 +62,10 @@ PointSummary collect_point(h5::Group& points_group, const SweepSpec& spec, const
   const auto history = state_history(samples.tau, samples.states, criteria.persistence_decades);
   const auto crossings = states_at_temperatures(samples.tau, samples.granular_temperature, history,
                                                 spec.temperatures);
-  std::vector<std::string> states, persistent;
+  std::vector<std::string> states;
   std::vector<double> density, shear, band, anisotropy;
   for (std::size_t i = 0; i < samples.states.size(); ++i) {
     states.push_back(state_label(samples.states[i]));
-    persistent.push_back(persistent_label(history.persistent[i]));
     density.push_back(samples.measures[i].density_enhancement);
     shear.push_back(samples.measures[i].shear_enhancement);
     band.push_back(samples.measures[i].band_fraction);
@@ -73,30 +73,20 @@ PointSummary collect_point(h5::Group& points_group, const SweepSpec& spec, const
   }
   PointSummary summary{true, history.transient(), persistent_label(history.final_state),
                        history.sequence_text(), {}};
-  std::vector<double> crossing_tau;
-  for (const auto& c : crossings) {
-    summary.at_temperature.push_back(persistent_label(c.state));
-    crossing_tau.push_back(c.tau);
-  }
+  for (const auto& c : crossings) summary.at_temperature.push_back(persistent_label(c.state));
   auto g = points_group.create_group(point.name);
   g.write("tau", samples.tau);
   g.write("granular_temperature", samples.granular_temperature);
   g.write("state", states);
-  g.write("persistent_state", persistent);
   g.write("density_enhancement", density);
   g.write("shear_enhancement", shear);
   g.write("band_fraction", band);
   g.write("band_anisotropy", anisotropy);
-  g.write("state_at_temperature", summary.at_temperature);
-  g.write("tau_at_temperature", crossing_tau);
+  write_state_history(g, history, crossings, criteria.persistence_decades);
   g.attribute("restitution", point.restitution);
   g.attribute("phi", point.phi);
   g.attribute("width", point.width);
   g.attribute("seed", std::int64_t(point.seed));
-  g.attribute("state_sequence", summary.sequence);
-  g.attribute("state_sequence_tau", history.sequence_tau);
-  g.attribute("final_state", summary.final_state);
-  g.attribute("transient", summary.transient ? 1 : 0);
   return summary;
 }
 

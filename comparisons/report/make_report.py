@@ -249,8 +249,9 @@ def main(run_dir):
                        data(classification, "density_enhancement"), data(classification, "shear_enhancement"),
                        data(classification, "band_anisotropy"), data(classification, "shear_energy_fraction")))
     lines = "; ".join("T<sub>g</sub> &lt; %.3g: %s" % (t, s) + (" (&tau; = %.3g)" % tau if tau >= 0 else " (not reached)")
-                      for t, s, tau in zip(data(classification, "temperature_lines"), strings(data(classification, "state_at_temperature")),
-                                           data(classification, "tau_at_temperature")))
+                      for t, s, tau in zip(data(classification, "temperature_lines/granular_temperature"),
+                                           strings(data(classification, "temperature_lines/state")),
+                                           data(classification, "temperature_lines/crossing_tau")))
 
     body = ["<h1>freecool compare: %s</h1>" % html.escape(os.path.basename(os.path.abspath(run_dir))),
             "<p>States (particles, each holding over &ge; %.3g decade of &tau;): <b>%s</b>, final state <b>%s</b>; at the T<sub>g</sub> lines: %s. "

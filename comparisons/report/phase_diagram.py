@@ -69,7 +69,7 @@ def temperature_states(sweep, line):
     states = []
     for name in strings(points["name"]):
         group = points.groups.get(name)
-        states.append(strings(group["state_at_temperature"])[line] if group is not None else "none")
+        states.append(strings(group["temperature_lines/state"])[line] if group is not None else "none")
     return np.asarray(points["restitution"]), np.asarray(points["phi"]), states
 
 
@@ -227,7 +227,7 @@ def points_table(sweep):
     for name, r, p, final, sequence in zip(strings(points["name"]), points["restitution"], points["phi"],
                                            strings(points["final_state"]), strings(points["state_sequence"])):
         group = points.groups.get(name)
-        at = strings(group["state_at_temperature"]) if group is not None else ["none"] * len(temperatures)
+        at = strings(group["temperature_lines/state"]) if group is not None else ["none"] * len(temperatures)
         rows.append("<tr><td>%s</td><td>%.4g</td><td>%.4g</td><td>%s</td><td>%s</td>%s</tr>"
                     % (html.escape(name), r, p, final, html.escape(sequence), "".join("<td>%s</td>" % s for s in at)))
     return ("<table><tr><th>point</th><th>r</th><th>phi</th><th>final state</th><th>sequence</th>%s</tr>%s</table>"

@@ -110,10 +110,12 @@ TEST(ComparisonFile, WritesEveryNameItsReadersUse) {
       {"classification", {"tau", "time", "granular_temperature", "state", "density_enhancement",
                           "longitudinal_enhancement", "shear_enhancement", "band_fraction",
                           "band_anisotropy", "shear_energy_fraction", "persistent_state",
-                          "temperature_lines", "state_at_temperature", "tau_at_temperature"}},
+                          "sequence/state", "sequence/start_tau",
+                          "temperature_lines/granular_temperature", "temperature_lines/state",
+                          "temperature_lines/crossing_tau"}},
       {"hydro_classification", {"tau", "state", "persistent_state", "density_enhancement",
                                 "shear_enhancement", "density_growth", "longitudinal_growth",
-                                "shear_growth", "state_at_temperature"}},
+                                "shear_growth", "temperature_lines/state"}},
       {"structure_factor/particles", {"tau", "harmonic", "wave_number", "density", "longitudinal",
                                       "transverse", "density_kmin", "longitudinal_kmin",
                                       "transverse_kmin"}},
@@ -132,7 +134,7 @@ TEST(ComparisonFile, WritesEveryNameItsReadersUse) {
   const std::vector<std::pair<std::string, std::vector<std::string>>> attributes = {
       {"classification", {"homogeneous_structure_factor", "rule", "cluster_threshold",
                           "shear_threshold", "band_threshold", "persistence_decades",
-                          "state_sequence", "state_sequence_tau", "final_state", "transient"}},
+                          "state_sequence", "final_state", "transient"}},
       {"hydro_classification", {"rule", "state_sequence", "final_state", "transient"}},
       {"clusters", {"contact_distance"}},
       {"clusters/0000", {"tau", "granular_temperature"}},
@@ -166,18 +168,16 @@ TEST(ComparisonFile, ValuesComeBackAsGiven) {
   EXPECT_EQ(classification.read_strings("persistent_state"),
             (std::vector<std::string>{"HC", "HC", "SS"}));
   EXPECT_EQ(classification.read_string_attribute("state_sequence"), "HC>SS");
-  EXPECT_EQ(classification.read_doubles_attribute("state_sequence_tau"),
-            (std::vector<double>{0.0, 2.0}));
+  EXPECT_EQ(classification.read_strings("sequence/state"), (std::vector<std::string>{"HC", "SS"}));
+  EXPECT_EQ(classification.read_doubles("sequence/start_tau"), (std::vector<double>{0.0, 2.0}));
   EXPECT_EQ(classification.read_integer_attribute("transient"), 0);
   EXPECT_EQ(classification.read_double_attribute("persistence_decades"), 0.0);
   // The case's stability.temperatures against T_g = 1, 1/4, 1/9: T_g < 0.5 first at tau = 1
   // (HC), < 0.2 at tau = 2 (SS), never below 1e-3.
-  EXPECT_EQ(classification.read_doubles("temperature_lines"),
-            (std::vector<double>{0.5, 0.2, 1e-3}));
-  EXPECT_EQ(classification.read_strings("state_at_temperature"),
-            (std::vector<std::string>{"HC", "SS", "none"}));
-  EXPECT_EQ(classification.read_doubles("tau_at_temperature"),
-            (std::vector<double>{1.0, 2.0, -1.0}));
+  const auto lines = classification.open_group("temperature_lines");
+  EXPECT_EQ(lines.read_doubles("granular_temperature"), (std::vector<double>{0.5, 0.2, 1e-3}));
+  EXPECT_EQ(lines.read_strings("state"), (std::vector<std::string>{"HC", "SS", "none"}));
+  EXPECT_EQ(lines.read_doubles("crossing_tau"), (std::vector<double>{1.0, 2.0, -1.0}));
   const auto hydro = file.open_group("hydro_classification");
   EXPECT_EQ(hydro.read_string_attribute("final_state"), "HC");
   EXPECT_NE(hydro.read_string_attribute("rule").find("density_growth >= cluster_threshold"),

@@ -74,7 +74,7 @@ std::string sweep_datasets(const fs::path& file) {
       doubles(point, series);
     strings(point, "state");
     strings(point, "persistent_state");
-    strings(point, "state_at_temperature");
+    strings(point.open_group("temperature_lines"), "state");
   }
   const auto grid = sweep.open_group("grid");
   for (const char* name : {"restitution", "phi", "probability_HC", "probability_CL",

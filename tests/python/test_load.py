@@ -139,7 +139,9 @@ def test_comparison_gives_the_reports_classification(compare_run):
         stored = [s.decode() if isinstance(s, bytes) else s for s in handle["classification/state"][()]]
     assert list(classification["state"]) == stored
     assert comparison.state_sequence.split(">")[-1] == comparison.final_state
-    assert len(classification["state_at_temperature"]) == len(classification["temperature_lines"])
+    lines = classification["temperature_lines"]
+    assert len(lines["state"]) == len(lines["granular_temperature"]) == len(lines["crossing_tau"])
+    assert list(classification["sequence/state"])[-1:] == ([comparison.final_state] if comparison.final_state != "none" else [])
     # one classification per analysed particle snapshot
     np.testing.assert_allclose(classification["tau"], [s.tau for s in compare_run.particles.snapshots])
     assert comparison.box == compare_run.particles.box
