@@ -57,6 +57,10 @@ std::string point_needs(const comparisons::SweepSpec& spec, const comparisons::S
 void run(const Options& options) {
   if (options.list + options.point.has_value() + options.collect > 1)
     throw InputError("--list, --point and --collect exclude each other: give one");
+  if (!options.result_file.empty() && (options.list || options.point))
+    throw InputError(fmt::format("--result {}: names where a collection writes sweep.h5; "
+                                 "allowed without --list and --point only",
+                                 options.result_file));
   const auto spec = comparisons::load_sweep(options.sweep_file, options.quick);
   if (options.list) {
     fmt::print("{}", comparisons::list_points(spec, [&](const comparisons::SweepPoint& p) {

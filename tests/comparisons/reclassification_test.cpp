@@ -193,4 +193,8 @@ TEST_F(Reclassification, OutOfRangeCriteriaExitTwoNamingTheOption) {
     EXPECT_NE(result.output.find(option), std::string::npos) << result.output;
   }
   EXPECT_FALSE(fs::exists(directory_ / "bad" / "sweep.h5"));
+  const auto listed = run_freecool("sweep " + sweep() + " --list --result " +
+                                   (directory_ / "bad" / "sweep.h5").string());
+  EXPECT_EQ(listed.status, 2) << listed.output;
+  EXPECT_NE(listed.output.find("--result"), std::string::npos) << listed.output;
 }
