@@ -14,7 +14,8 @@ such distance. 0: nothing changed; 1: every change sits next to a reference regi
 state (a boundary moved by at most one step); "new" when the reference has that state nowhere.
 Grid points without a state on either side ("none": unfinished, not yet persisted, or the T_g
 line not reached) are counted apart. Reported for the final persistent state and for the state
-at each temperature line.
+at each temperature line, with the four states and again with CL and SB as one class (the band
+criterion splits density structure; the other boundaries are the paper's).
 
 Usage: PYTHON classification_robustness.py SWEEP.toml OUT WORK [--quick]
 Writes WORK/robustness.txt (the table it prints) and WORK/<variant>/sweep.h5. The freecool
@@ -90,6 +91,23 @@ def collect(sweep, out, work, name, criteria, quick):
     return result
 
 
+def merged(states):
+    """CL and SB as one class, density structure: the band criterion splits it, the boundaries
+    between structure, shear and homogeneous cooling are the paper's."""
+    return {view: ["CL/SB" if s in ("CL", "SB") else s for s in labels] for view, labels in states.items()}
+
+
+def table(reference, variants, coordinates):
+    lines = ["%-18s %s" % ("variant", "  ".join("%-16s" % view for view in reference))]
+    for name, states in variants:
+        cells = []
+        for view in reference:
+            changed, unclassified, shift = boundary_shift(reference[view], states[view], coordinates)
+            cells.append("%-16s" % ("%d / %s%s" % (changed, text_of_shift(shift), " +%d" % unclassified if unclassified else "")))
+        lines.append("%-18s %s" % (name, "  ".join(cells)))
+    return lines
+
+
 def text_of_shift(shift):
     return "new" if math.isinf(shift) else "%d" % shift
 
@@ -97,16 +115,13 @@ def text_of_shift(shift):
 def main(sweep, out, work, quick=False):
     os.makedirs(work, exist_ok=True)
     coordinates, reference = grid_states(collect(sweep, out, work, "reference", {}, quick))
+    variants = [(name, grid_states(collect(sweep, out, work, name, criteria, quick))[1]) for name, criteria in VARIANTS]
     lines = ["criteria against the defaults (%s); per view: changed grid points / boundary shift in grid steps "
              "(+n: n grid points gained or lost a state)" % ", ".join("--%s %s" % kv for kv in DEFAULTS.items()),
-             "%-18s %s" % ("variant", "  ".join("%-16s" % view for view in reference))]
-    for name, criteria in VARIANTS:
-        _, states = grid_states(collect(sweep, out, work, name, criteria, quick))
-        cells = []
-        for view in reference:
-            changed, unclassified, shift = boundary_shift(reference[view], states[view], coordinates)
-            cells.append("%-16s" % ("%d / %s%s" % (changed, text_of_shift(shift), " +%d" % unclassified if unclassified else "")))
-        lines.append("%-18s %s" % (name, "  ".join(cells)))
+             "states HC, SS, CL, SB:"]
+    lines += table(reference, variants, coordinates)
+    lines += ["", "CL and SB as one class (density structure):"]
+    lines += table(merged(reference), [(name, merged(states)) for name, states in variants], coordinates)
     text = "\n".join(lines) + "\n"
     with open(os.path.join(work, "robustness.txt"), "w", encoding="utf-8") as handle:
         handle.write(text)

@@ -54,6 +54,10 @@ def test_new_states_and_missing_states_are_told_apart():
     assert math.isinf(shift)  # SS is nowhere in the reference
 
 
+def test_merged_classes():
+    assert robustness.merged({"final": ["CL", "SB", "SS", "HC", "none"]}) == {"final": ["CL/SB", "CL/SB", "SS", "HC", "none"]}
+
+
 def test_other_axes_are_separate_slices():
     grid = square_grid(1, 4, sizes=(6400, 25600))
     coordinates = robustness.grid_coordinates(grid)
@@ -80,7 +84,11 @@ def test_the_script_on_a_finished_sweep(tiny_case, tmp_path):
     own = (out / "sweep.h5").read_bytes()
     robustness.main(str(sweep_file), str(out), str(tmp_path / "work"))
     table = (tmp_path / "work" / "robustness.txt").read_text().splitlines()
-    assert [line.split()[0] + " " + line.split()[1] for line in table[2:]] == [name for name, _ in robustness.VARIANTS]
+    names = [name for name, _ in robustness.VARIANTS]
+    first = table[3:3 + len(names)]                      # after the legend, "states ..." and the header
+    second = table[6 + len(names):6 + 2 * len(names)]    # after a blank line, the merged table's two
+    for rows in (first, second):
+        assert [line.split()[0] + " " + line.split()[1] for line in rows] == names
     assert (out / "sweep.h5").read_bytes() == own  # the sweep is left as it was
     reference = freecool.read_result(tmp_path / "work" / "reference" / "sweep.h5")
     assert list(reference.grid["most_probable_state"]) == list(freecool.read_result(out / "sweep.h5").grid["most_probable_state"])
