@@ -113,7 +113,7 @@ def r_phi_diagram(sweep, out_dir):
                    linewidths=1.2, label="transient (e.g. HC>CL>HC)", zorder=2)
     for x, y, s in zip(phi, r, labels):
         if s:
-            ax.annotate(s, (x, y), textcoords="offset points", xytext=(5, 4), fontsize=7)
+            ax.annotate(s, (x, y), textcoords="offset points", xytext=(-12, -14), fontsize=6)
     phi_axes(ax)
     ax.set_title(r"r-$\phi$ phase diagram: final persistent states, lines $\phi_c = \Gamma^*_c T_g$ for $r_c$ = %.4g"
                  % sweep["lines/r_phi"].attrs["critical_restitution"], fontsize=9)
