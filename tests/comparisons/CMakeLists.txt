@@ -6,7 +6,7 @@
 # compare and sweep commands end to end.
 freecool_test(comparisons_analysis_test
   SOURCES coarse_grain_test.cpp structure_factor_test.cpp clusters_test.cpp
-          classification_test.cpp linear_prediction_test.cpp
+          classification_test.cpp state_history_test.cpp linear_prediction_test.cpp
   LIBS freecool_comparisons freecool_stability)
 freecool_test(comparisons_comparison_file_test
   SOURCES comparison_file_test.cpp cooling_comparison_test.cpp
@@ -35,6 +35,9 @@ add_test(NAME PointScheduler.OnTwoRanks
 # OpenMPI keeps allocations until exit; leak reports from it are not ours (as freecool_test).
 set_tests_properties(PointScheduler.OnTwoRanks PROPERTIES LABELS comparisons
                      ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+freecool_test(comparisons_reclassification_test
+  SOURCES reclassification_test.cpp
+  LIBS freecool_comparisons)
 freecool_test(comparisons_sweep_cluster_test
   SOURCES sweep_cluster_test.cpp
   LIBS freecool_comparisons)
