@@ -13,7 +13,7 @@ seeds=${2:-"1 2 3 4 5 6 7 8"}
 rungs=${3:-"collision_time:1e-2 collision_time:1e-3"}
 points=${4:-"r0.6-well r0.6-hard r0.6-shoulder r0.8-well"}
 root=$(cd "$(dirname "$0")/.." && pwd)
-probe=${FREECOOL_PROBE:-$root/build-native/tools/collapse_probe}
+probe=${FREECOOL_PROBE:-$root/build/tools/collapse_probe}
 mkdir -p "$out"
 for point in $points; do
   case $point in
