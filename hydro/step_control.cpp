@@ -219,16 +219,22 @@ void Stepper::reject(const Inspection& inspection) {
   check(TSSetTime(ts_, s.time), "TSSetTime");
   ++s.rejected;
   s.step_shrink *= 0.5;
-  if (s.step_shrink < std::ldexp(1.0, -30))
-    throw std::runtime_error(fmt::format(
-        "hydro: positivity lost at t = {:.6g} (tau = {:.6g}): even a step 2^-30 times the "
-        "CFL step makes the density or temperature non-positive, or drops one of them "
-        "tenfold in a cell (or nu >= {}); the run "
-        "stops ({} cells inadmissible after the last try{}). Try a smaller hydro.cfl, "
-        "more cells, or -hydro_limiter minmod.",
-        s.time, tau_of(run_case_, s.time), packing_fraction_limit,
-        inspection.inadmissible_cells,
-        inspection.inadmissible_stages ? ", and in its stages" : ""));
+  if (s.step_shrink < std::ldexp(1.0, -30)) fail(inspection);
+}
+
+void Stepper::fail(const Inspection& inspection) const {
+  const StepState& s = state_;
+  PetscReal densest_n = 0.0;
+  check(VecStrideMax(U_previous_, 0, nullptr, &densest_n), "VecStrideMax");
+  const double densest = densest_n * gas_.particle_volume();
+  throw std::runtime_error(fmt::format(
+      "hydro: positivity lost at t = {:.6g} (tau = {:.6g}): even a step 2^-30 times the "
+      "CFL step makes the density or temperature non-positive, or drops one of them "
+      "tenfold in a cell (or nu >= {}); the run stops ({} cells inadmissible after the last "
+      "try{}; the densest cell holds nu = {:.4f}). Try a smaller hydro.cfl, more cells, or "
+      "-hydro_limiter minmod.",
+      s.time, tau_of(run_case_, s.time), packing_fraction_limit, inspection.inadmissible_cells,
+      inspection.inadmissible_stages ? ", and in its stages" : "", densest));
 }
 
 Stepper::Step Stepper::advance(double t_limit, bool checkpoint_wanted) {

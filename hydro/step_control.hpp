@@ -94,6 +94,7 @@ class Stepper {
   void synchronise_internal_energy();
   // Undoes a failed step and halves the next; throws after 30 halvings.
   void reject(const Inspection& inspection);
+  [[noreturn]] void fail(const Inspection& inspection) const;
   const Case& run_case_;
   const Grid& grid_;
   const GranularGas& gas_;
