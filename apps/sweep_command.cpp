@@ -5,6 +5,8 @@
 #include <fmt/core.h>
 #include <mpi.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <optional>
 
 #include "apps/classification_options.hpp"
@@ -54,6 +56,14 @@ std::string point_needs(const comparisons::SweepSpec& spec, const comparisons::S
                      seconds < 10.0 ? 1 : 0);
 }
 
+// The number of processes a launcher started this one among (OpenMPI, MPICH/Hydra, Slurm's PMI),
+// read from its environment without initialising MPI; 1 when none did.
+long launched_ranks() {
+  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE", "MPI_LOCALNRANKS"})
+    if (const char* value = std::getenv(name)) return std::max(1L, std::strtol(value, nullptr, 10));
+  return 1;
+}
+
 void run(const Options& options) {
   if (options.list + options.point.has_value() + options.collect > 1)
     throw InputError("--list, --point and --collect exclude each other: give one");
@@ -61,6 +71,12 @@ void run(const Options& options) {
     throw InputError(fmt::format("--result {}: names where a collection writes sweep.h5; "
                                  "allowed without --list and --point only",
                                  options.result_file));
+  if (options.point && launched_ranks() > 1)
+    throw InputError(fmt::format(
+        "--point {}: runs one point alone, but this process is one of {} started by mpirun; "
+        "allowed: one process per --point (a batch array task, GNU parallel), or mpirun "
+        "without --point, which hands out the points itself",
+        *options.point, launched_ranks()));
   const auto spec = comparisons::load_sweep(options.sweep_file, options.quick);
   if (options.list) {
     fmt::print("{}", comparisons::list_points(spec, [&](const comparisons::SweepPoint& p) {

@@ -235,6 +235,15 @@ TEST(SweepCluster, BadFlagsExitTwoNamingTheFlagAndWhatIsAllowed) {
   const auto not_a_number = run_freecool("sweep " + sweep + out + " --point x");
   EXPECT_EQ(not_a_number.status, 2) << not_a_number.output;
   EXPECT_NE(not_a_number.output.find("--point"), std::string::npos) << not_a_number.output;
+  // One process of `mpirun -n 2` (its launcher variable) running --point is refused: both
+  // ranks would run the same point.
+  const auto under_mpirun =
+      freecool::testing::run_freecool_with("OMPI_COMM_WORLD_SIZE=2", "sweep " + sweep + out + " --point 1");
+  EXPECT_EQ(under_mpirun.status, 2) << under_mpirun.output;
+  EXPECT_NE(under_mpirun.output.find("--point 1: runs one point alone, but this process is one "
+                                     "of 2 started by mpirun"),
+            std::string::npos)
+      << under_mpirun.output;
   const auto both = run_freecool("sweep " + sweep + out + " --list --point 1");
   EXPECT_EQ(both.status, 2) << both.output;
   EXPECT_NE(both.output.find("--list, --point and --collect exclude each other"), std::string::npos)
