@@ -8,7 +8,9 @@
 // cumulative cluster-size distributions (figs. CDFatt and CDFattNorm).
 #pragma once
 
+#include <array>
 #include <cstddef>
+#include <functional>
 #include <vector>
 
 #include "comparisons/particle_state.hpp"
@@ -25,6 +27,15 @@ class DisjointSets {
  private:
   std::vector<std::size_t> parent_, size_;
 };
+
+// Calls visit(i, j, separation) once for every pair i < j whose centres are closer than
+// `distance` (minimum image), with separation = r_j - r_i in the minimum image (D components
+// used). A cell list with cells no smaller than `distance`: O(N) at fixed density. Throws
+// std::invalid_argument when distance <= 0 or >= L/2.
+using PairVisitor =
+    std::function<void(std::size_t i, std::size_t j, const std::array<double, 3>& separation)>;
+void for_each_close_pair(const ParticleConfiguration& configuration, double distance,
+                         const PairVisitor& visit);
 
 struct ClusterAnalysis {
   std::vector<std::size_t> label;  // per particle: 0..clusters-1, ordered by first particle
