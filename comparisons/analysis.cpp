@@ -55,6 +55,9 @@ std::vector<SampleAnalysis> analyse_particle_snapshots(const std::vector<Snapsho
     sample.clusters = clusters.count();
     sample.largest_cluster = clusters.largest();
     sample.cluster_sizes = cluster_size_distribution(clusters.sizes);
+    sample.cluster_size = clusters.sizes;
+    sample.cluster_shapes = measure_cluster_shapes(snapshot.configuration, clusters,
+                                                   options.contact_distance, options.cluster_shape);
     fill_first_shell(sample);
     samples.push_back(std::move(sample));
   }

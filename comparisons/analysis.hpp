@@ -1,13 +1,15 @@
 // Analysis of particle snapshots and hydro fields on one footing: structure factors
 // (structure_factor.hpp), the state measures and class of each sample (classification.hpp),
-// clusters (clusters.hpp, particles only), and the linear-theory prediction of the same
-// measures (stability/linear.hpp along the mean-field cooling of the case).
+// clusters and their shapes (clusters.hpp, cluster_shape.hpp; particles only), and the
+// linear-theory prediction of the same measures (stability/linear.hpp along the mean-field
+// cooling of the case).
 #pragma once
 
 #include <array>
 #include <vector>
 
 #include "comparisons/classification.hpp"
+#include "comparisons/cluster_shape.hpp"
 #include "comparisons/clusters.hpp"
 #include "comparisons/run_results.hpp"
 #include "comparisons/structure_factor.hpp"
@@ -19,6 +21,7 @@ struct AnalysisOptions {
   SpectrumOptions spectrum{};          // grid: 64 (2D), 32 (3D) by default_analysis_options
   ClassificationCriteria criteria{};
   double contact_distance = 1.1;       // cluster criterion, diameters
+  ClusterShapeOptions cluster_shape{};  // local packing radius, fractal fit
 };
 AnalysisOptions default_analysis_options(int dimension);
 
@@ -31,6 +34,8 @@ struct SampleAnalysis {
   // Particles only:
   std::size_t clusters = 0, largest_cluster = 0;
   ClusterSizeDistribution cluster_sizes;
+  std::vector<std::size_t> cluster_size;  // per cluster label (of find_clusters)
+  ClusterShapes cluster_shapes;           // per cluster label
   // Means over the first shell (|n| = 1): S(k_min), S_L(k_min), S_T(k_min).
   double density_kmin = 0.0, longitudinal_kmin = 0.0, transverse_kmin = 0.0;
 };

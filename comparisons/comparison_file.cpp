@@ -104,8 +104,75 @@ void write_linear_prediction(h5::Group linear, const LinearPrediction& predictio
                    "mean-field cooling; lambda from stability/linear.hpp with psi(phi/T)");
 }
 
+// The shapes of one snapshot's clusters of >= 2 particles, largest first.
+void write_snapshot_shapes(h5::Group& group, const SampleAnalysis& s) {
+  std::vector<double> size, radius, packing, percolating;
+  for (std::size_t c : s.cluster_shapes.by_size) {
+    if (c >= s.cluster_size.size() || s.cluster_size[c] < 2) break;
+    size.push_back(double(s.cluster_size[c]));
+    radius.push_back(s.cluster_shapes.radius_of_gyration[c]);
+    packing.push_back(s.cluster_shapes.local_packing[c]);
+    percolating.push_back(s.cluster_shapes.percolating[c] ? 1.0 : 0.0);
+  }
+  group.write("shape_size", size);
+  group.write("radius_of_gyration", radius);
+  group.write("local_packing", packing);
+  group.write("percolating", percolating);
+  group.attribute("mean_local_packing", s.cluster_shapes.mean_local_packing);
+  group.attribute("fractal_dimension", s.cluster_shapes.fractal.dimension);
+}
+
+// Per snapshot: the largest cluster's shape, the large clusters' packing, the fractal fit.
+void write_shape_series(h5::Group& clusters, const std::vector<SampleAnalysis>& samples,
+                        const ClusterShapeOptions& options) {
+  std::vector<double> radius, packing, percolating, large, mean, p90, fractal, fit_min, fit_max,
+      fit_clusters, fit_bins;
+  for (const auto& s : samples) {
+    const auto& shapes = s.cluster_shapes;
+    const bool any = !shapes.by_size.empty();
+    const std::size_t c = any ? shapes.by_size.front() : 0;
+    radius.push_back(any ? shapes.radius_of_gyration[c] : 0.0);
+    packing.push_back(any ? shapes.local_packing[c] : -1.0);
+    percolating.push_back(any && shapes.percolating[c] ? 1.0 : 0.0);
+    large.push_back(shapes.large_clusters_local_packing);
+    mean.push_back(shapes.mean_local_packing);
+    p90.push_back(shapes.local_packing_p90);
+    fractal.push_back(shapes.fractal.dimension);
+    fit_min.push_back(shapes.fractal.minimum_size);
+    fit_max.push_back(shapes.fractal.maximum_size);
+    fit_clusters.push_back(double(shapes.fractal.clusters));
+    fit_bins.push_back(double(shapes.fractal.bins));
+  }
+  clusters.write("largest_radius_of_gyration", radius);
+  clusters.write("largest_local_packing", packing);
+  clusters.write("largest_percolating", percolating);
+  clusters.write("large_clusters_local_packing", large);
+  clusters.write("mean_local_packing", mean);
+  clusters.write("local_packing_p90", p90);
+  clusters.write("fractal_dimension", fractal);
+  clusters.write("fractal_minimum_size", fit_min);
+  clusters.write("fractal_maximum_size", fit_max);
+  clusters.write("fractal_clusters", fit_clusters);
+  clusters.write("fractal_bins", fit_bins);
+  clusters.attribute("packing_inner_radius", options.packing_inner_radius);
+  clusters.attribute("packing_radius", options.packing_radius);
+  clusters.attribute("minimum_size", std::int64_t(options.minimum_size));
+  clusters.attribute("largest_count", std::int64_t(options.largest_count));
+  clusters.attribute("fit_bins_per_decade", options.fit_bins_per_decade);
+  clusters.attribute(
+      "shape_definition",
+      "local packing of a particle: fraction of the shell packing_inner_radius <= |x - r_i| <= "
+      "packing_radius around its centre covered by the other particles; radius of gyration of the "
+      "centres unwrapped through the contact graph (percolating = joined to its own periodic "
+      "image); fractal_dimension d_f of R_g ~ n^(1/d_f) fitted over logarithmic size bins of "
+      "the non-percolating clusters of n >= minimum_size (-1: fewer than 3 bins); "
+      "large_clusters_local_packing over the largest_count largest clusters of n >= "
+      "minimum_size (-1: none); local_packing_p90 exceeded by 10% of the particles "
+      "(comparisons/cluster_shape.hpp)");
+}
+
 void write_clusters(h5::Group clusters, const std::vector<SampleAnalysis>& samples,
-                    double contact_distance) {
+                    const AnalysisOptions& options) {
   std::vector<double> tau, count, largest;
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const auto& s = samples[i];
@@ -119,11 +186,13 @@ void write_clusters(h5::Group clusters, const std::vector<SampleAnalysis>& sampl
     g.write("normalised_size", s.cluster_sizes.normalised_size);
     g.attribute("tau", s.tau);
     g.attribute("granular_temperature", s.granular_temperature);
+    write_snapshot_shapes(g, s);
   }
   clusters.write("tau", tau);
   clusters.write("clusters", count);
   clusters.write("largest", largest);
-  clusters.attribute("contact_distance", contact_distance);
+  write_shape_series(clusters, samples, options.cluster_shape);
+  clusters.attribute("contact_distance", options.contact_distance);
   clusters.attribute("criterion", "centres closer than contact_distance (minimum image), "
                                   "connected components by union-find");
 }
@@ -195,8 +264,7 @@ void write_comparison_file(const std::filesystem::path& path, const Case& run_ca
   write_spectra(spectra.create_group("particles"), results.particles);
   if (!results.hydro.empty()) write_spectra(spectra.create_group("hydro"), results.hydro);
   write_linear_prediction(spectra.create_group("linear"), results.prediction);
-  write_clusters(file.create_group("clusters"), results.particles,
-                 results.analysis.contact_distance);
+  write_clusters(file.create_group("clusters"), results.particles, results.analysis);
   write_kurtosis(file.create_group("kurtosis"), results.kurtosis);
   write_cooling(file.create_group("cooling"), results.cooling);
   write_onset(file.create_group("onset"), results.onset);

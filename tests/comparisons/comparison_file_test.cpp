@@ -44,6 +44,13 @@ SampleAnalysis sample(double tau, CoolingState state, double density, double she
   s.largest_cluster = 3;
   s.cluster_sizes = {{1.0, 2.0, 3.0}, {382.0, 7.0, 1.0}, {382.0 / 390.0, 389.0 / 390.0, 1.0},
                      {1.0 / 3.0, 2.0 / 3.0, 1.0}};
+  // Shapes of three of the clusters (labels 0: a triangle, 1: a pair, 2: a single particle).
+  s.cluster_size = {3, 2, 1};
+  s.cluster_shapes.radius_of_gyration = {0.577, 0.5, 0.0};
+  s.cluster_shapes.local_packing = {0.2, 0.1, 0.05};
+  s.cluster_shapes.percolating = {0, 0, 0};
+  s.cluster_shapes.by_size = {0, 1, 2};
+  s.cluster_shapes.mean_local_packing = 0.06;
   return s;
 }
 
@@ -113,8 +120,12 @@ TEST(ComparisonFile, WritesEveryNameItsReadersUse) {
       {"structure_factor/linear", {"tau", "collisions_per_particle", "density_kmin",
                                    "transverse_kmin", "density_enhancement", "shear_enhancement",
                                    "shear_rate_kmin", "density_rate_kmin"}},
-      {"clusters", {"tau", "clusters", "largest"}},
-      {"clusters/0002", {"size", "count", "cumulative", "normalised_size"}},
+      {"clusters", {"tau", "clusters", "largest", "largest_radius_of_gyration",
+                    "largest_local_packing", "largest_percolating", "large_clusters_local_packing",
+                    "mean_local_packing", "fractal_dimension", "fractal_minimum_size",
+                    "fractal_maximum_size", "fractal_clusters", "fractal_bins"}},
+      {"clusters/0002", {"size", "count", "cumulative", "normalised_size", "shape_size",
+                         "radius_of_gyration", "local_packing", "percolating"}},
       {"kurtosis", {"tau", "component", "speed", "inverse_gamma"}},
       {"cooling", {"particles_tau", "particles_q_haff", "theory_tau", "theory_q_haff",
                    "hydro_tau", "hydro_q_haff"}},
@@ -124,8 +135,9 @@ TEST(ComparisonFile, WritesEveryNameItsReadersUse) {
   const std::vector<std::pair<std::string, std::vector<std::string>>> attributes = {
       {"classification", {"homogeneous_structure_factor", "rule", "cluster_threshold",
                           "shear_threshold", "band_threshold", "dominant_state"}},
-      {"clusters", {"contact_distance"}},
-      {"clusters/0000", {"tau", "granular_temperature"}},
+      {"clusters", {"contact_distance", "packing_inner_radius", "packing_radius", "minimum_size",
+                    "largest_count"}},
+      {"clusters/0000", {"tau", "granular_temperature", "fractal_dimension"}},
       {"kurtosis", {"maxwell_speed", "cooling_component"}},
       {"cooling", {"homogeneous_until_tau", "hydro_max_relative_deviation",
                    "theory_max_relative_deviation", "hydro_compared_until_tau",
@@ -159,6 +171,12 @@ TEST(ComparisonFile, ValuesComeBackAsGiven) {
   EXPECT_EQ(spectrum.read_doubles("harmonic"),
             (std::vector<double>{1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 1.0, 1.0, 0.0}));
   EXPECT_EQ(file.open_group("clusters").read_doubles("largest"), (std::vector<double>(3, 3.0)));
+  // Shapes: clusters of >= 2 particles, largest first; the series take the largest.
+  const auto shapes = file.open_group("clusters/0001");
+  EXPECT_EQ(shapes.read_doubles("shape_size"), (std::vector<double>{3.0, 2.0}));
+  EXPECT_EQ(shapes.read_doubles("radius_of_gyration"), (std::vector<double>{0.577, 0.5}));
+  EXPECT_EQ(file.open_group("clusters").read_doubles("largest_local_packing"),
+            (std::vector<double>(3, 0.2)));
   const auto onset = file.open_group("onset");
   EXPECT_EQ(onset.read_strings("kind"), (std::vector<std::string>{"shear", "clustering"}));
   EXPECT_EQ(onset.read_doubles("predicted_tau"), (std::vector<double>{1.5, -1.0}));
