@@ -216,7 +216,7 @@ HydroRun run_hydro(const Comparison& comparison, const Snapshot& initial) {
           read_series_group(comparison.file("hydro.h5"), "timeseries")};
 }
 
-// 6. Structure factors, states, clusters, the linear prediction, onsets and cooling.
+// 6. Structure factors, states, clusters, the linear prediction, onsets, cooling, energies.
 ComparisonResults analyse(const Comparison& comparison, const SeriesTable& theory,
                           const ParticleRun& particles, const HydroRun& hydro) {
   const auto start = Clock::now();
@@ -243,6 +243,7 @@ ComparisonResults analyse(const Comparison& comparison, const SeriesTable& theor
       {series(theory, "tau"), series(theory, "granular_temperature")},
       homogeneous_until(results.particles));
   results.kurtosis = kurtosis_series(particles.series, c);
+  results.energy = energy_series(particles.series, c);
   results.onset = onset_times(results.particles, results.hydro, results.prediction,
                               analysis.criteria);
   results.analysis_seconds = seconds_since(start);

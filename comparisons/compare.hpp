@@ -7,8 +7,9 @@
 //   3. particles  - the event-driven truth, with snapshots at tau = 0 and on a log clock;
 //   4. coarse-grain the tau = 0 snapshot onto the hydro grid -> hydro_initial.h5;
 //   5. hydro      - started from those fields (DIR/hydro_case.toml: hydro.initial = "file");
-//   6. analysis   - structure factors, clusters, states of particles and hydro, the linear
-//                   prediction, onset times, cooling deviations;
+//   6. analysis   - structure factors, clusters and their shapes, states of particles and
+//                   hydro, the linear prediction, onset times, cooling deviations, the
+//                   particles' energies and pressure with the kinetic-energy bump;
 //   7. write      - comparison.h5 (comparison_file.hpp);
 //   8. report     - report/index.html (comparisons/report/make_report.py, figures embedded).
 #pragma once

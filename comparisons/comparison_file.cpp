@@ -206,6 +206,30 @@ void write_kurtosis(h5::Group group, const KurtosisSeries& kurtosis) {
   group.attribute("cooling_component", kurtosis.cooling_component);
 }
 
+void write_energy(h5::Group group, const EnergySeries& e) {
+  group.write("tau", e.tau);
+  group.write("kinetic_energy", e.kinetic_energy);
+  group.write("potential_energy", e.potential_energy);
+  group.write("pressure", e.pressure);
+  group.write("granular_temperature", e.granular_temperature);
+  group.attribute("number_density", e.number_density);
+  group.attribute("hard_core_compressibility", e.hard_core_compressibility);
+  group.attribute("pressure_definition",
+                  "particles.h5 virial pressure; hard_core_compressibility = p/(n T_g) of the "
+                  "homogeneous hard-core gas, 1 + 2^(D-2) (1 + r) nu g(nu) (core/kinetic.hpp)");
+  group.attribute("bump_found", e.bump.found ? 1 : 0);
+  group.attribute("bump_height", e.bump.height);
+  group.attribute("bump_onset_tau", e.bump.onset_tau);
+  group.attribute("bump_peak_tau", e.bump.peak_tau);
+  group.attribute("bump_after_tau", e.options.after_tau);
+  group.attribute("bump_minimum_rise", e.options.minimum_rise);
+  group.attribute("bump_definition",
+                  "over the samples with tau >= bump_after_tau, the largest kinetic_energy(peak) "
+                  "/ kinetic_energy(smallest sample before it) (height, 1 = monotone); found "
+                  "when height > 1 + bump_minimum_rise; onset = tau of that minimum, -1 when "
+                  "not found (comparisons/energy_bump.hpp)");
+}
+
 void write_cooling(h5::Group cooling, const CoolingComparison& c) {
   cooling.write("particles_tau", c.particles_tau);
   cooling.write("particles_q_haff", c.particles_q_haff);
@@ -267,6 +291,7 @@ void write_comparison_file(const std::filesystem::path& path, const Case& run_ca
   write_clusters(file.create_group("clusters"), results.particles, results.analysis);
   write_kurtosis(file.create_group("kurtosis"), results.kurtosis);
   write_cooling(file.create_group("cooling"), results.cooling);
+  write_energy(file.create_group("energy"), results.energy);
   write_onset(file.create_group("onset"), results.onset);
   write_case_attributes(file, run_case, results);
   file.commit();

@@ -8,6 +8,7 @@
 
 #include "comparisons/analysis.hpp"
 #include "comparisons/cooling_comparison.hpp"
+#include "comparisons/energy_bump.hpp"
 #include "core/case.hpp"
 
 namespace freecool::comparisons {
@@ -18,6 +19,7 @@ struct ComparisonResults {
   LinearPrediction prediction;
   CoolingComparison cooling;
   KurtosisSeries kurtosis;
+  EnergySeries energy;                    // particles' energies, pressure, kinetic-energy bump
   OnsetTimes onset;
   AnalysisOptions analysis;               // the criteria and cluster contact distance used
   CoolingState dominant = CoolingState::homogeneous;  // of the particles

@@ -85,6 +85,15 @@ ComparisonResults synthetic_results() {
   r.onset.predicted = {1.5, -1.0};
   r.onset.particles = {1.4, -1.0};
   r.onset.hydro = {-1.0, -1.0};
+  auto& e = r.energy;
+  e.tau = {0.0, 1.0, 2.0};
+  e.kinetic_energy = {400.0, 100.0, 150.0};
+  e.potential_energy = {-1.0, -2.0, -40.0};
+  e.pressure = {0.06, 0.02, 0.01};
+  e.granular_temperature = {1.0, 0.25, 0.375};
+  e.number_density = 0.064;
+  e.hard_core_compressibility = 1.1;
+  e.bump = {true, 1.5, 1.0, 2.0};
   r.dominant = CoolingState::strong_shear;
   return r;
 }
@@ -126,6 +135,7 @@ TEST(ComparisonFile, WritesEveryNameItsReadersUse) {
                     "fractal_maximum_size", "fractal_clusters", "fractal_bins"}},
       {"clusters/0002", {"size", "count", "cumulative", "normalised_size", "shape_size",
                          "radius_of_gyration", "local_packing", "percolating"}},
+      {"energy", {"tau", "kinetic_energy", "potential_energy", "pressure", "granular_temperature"}},
       {"kurtosis", {"tau", "component", "speed", "inverse_gamma"}},
       {"cooling", {"particles_tau", "particles_q_haff", "theory_tau", "theory_q_haff",
                    "hydro_tau", "hydro_q_haff"}},
@@ -138,6 +148,8 @@ TEST(ComparisonFile, WritesEveryNameItsReadersUse) {
       {"clusters", {"contact_distance", "packing_inner_radius", "packing_radius", "minimum_size",
                     "largest_count"}},
       {"clusters/0000", {"tau", "granular_temperature", "fractal_dimension"}},
+      {"energy", {"number_density", "hard_core_compressibility", "bump_found", "bump_height",
+                  "bump_onset_tau", "bump_peak_tau", "bump_after_tau", "bump_minimum_rise"}},
       {"kurtosis", {"maxwell_speed", "cooling_component"}},
       {"cooling", {"homogeneous_until_tau", "hydro_max_relative_deviation",
                    "theory_max_relative_deviation", "hydro_compared_until_tau",
@@ -177,6 +189,11 @@ TEST(ComparisonFile, ValuesComeBackAsGiven) {
   EXPECT_EQ(shapes.read_doubles("radius_of_gyration"), (std::vector<double>{0.577, 0.5}));
   EXPECT_EQ(file.open_group("clusters").read_doubles("largest_local_packing"),
             (std::vector<double>(3, 0.2)));
+  const auto energy = file.open_group("energy");
+  EXPECT_EQ(energy.read_doubles("kinetic_energy"), (std::vector<double>{400.0, 100.0, 150.0}));
+  EXPECT_EQ(energy.read_integer_attribute("bump_found"), 1);
+  EXPECT_DOUBLE_EQ(energy.read_double_attribute("bump_height"), 1.5);
+  EXPECT_DOUBLE_EQ(energy.read_double_attribute("bump_onset_tau"), 1.0);
   const auto onset = file.open_group("onset");
   EXPECT_EQ(onset.read_strings("kind"), (std::vector<std::string>{"shear", "clustering"}));
   EXPECT_EQ(onset.read_doubles("predicted_tau"), (std::vector<double>{1.5, -1.0}));
