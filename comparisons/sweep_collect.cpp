@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "comparisons/classification.hpp"
+#include "comparisons/sweep_observables.hpp"
 #include "core/h5.hpp"
 #include "stability/linear.hpp"
 #include "stability/lines.hpp"
@@ -186,6 +187,8 @@ void write_sweep_file(const std::filesystem::path& result_file, const SweepSpec&
   const auto dominant = collect_points(file, spec, points_dir);
   collect_grid(file, spec, dominant);
   write_lines(file, spec);
+  // The figures' observables: kinetic-energy bumps, kurtosis collapse (sweep_observables.hpp).
+  write_sweep_observables(file, spec, points_dir);
   file.attribute("ranks", ranks);
   file.commit();
 }

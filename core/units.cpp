@@ -91,7 +91,7 @@ const std::map<std::string, std::string, std::less<>>& table() {
       {"hydro_tau", one},
       {"hydro_q_haff", one},
       {"predicted_tau", one},
-      // comparison.h5 /clusters: the clusters' shapes.
+      // comparison.h5 /clusters shapes; sweep.h5 kinetic-energy bumps and kurtosis collapse.
       {"radius_of_gyration", "d"},
       {"largest_radius_of_gyration", "d"},
       {"shape_size", one},
@@ -107,6 +107,19 @@ const std::map<std::string, std::string, std::less<>>& table() {
       {"fractal_maximum_size", one},
       {"fractal_clusters", one},
       {"fractal_bins", one},
+      {"bump_found", one},
+      {"bump_height", one},
+      {"bump_onset_tau", one},
+      {"bump_peak_tau", one},
+      {"kurtosis_collapse/phi_sign", one},
+      {"kurtosis_collapse/curves", one},
+      {"kurtosis_collapse/spread_inverse_gamma", one},
+      {"kurtosis_collapse/spread_tau", one},
+      {"kurtosis_collapse/ratio", one},
+      {"kurtosis_collapse/inverse_gamma_low", one},
+      {"kurtosis_collapse/inverse_gamma_high", one},
+      {"kurtosis_collapse/tau_low", one},
+      {"kurtosis_collapse/tau_high", one},
       // sweep.h5: realisations of a grid point and their state probabilities.
       {"seed", one},
       {"grid_index", one},

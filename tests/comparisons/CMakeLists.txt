@@ -1,16 +1,16 @@
 # Tests of comparisons/: coarse-graining, structure factors, clusters and their shapes,
-# classification, the kinetic-energy bump (analysis, against exact references); the resolved
-# cases of a comparison and of a sweep's points, the "auto" hydro grid against the
-# closed-form mean free path, the identity of a stored result, the comparison.h5 writer and
-# the cooling comparison; the child processes of the stages; the scheduling of a sweep's
-# points over ranks; result-file provenance and units; the compare and sweep commands end to
-# end.
+# classification, the kinetic-energy bump, kurtosis collapse (analysis, against exact
+# references); the resolved cases of a comparison and of a sweep's points, the "auto" hydro
+# grid against the closed-form mean free path, the identity of a stored result, the
+# comparison.h5 writer, the cooling comparison and the sweep's observables; the child
+# processes of the stages; the scheduling of a sweep's points over ranks; result-file
+# provenance and units; the compare and sweep commands end to end.
 freecool_test(comparisons_analysis_test
   SOURCES coarse_grain_test.cpp structure_factor_test.cpp clusters_test.cpp cluster_shape_test.cpp
-          energy_bump_test.cpp classification_test.cpp linear_prediction_test.cpp
+          energy_bump_test.cpp kurtosis_collapse_test.cpp classification_test.cpp linear_prediction_test.cpp
   LIBS freecool_comparisons freecool_stability)
 freecool_test(comparisons_comparison_file_test
-  SOURCES comparison_file_test.cpp cooling_comparison_test.cpp
+  SOURCES comparison_file_test.cpp cooling_comparison_test.cpp sweep_observables_test.cpp
   LIBS freecool_comparisons)
 freecool_test(comparisons_case_test
   SOURCES comparison_case_test.cpp sweep_spec_test.cpp stored_case_test.cpp hydro_grid_test.cpp
