@@ -5,7 +5,9 @@ package (freecool.load; names of docs/interface.md) and writes RUN_DIR/report/in
 
 Figures follow the reference paper (Gonzalez, Thornton, Luding): T/T_Haff vs tau, kurtosis vs
 1/Gamma, S(k_min, t) and shear-mode energy (particles vs hydro vs linear theory), cumulative
-cluster-size distributions (plain and normalised by the largest cluster), snapshots coloured by
+cluster-size distributions (plain and normalised by the largest cluster), the clusters' local
+packing fraction, radius of gyration against size and fractal dimension, kinetic and potential
+energy (with the kinetic-energy bump) and pressure, snapshots coloured by
 kinetic energy (blue slow, yellow average, red fast), the state classification over time and
 predicted vs measured onset times.
 
@@ -23,7 +25,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.colors import LinearSegmentedColormap, LogNorm  # noqa: E402
-from report_common import embed, strings, write_page  # noqa: E402
+from report_common import compressibility, embed, strings, write_page  # noqa: E402
 
 # The paper's colour code: blue (slow), yellow (average), red (fast).
 ENERGY_COLOURS = LinearSegmentedColormap.from_list("slow_average_fast", ["#1f3fbf", "#2fa8e0", "#f5e11b", "#f08a24", "#d7191c"])
@@ -137,6 +139,139 @@ def figure_clusters(comparison):
     return embed(fig)
 
 
+def fitted_clusters(snapshot, minimum_size):
+    """(size, R_g) of the clusters of one /clusters/NNNN group that the fractal fit uses."""
+    size, radius = data(snapshot, "shape_size"), data(snapshot, "radius_of_gyration")
+    keep = (size >= minimum_size) & (data(snapshot, "percolating") == 0) & (radius > 0)
+    return size[keep], radius[keep]
+
+
+def log_axes_or_note(ax, note, y=False):
+    """Logarithmic axes when something is drawn on them, else the note in the middle."""
+    if not ax.lines and not ax.collections:
+        ax.text(0.5, 0.5, note, transform=ax.transAxes, ha="center", va="center", fontsize=9)
+        return
+    ax.set_xscale("log")
+    if y:
+        ax.set_yscale("log")
+
+
+def panel_cluster_packing(ax, comparison):
+    clusters = comparison["clusters"]
+    tau = data(clusters, "tau")
+    dimension = int(comparison.attrs["dimension"])
+    large = "%d largest clusters of n \u2265 %d" % (clusters.attrs["largest_count"], clusters.attrs["minimum_size"])
+    for name, style, label in (("largest_local_packing", "o-", "largest cluster"),
+                               ("large_clusters_local_packing", "s-", large),
+                               ("mean_local_packing", ".-", "all particles (mean)"),
+                               ("local_packing_p90", "^-", "all particles (90th percentile)")):
+        y = data(clusters, name)
+        if y is None:
+            continue
+        shown = (tau > 0) & (y >= 0)
+        ax.plot(tau[shown], y[shown], style, ms=3, label=label)
+    ax.axhline(comparison.attrs["packing_fraction"], color="k", lw=0.8, ls=":", label=r"mean $\nu$")
+    close = np.pi / (2 * np.sqrt(3)) if dimension == 2 else np.pi / (3 * np.sqrt(2))
+    ax.axhline(close, color="grey", lw=0.8, ls="--", label="hexagonal" if dimension == 2 else "fcc")
+    ax.set_xscale("log")
+    ax.set_xlabel(r"$\tau$")
+    ax.set_ylabel("local packing fraction (shell %.3g-%.3g d)" % (clusters.attrs["packing_inner_radius"], clusters.attrs["packing_radius"]))
+    ax.legend(fontsize=7)
+    ax.set_title("cluster density")
+
+
+def panel_gyration(ax, clusters):
+    names = sorted(k for k in clusters.groups if k.isdigit())
+    chosen = pick(len(names), 4)
+    colours = plt.cm.viridis(np.linspace(0, 1, max(2, len(chosen))))
+    minimum = clusters.attrs["minimum_size"]
+    for colour, index in zip(colours, chosen):
+        g = clusters[names[index]]
+        size, radius = data(g, "shape_size"), data(g, "radius_of_gyration")
+        if size is None or len(size) == 0:
+            continue
+        d_f = g.attrs["fractal_dimension"]
+        label = r"$\tau$ = %.3g" % g.attrs["tau"] + (", $d_f$ = %.2f" % d_f if d_f > 0 else "")
+        ax.scatter(size, np.maximum(radius, 1e-2), s=6, color=colour, label=label)
+        fit_size, fit_radius = fitted_clusters(g, minimum)
+        if d_f > 0 and len(fit_size) > 0:
+            n = np.array([fit_size.min(), fit_size.max()])
+            offset = np.mean(np.log(fit_radius) - np.log(fit_size) / d_f)
+            ax.plot(n, np.exp(offset) * n ** (1 / d_f), color=colour, lw=1.2)
+    log_axes_or_note(ax, "no cluster of 2 or more particles", y=True)
+    ax.set_xlabel(r"cluster size $n$")
+    ax.set_ylabel(r"radius of gyration $R_g$ (d)")
+    ax.legend(fontsize=7)
+    ax.set_title(r"$R_g \sim n^{1/d_f}$ (lines: fits over $n \geq$ %d)" % minimum)
+
+
+def panel_fractal_dimension(ax, comparison):
+    clusters = comparison["clusters"]
+    tau, d_f = data(clusters, "tau"), data(clusters, "fractal_dimension")
+    shown = (tau > 0) & (d_f > 0)
+    if np.any(shown):
+        ax.plot(tau[shown], d_f[shown], "o-", ms=3)
+    log_axes_or_note(ax, "not fitted:\nfewer than 3 size bins\nof clusters of $\\geq$ %d" % clusters.attrs["minimum_size"])
+    ax.axhline(int(comparison.attrs["dimension"]), color="grey", lw=0.8, ls="--", label="compact")
+    ax.axhline(1.0, color="grey", lw=0.8, ls=":", label="chain (1)")
+    ax.set_xlabel(r"$\tau$")
+    ax.set_ylabel(r"fractal dimension $d_f$")
+    ax.legend(fontsize=7)
+    ax.set_title("cluster compactness")
+
+
+def figure_cluster_shapes(comparison):
+    """Local packing fraction of the clusters against tau, R_g against cluster size with the
+    fitted fractal dimension, d_f against tau (the paper's three-potentials figure: attractive
+    clusters denser, repulsive more dilute). None for a file without them."""
+    if "largest_local_packing" not in comparison["clusters"]:
+        return None
+    fig, axes = plt.subplots(1, 3, figsize=(15, 4))
+    panel_cluster_packing(axes[0], comparison)
+    panel_gyration(axes[1], comparison["clusters"])
+    panel_fractal_dimension(axes[2], comparison)
+    return embed(fig)
+
+
+def figure_energy(comparison):
+    """Kinetic and potential energy per particle, and the compressibility p/(n T_g) against
+    the homogeneous hard-core gas, against tau; the kinetic-energy bump marked."""
+    if "energy" not in comparison or len(data(comparison["energy"], "tau")) == 0:
+        return None
+    energy = comparison["energy"]
+    particles = float(comparison.attrs["particles"])
+    tau = data(energy, "tau")
+    keep = tau > 0
+    fig, axes = plt.subplots(1, 3, figsize=(15, 4))
+    kinetic = data(energy, "kinetic_energy") / particles
+    axes[0].plot(tau[keep], kinetic[keep], ".-", ms=3, label="particles")
+    axes[0].plot(tau[keep], kinetic[0] / (1 + tau[keep]) ** 2, "k-", lw=0.8, label="Haff")
+    if energy.attrs["bump_found"]:
+        for name, marker in (("bump_onset_tau", "v"), ("bump_peak_tau", "^")):
+            at = np.argmin(np.abs(tau - energy.attrs[name]))
+            axes[0].plot(tau[at], kinetic[at], marker, color="C3", ms=8)
+    axes[0].set_title("kinetic energy: bump height %.3g%s" % (energy.attrs["bump_height"], " (found)" if energy.attrs["bump_found"] else ""))
+    axes[0].set_yscale("log")
+    axes[0].set_ylabel(r"$E_{\rm kin}/N$ ($T_0$)")
+    potential = data(energy, "potential_energy") / particles
+    axes[1].plot(tau[keep], potential[keep], ".-", ms=3)
+    axes[1].axhline(0.0, color="k", lw=0.6)
+    axes[1].set_ylabel(r"$E_{\rm pot}/N$ ($T_0$)")
+    axes[1].set_title("potential energy (< 0: pairs inside wells)")
+    axes[1].ticklabel_format(axis="y", style="sci", scilimits=(-3, 3))
+    z_tau, z = compressibility(energy)
+    axes[2].plot(z_tau, z, ".-", ms=3, label="particles (virial)")
+    axes[2].axhline(energy.attrs["hard_core_compressibility"], color="k", ls="--", lw=0.8, label="homogeneous hard core")
+    axes[2].set_ylabel(r"$p/(n T_g)$")
+    axes[2].set_title("pressure")
+    axes[2].legend(fontsize=8)
+    axes[0].legend(fontsize=8)
+    for ax in axes:
+        ax.set_xscale("log")
+        ax.set_xlabel(r"$\tau$")
+    return embed(fig)
+
+
 def figure_snapshots(snapshots, dimension):
     chosen = pick(len(snapshots), 4)
     fig, axes = plt.subplots(1, len(chosen), figsize=(4 * len(chosen), 4.2), squeeze=False)
@@ -197,6 +332,26 @@ def fmt_tau(value):
     return "not reached" if value < 0 else "%.3g" % value
 
 
+def cluster_shape_caption(clusters):
+    last = data(clusters, "fractal_dimension")[-1]
+    return ("Local packing fraction of a particle: the fraction of the shell %.3g-%.3g d around its centre covered by the others (the shell "
+            "leaves out the particle and its depletion layer; a dilute gas reads &nu;, inside a hexagonal / fcc packing 0.9069 / 0.7405). R<sub>g</sub> of each cluster "
+            "from its centres unwrapped through its contacts; clusters joined to their own periodic image are left out of the fit; "
+            "d<sub>f</sub> fitted over logarithmic size bins of the clusters of &ge; %d particles. Last snapshot: d<sub>f</sub> = %s over n = %.0f-%.0f."
+            % (clusters.attrs["packing_inner_radius"], clusters.attrs["packing_radius"], clusters.attrs["minimum_size"], "%.2f" % last if last > 0 else "not fitted",
+               data(clusters, "fractal_minimum_size")[-1], data(clusters, "fractal_maximum_size")[-1]))
+
+
+def energy_caption(energy):
+    return ("Of the particles (particles.h5 /timeseries). Kinetic-energy bump: %s (height E(peak)/E(preceding minimum) = %.3g, "
+            "threshold 1 + %.3g, after &tau; = %.3g; onset &tau; = %s, peak &tau; = %s). Pressure: the virial pressure over n T<sub>g</sub> "
+            "(both averaged over the time since the previous sample; T<sub>g</sub> as the geometric mean at its ends, exact for Haff's law), "
+            "against the homogeneous hard-core gas 1 + 2<sup>D-2</sup>(1+r)&nu;g(&nu;) = %.4g."
+            % ("found" if energy.attrs["bump_found"] else "none", energy.attrs["bump_height"], energy.attrs["bump_minimum_rise"],
+               energy.attrs["bump_after_tau"], fmt_tau(energy.attrs["bump_onset_tau"]), fmt_tau(energy.attrs["bump_peak_tau"]),
+               energy.attrs["hard_core_compressibility"]))
+
+
 def main(run_dir):
     run = freecool.load(run_dir)
     comparison, particles, stability = run.comparison, run.particles, run.stability
@@ -221,6 +376,12 @@ def main(run_dir):
                      "Linear: the particles' values at &tau; = 0 amplified by exp(2&int;&lambda; dC) of stability/linear.hpp along the mean-field cooling."))
     sections.append(("Cluster-size distributions", figure_clusters(comparison),
                      "Clusters: centres closer than %.3g d (minimum image), connected by union-find." % comparison["clusters"].attrs["contact_distance"]))
+    shapes = figure_cluster_shapes(comparison)
+    if shapes is not None:
+        sections.append(("Cluster density and compactness", shapes, cluster_shape_caption(comparison["clusters"])))
+    energies = figure_energy(comparison)
+    if energies is not None:
+        sections.append(("Energies and pressure", energies, energy_caption(comparison["energy"])))
     if particles is not None and particles.snapshots:
         sections.append(("Snapshots coloured by kinetic energy", figure_snapshots(particles.snapshots, dimension), ""))
     sections.append(("State classification", figure_classification(comparison),

@@ -21,7 +21,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-from report_common import embed, strings, write_page  # noqa: E402
+from report_common import compressibility, embed, strings, write_page  # noqa: E402
 
 STATE_STYLE = {"HC": ("o", "#2c7bb6"), "CL": ("s", "#d7191c"), "SS": ("^", "#fdae61"), "SB": ("D", "#7b3294"), "none": ("x", "#999999")}
 LINE_COLOURS = ["#d7191c", "#1a9641", "#2b83ba", "#fdae61", "#7b3294"]
@@ -151,16 +151,191 @@ def overlays(sweep, out_dir):
     axes[1].invert_xaxis()
     axes[1].set_xlabel(r"$1/\Gamma = T_g/|\phi|$")
     axes[1].set_ylabel(r"speed kurtosis $\mu_4/\mu_2^2$")
+    annotate_collapse(axes[1], sweep)
     for ax in axes:
         ax.legend(fontsize=7)
     return save(fig, os.path.join(out_dir, "sweep_cooling_kurtosis.png"))
+
+
+def point_comparisons(sweep, out_dir):
+    """(index, name, point Table, comparison.h5) of every finished point."""
+    points = sweep["points"]
+    for index, name in enumerate(strings(points["name"])):
+        path = os.path.join(out_dir, "points", name, "comparison.h5")
+        if name in points.groups and os.path.exists(path):
+            yield index, name, points.groups[name], freecool.read_result(path)
+
+
+def bump_families(sweep):
+    """{(r, phi, N, nu, D): [(width, height, found), ...]} over the finished points with a
+    measured bump, seeds averaged (height: mean; found: the fraction of seeds)."""
+    points = sweep["points"]
+    if "bump_height" not in points:
+        return {}
+    collected = {}
+    for i, height in enumerate(np.asarray(points["bump_height"])):
+        if height < 0:
+            continue
+        key = tuple(float(points[k][i]) for k in ("restitution", "phi", "particles", "packing_fraction", "dimension"))
+        collected.setdefault(key, {}).setdefault(float(points["width"][i]), []).append((height, float(points["bump_found"][i])))
+    return {key: [(w, np.mean([h for h, _ in v]), np.mean([f for _, f in v])) for w, v in sorted(widths.items())]
+            for key, widths in collected.items() if len(widths) >= 2}
+
+
+def onset_width(rows, minimum_rise):
+    """The width at which the bump appears: height - 1 interpolated linearly to minimum_rise
+    between the last width without a bump and the first with one; None when not bracketed."""
+    for (w0, h0, f0), (w1, h1, f1) in zip(rows, rows[1:]):
+        if f0 < 0.5 <= f1:
+            return w0 + (w1 - w0) * (1 + minimum_rise - h0) / (h1 - h0) if h1 > h0 else w1
+    return None
+
+
+def bump_against_width(sweep, out_dir):
+    """Height of the kinetic-energy bump against the well width (paper fig. denseCoolingW: the
+    cooling turns from monotone to peaked at omega_p ~ 2.25). '' when the widths do not vary."""
+    families = bump_families(sweep)
+    if not families:
+        return "", ""
+    minimum_rise = sweep["points"].attrs.get("bump_minimum_rise", 0.05)
+    fig, ax = plt.subplots(figsize=(6.5, 4.5))
+    notes = []
+    for index, (key, rows) in enumerate(sorted(families.items())):
+        widths, heights, found = (np.array(c) for c in zip(*rows))
+        colour = plt.cm.tab10(index % 10)
+        label = r"r=%.3g, $\phi$=%.3g, N=%d" % (key[0], key[1], key[2])
+        ax.plot(widths, heights - 1, "-", color=colour, label=label)
+        ax.scatter(widths[found >= 0.5], heights[found >= 0.5] - 1, color=colour, s=40, zorder=3)
+        ax.scatter(widths[found < 0.5], heights[found < 0.5] - 1, facecolors="none", edgecolors=colour, s=40, zorder=3)
+        omega = onset_width(rows, minimum_rise)
+        notes.append("%s: &omega;<sub>p</sub> = %s" % (html.escape(label.replace("$", "").replace("\\phi", "phi")), "%.3g" % omega if omega else "not bracketed"))
+        if omega:
+            ax.axvline(omega, color=colour, ls=":", lw=0.8)
+    ax.axhline(minimum_rise, color="k", ls="--", lw=0.8, label="threshold")
+    ax.axvline(2.25, color="grey", lw=0.8, label=r"paper $\omega_p \approx 2.25$")
+    ax.set_xlabel(r"well width $\omega$ (d)")
+    ax.set_ylabel(r"bump height $E_{\rm kin}$(peak)/$E_{\rm kin}$(preceding min) $- 1$")
+    ax.set_title("kinetic-energy bump against the width (filled: found)")
+    ax.legend(fontsize=7)
+    return save(fig, os.path.join(out_dir, "sweep_energy_bump.png")), "; ".join(notes)
+
+
+def collapse_rows(sweep):
+    """The /kurtosis_collapse families as dicts (empty without the group)."""
+    if "kurtosis_collapse" not in sweep:
+        return []
+    g = sweep["kurtosis_collapse"]
+    names = ("restitution", "phi_sign", "particles", "seed", "spread_inverse_gamma", "spread_tau", "ratio")
+    return [dict(zip(names, values)) for values in zip(*(np.asarray(g[n]) for n in names))]
+
+
+def annotate_collapse(ax, sweep):
+    """The collapse measure of each phi family, written into the kurtosis overlay."""
+    lines = []
+    for row in collapse_rows(sweep):
+        lines.append(r"r=%.3g %s: spread vs $1/\Gamma$ %.3g, vs $\tau$ %.3g, ratio %s"
+                     % (row["restitution"], "wells" if row["phi_sign"] < 0 else "shoulders", row["spread_inverse_gamma"],
+                        row["spread_tau"], "%.2g" % row["ratio"] if row["ratio"] >= 0 else "-"))
+    if lines:
+        ax.text(0.02, 0.98, "\n".join(lines), transform=ax.transAxes, va="top", fontsize=6,
+                bbox=dict(facecolor="white", alpha=0.8, lw=0))
+
+
+def energy_overlays(sweep, out_dir):
+    """Kinetic and potential energy per particle and p/(n T_g) of every point against tau."""
+    fig, axes = plt.subplots(1, 3, figsize=(15, 4.5))
+    drawn = 0
+    for index, name, group, comparison in point_comparisons(sweep, out_dir):
+        if "energy" not in comparison or len(np.asarray(comparison["energy"]["tau"])) == 0:
+            continue
+        energy = comparison["energy"]
+        colour = plt.cm.tab10(index % 10)
+        particles = float(comparison.attrs["particles"])
+        tau = np.asarray(energy["tau"])
+        keep = tau > 0
+        axes[0].plot(tau[keep], np.asarray(energy["kinetic_energy"])[keep] / particles, ".-", ms=3, color=colour, label=point_label(group))
+        axes[1].plot(tau[keep], np.asarray(energy["potential_energy"])[keep] / particles, ".-", ms=3, color=colour)
+        axes[2].plot(*compressibility(energy), ".-", ms=3, color=colour)
+        axes[2].axhline(energy.attrs["hard_core_compressibility"], color=colour, ls="--", lw=0.6)
+        drawn += 1
+    if drawn == 0:
+        plt.close(fig)
+        return ""
+    axes[0].set_yscale("log")
+    for ax, label in zip(axes, (r"$E_{\rm kin}/N$", r"$E_{\rm pot}/N$", r"$p/(n T_g)$ (dashed: homogeneous hard core)")):
+        ax.set_xscale("log")
+        ax.set_xlabel(r"$\tau$")
+        ax.set_ylabel(label)
+    axes[0].legend(fontsize=7)
+    return save(fig, os.path.join(out_dir, "sweep_energy_pressure.png"))
+
+
+def collapse_table(sweep):
+    """HTML table of the kurtosis collapse of each phi family ('' without families)."""
+    rows = collapse_rows(sweep)
+    if not rows:
+        return ""
+    cells = "".join("<tr><td>%.4g</td><td>%s</td><td>%d</td><td>%d</td><td>%.3g</td><td>%.3g</td><td>%s</td></tr>"
+                    % (r["restitution"], "well" if r["phi_sign"] < 0 else "shoulder", r["particles"], r["seed"],
+                       r["spread_inverse_gamma"], r["spread_tau"], "%.3g" % r["ratio"] if r["ratio"] >= 0 else "undefined")
+                    for r in rows)
+    return ("<h2>Kurtosis collapse against 1/&Gamma;</h2><p>%s</p><table><tr><th>r</th><th>sign of phi</th><th>N</th><th>seed</th>"
+            "<th>spread vs 1/&Gamma;</th><th>spread vs &tau;</th><th>ratio</th></tr>%s</table>"
+            % (html.escape(sweep["kurtosis_collapse"].attrs.get("definition", "")), cells))
+
+
+def cluster_density_overlay(sweep, out_dir):
+    """Local packing fraction of every point against tau: the mean over the particles, the
+    densest 10% (90th percentile) and the largest contact cluster (the paper's three-potentials
+    figure: attractive clusters denser, repulsive more dilute)."""
+    fig, axes = plt.subplots(1, 3, figsize=(15, 4.5), sharey=True)
+    drawn = 0
+    for index, name, group, comparison in point_comparisons(sweep, out_dir):
+        clusters = comparison["clusters"]
+        if "local_packing_p90" not in clusters:
+            continue
+        colour = plt.cm.tab10(index % 10)
+        tau = np.asarray(clusters["tau"])
+        for ax, key in zip(axes, ("mean_local_packing", "local_packing_p90", "largest_local_packing")):
+            y = np.asarray(clusters[key])
+            keep = (tau > 0) & (y >= 0)
+            ax.plot(tau[keep], y[keep], ".-", ms=3, color=colour, label=point_label(group))
+        drawn += 1
+    if drawn == 0:
+        plt.close(fig)
+        return ""
+    for ax, title in zip(axes, ("mean over the particles", "densest 10% of the particles", "largest contact cluster")):
+        ax.set_xscale("log")
+        ax.set_xlabel(r"$\tau$")
+        ax.set_title(title)
+    axes[0].set_ylabel("local packing fraction")
+    axes[0].legend(fontsize=7)
+    return save(fig, os.path.join(out_dir, "sweep_cluster_density.png"))
+
+
+def observable_sections(sweep, out_dir):
+    """HTML of the kurtosis collapse, the energy overlays and the bump against the width."""
+    sections = collapse_table(sweep)
+    density = cluster_density_overlay(sweep, out_dir)
+    if density:
+        sections += ("<h2>Cluster density of every point</h2>%s<p>Local packing fraction of a particle: the fraction of the shell "
+                     "1.5-3.5 d around it covered by the others (comparisons/cluster_shape.hpp); a homogeneous gas reads its &nu;.</p>" % density)
+    energy = energy_overlays(sweep, out_dir)
+    if energy:
+        sections += "<h2>Energies and pressure of every point</h2>%s" % energy
+    bump, notes = bump_against_width(sweep, out_dir)
+    if bump:
+        sections += ("<h2>Kinetic-energy bump against the well width</h2>%s<p>Height: the largest E<sub>kin</sub>(peak)/E<sub>kin</sub>(smallest "
+                     "sample before it) after the transient (comparisons/energy_bump.hpp); &omega;<sub>p</sub>: height - 1 interpolated to "
+                     "the threshold between the last width without and the first with a bump. %s</p>" % (bump, notes))
+    return sections
 
 
 def main(out_dir):
     sweep = freecool.read_result(os.path.join(out_dir, "sweep.h5"))
     first = r_phi_diagram(sweep, out_dir)
     second = r_gamma_diagram(sweep, out_dir)
-    third = overlays(sweep, out_dir)
+    third = overlays(sweep, out_dir) + observable_sections(sweep, out_dir)
     points = sweep["points"]
     rows = "".join("<tr><td>%s</td><td>%.4g</td><td>%.4g</td><td>%s</td></tr>" % (html.escape(n), r, p, s)
                    for n, r, p, s in zip(strings(points["name"]), points["restitution"], points["phi"], strings(points["dominant_state"])))
