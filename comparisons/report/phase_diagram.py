@@ -230,15 +230,14 @@ def collapse_rows(sweep):
 
 
 def annotate_collapse(ax, sweep):
-    """The collapse measure of each phi family, written into the kurtosis overlay."""
+    """The collapse measure of each phi family, written under the kurtosis overlay."""
     lines = []
     for row in collapse_rows(sweep):
         lines.append(r"r=%.3g %s: spread vs $1/\Gamma$ %.3g, vs $\tau$ %.3g, ratio %s"
                      % (row["restitution"], "wells" if row["phi_sign"] < 0 else "shoulders", row["spread_inverse_gamma"],
                         row["spread_tau"], "%.2g" % row["ratio"] if row["ratio"] >= 0 else "-"))
-    if lines:
-        ax.text(0.02, 0.98, "\n".join(lines), transform=ax.transAxes, va="top", fontsize=6,
-                bbox=dict(facecolor="white", alpha=0.8, lw=0))
+    if lines:  # below the axis label, clear of the curves and the legend
+        ax.text(0.0, -0.16, "kurtosis collapse:\n" + "\n".join(lines), transform=ax.transAxes, va="top", fontsize=7)
 
 
 def energy_overlays(sweep, out_dir):
