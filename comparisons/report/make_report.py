@@ -192,7 +192,10 @@ def panel_gyration(ax, clusters):
             continue
         d_f = g.attrs["fractal_dimension"]
         label = r"$\tau$ = %.3g" % g.attrs["tau"] + (", $d_f$ = %.2f" % d_f if d_f > 0 else "")
-        ax.scatter(size, np.maximum(radius, 1e-2), s=6, color=colour, label=label)
+        wraps = data(g, "percolating") > 0
+        ax.scatter(size[~wraps], np.maximum(radius[~wraps], 1e-2), s=6, color=colour, label=label)
+        if np.any(wraps):  # joined to its own periodic image: R_g of a spanning tree, not fitted
+            ax.scatter(size[wraps], radius[wraps], s=30, marker="x", color=colour, label="percolating")
         fit_size, fit_radius = fitted_clusters(g, minimum)
         if d_f > 0 and len(fit_size) > 0:
             n = np.array([fit_size.min(), fit_size.max()])
