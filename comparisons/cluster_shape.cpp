@@ -11,7 +11,6 @@
 #include <stdexcept>
 #include <string>
 
-
 namespace freecool::comparisons {
 
 double ball_intersection_volume(int dimension, double a, double b, double s) {
@@ -41,8 +40,9 @@ std::vector<double> local_packing_fractions(const ParticleConfiguration& configu
         std::to_string(inner_radius) + " and " + std::to_string(outer_radius));
   const int D = configuration.dimension;
   const double pi = std::numbers::pi;
-  const double shell = D == 2 ? pi * (outer_radius * outer_radius - inner_radius * inner_radius)
-                              : 4.0 / 3.0 * pi * (std::pow(outer_radius, 3) - std::pow(inner_radius, 3));
+  const double shell =
+      D == 2 ? pi * (outer_radius * outer_radius - inner_radius * inner_radius)
+             : 4.0 / 3.0 * pi * (std::pow(outer_radius, 3) - std::pow(inner_radius, 3));
   std::vector<double> covered(configuration.count(), 0.0);
   // Particle j covers |P_j & B_outer| - |P_j & B_inner| of i's shell (P: the particle's ball
   // of radius 1/2), and the same of j's shell seen from i.
@@ -71,11 +71,12 @@ struct Contact {
 std::vector<std::vector<Contact>> contact_graph(const ParticleConfiguration& configuration,
                                                 double contact_distance) {
   std::vector<std::vector<Contact>> contacts(configuration.count());
-  for_each_close_pair(configuration, contact_distance,
-                      [&](std::size_t i, std::size_t j, const std::array<double, 3>& separation) {
-                        contacts[i].push_back({j, separation});
-                        contacts[j].push_back({i, {-separation[0], -separation[1], -separation[2]}});
-                      });
+  for_each_close_pair(
+      configuration, contact_distance,
+      [&](std::size_t i, std::size_t j, const std::array<double, 3>& separation) {
+        contacts[i].push_back({j, separation});
+        contacts[j].push_back({i, {-separation[0], -separation[1], -separation[2]}});
+      });
   return contacts;
 }
 
@@ -139,7 +140,8 @@ std::vector<double> radii_of_gyration(const UnwrappedClusters& unwrapped,
     for (int d = 0; d < dimension; ++d)
       radius[c] += std::pow(unwrapped.positions[i * dimension + d] - centre[c][d], 2);
   }
-  for (std::size_t c = 0; c < count; ++c) radius[c] = std::sqrt(radius[c] / double(clusters.sizes[c]));
+  for (std::size_t c = 0; c < count; ++c)
+    radius[c] = std::sqrt(radius[c] / double(clusters.sizes[c]));
   return radius;
 }
 
@@ -160,7 +162,8 @@ FractalFit fit_fractal_dimension(const std::vector<std::size_t>& sizes,
     bin.log_size += log_size;
     bin.log_radius += std::log10(radii[c]);
     ++bin.members;
-    fit.minimum_size = fit.clusters == 0 ? double(sizes[c]) : std::min(fit.minimum_size, double(sizes[c]));
+    fit.minimum_size =
+        fit.clusters == 0 ? double(sizes[c]) : std::min(fit.minimum_size, double(sizes[c]));
     fit.maximum_size = std::max(fit.maximum_size, double(sizes[c]));
     ++fit.clusters;
   }
@@ -191,15 +194,16 @@ ClusterShapes measure_cluster_shapes(const ParticleConfiguration& configuration,
   const auto unwrapped = unwrap_clusters(configuration, clusters, contact_distance);
   shapes.radius_of_gyration = radii_of_gyration(unwrapped, clusters, configuration.dimension);
   shapes.percolating = unwrapped.percolating;
-  const auto local = local_packing_fractions(configuration, options.packing_inner_radius,
-                                             options.packing_radius);
+  const auto local =
+      local_packing_fractions(configuration, options.packing_inner_radius, options.packing_radius);
   shapes.local_packing.assign(count, 0.0);
   for (std::size_t i = 0; i < local.size(); ++i) {
     shapes.local_packing[clusters.label[i]] += local[i];
     shapes.mean_local_packing += local[i] / double(local.size());
   }
   for (std::size_t c = 0; c < count; ++c) shapes.local_packing[c] /= double(clusters.sizes[c]);
-  if (!local.empty()) {  // nearest rank: the smallest value with >= 90% of the particles at or below
+  if (!local
+           .empty()) {  // nearest rank: the smallest value with >= 90% of the particles at or below
     auto sorted = local;
     const std::size_t rank = std::size_t(std::ceil(0.9 * double(sorted.size()))) - 1;
     std::nth_element(sorted.begin(), sorted.begin() + std::ptrdiff_t(rank), sorted.end());
@@ -208,8 +212,9 @@ ClusterShapes measure_cluster_shapes(const ParticleConfiguration& configuration,
 
   shapes.by_size.resize(count);
   std::iota(shapes.by_size.begin(), shapes.by_size.end(), std::size_t{0});
-  std::stable_sort(shapes.by_size.begin(), shapes.by_size.end(),
-                   [&](std::size_t a, std::size_t b) { return clusters.sizes[a] > clusters.sizes[b]; });
+  std::stable_sort(shapes.by_size.begin(), shapes.by_size.end(), [&](std::size_t a, std::size_t b) {
+    return clusters.sizes[a] > clusters.sizes[b];
+  });
   double packing_sum = 0.0;
   std::size_t members = 0;
   for (std::size_t rank = 0; rank < std::min(options.largest_count, count); ++rank) {
@@ -219,9 +224,9 @@ ClusterShapes measure_cluster_shapes(const ParticleConfiguration& configuration,
     members += clusters.sizes[c];
   }
   if (members > 0) shapes.large_clusters_local_packing = packing_sum / double(members);
-  shapes.fractal = fit_fractal_dimension(clusters.sizes, shapes.radius_of_gyration,
-                                         shapes.percolating, options.minimum_size,
-                                         options.fit_bins_per_decade);
+  shapes.fractal =
+      fit_fractal_dimension(clusters.sizes, shapes.radius_of_gyration, shapes.percolating,
+                            options.minimum_size, options.fit_bins_per_decade);
   return shapes;
 }
 

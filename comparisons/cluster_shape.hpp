@@ -33,8 +33,7 @@ struct ClusterShapeOptions {
 
 // Volume (2D: area) of the intersection of two balls of radii a and b whose centres are
 // `separation` apart (lens formulas; the smaller ball when one lies inside the other).
-double ball_intersection_volume(int dimension, double radius_a, double radius_b,
-                                double separation);
+double ball_intersection_volume(int dimension, double radius_a, double radius_b, double separation);
 
 // Local packing fraction of every particle (definition above) in the shell between the two
 // radii; throws std::invalid_argument unless 0.5 <= inner_radius < outer_radius.

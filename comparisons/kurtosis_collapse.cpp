@@ -66,8 +66,7 @@ CurveSpread curve_spread(const std::vector<Curve>& curves, std::size_t grid_poin
 }
 
 KurtosisCollapse kurtosis_collapse(const std::vector<Curve>& against_inverse_gamma,
-                                   const std::vector<Curve>& against_tau,
-                                   std::size_t grid_points) {
+                                   const std::vector<Curve>& against_tau, std::size_t grid_points) {
   KurtosisCollapse collapse;
   collapse.inverse_gamma = curve_spread(against_inverse_gamma, grid_points);
   collapse.tau = curve_spread(against_tau, grid_points);

@@ -22,8 +22,8 @@ struct Curve {
 };
 
 struct CurveSpread {
-  double spread = -1.0;           // -1: fewer than two curves, or no common range
-  double low = 0.0, high = 0.0;   // the common range of x
+  double spread = -1.0;          // -1: fewer than two curves, or no common range
+  double low = 0.0, high = 0.0;  // the common range of x
   std::size_t curves = 0;
 };
 CurveSpread curve_spread(const std::vector<Curve>& curves, std::size_t grid_points = 50);

@@ -19,7 +19,7 @@ std::vector<std::vector<std::size_t>> phi_families(const std::vector<SweepPoint>
     const auto& p = points[i];
     if (p.phi == 0.0) continue;
     const Key key{p.phi < 0.0 ? -1 : 1, p.restitution, p.width, p.packing_fraction,
-                  p.particles, p.dimension, p.seed};
+                  p.particles,          p.dimension,   p.seed};
     if (members[key].empty()) order.push_back(key);
     members[key].push_back(i);
   }
@@ -92,8 +92,8 @@ bool read_kurtosis(const std::filesystem::path& path, Curve& against_gamma, Curv
 
 // One row per family of /kurtosis_collapse.
 struct CollapseRows {
-  std::vector<double> restitution, width, packing, particles, dimension, sign, curves,
-      spread_gamma, spread_tau, ratio, gamma_low, gamma_high, tau_low, tau_high;
+  std::vector<double> restitution, width, packing, particles, dimension, sign, curves, spread_gamma,
+      spread_tau, ratio, gamma_low, gamma_high, tau_low, tau_high;
   std::vector<std::int64_t> seed;
   std::vector<std::string> members;
 

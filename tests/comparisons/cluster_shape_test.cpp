@@ -90,7 +90,8 @@ fc::ParticleConfiguration hard_disk_gas(std::size_t count, double box_side, std:
     bool free = true;
     for (int dy = -1; dy <= 1 && free; ++dy)
       for (int dx = -1; dx <= 1 && free; ++dx)
-        for (std::size_t j : cells[std::size_t((cy + dy + side) % side) * side + (cx + dx + side) % side]) {
+        for (std::size_t j :
+             cells[std::size_t((cy + dy + side) % side) * side + (cx + dx + side) % side]) {
           const double sx = fc::minimum_image(configuration.positions[2 * j] - x, box_side);
           const double sy = fc::minimum_image(configuration.positions[2 * j + 1] - y, box_side);
           if (sx * sx + sy * sy < 1.0) free = false;
@@ -133,7 +134,8 @@ TEST(ClusterShape, HexagonalDiskIsCompactWithTheLatticePackingInside) {
   const auto local = fc::local_packing_fractions(configuration, 1.5, 3.5);
   int interior = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const double x = configuration.positions[2 * i] - 50.0, y = configuration.positions[2 * i + 1] - 50.0;
+    const double x = configuration.positions[2 * i] - 50.0,
+                 y = configuration.positions[2 * i + 1] - 50.0;
     if (std::hypot(x, y) > radius - 4.0) continue;
     EXPECT_NEAR(local[i], hexagonal_packing, 0.002 * hexagonal_packing);
     ++interior;
@@ -164,7 +166,8 @@ TEST(ClusterShape, NinetiethPercentileFindsTheClusterInAGas) {
   const auto shapes = fc::measure_cluster_shapes(combined, clusters, 1.1, {});
   EXPECT_NEAR(shapes.local_packing_p90, hexagonal_packing, 0.002 * hexagonal_packing);
   EXPECT_EQ(clusters.sizes[shapes.by_size.front()], n);
-  EXPECT_DOUBLE_EQ(shapes.large_clusters_local_packing, shapes.local_packing[shapes.by_size.front()]);
+  EXPECT_DOUBLE_EQ(shapes.large_clusters_local_packing,
+                   shapes.local_packing[shapes.by_size.front()]);
 }
 
 TEST(ClusterShape, ClusterAcrossTheBoundaryHasTheSameShape) {

@@ -44,7 +44,8 @@ Family family(const std::vector<double>& phis,
 
 TEST(KurtosisCollapse, FunctionsOfInverseGammaCollapse) {
   // Kurtosis rising as the well acts (1/Gamma < 1), as in the paper's fig. 5 at r = 0.99.
-  const auto f = family({-1e-3, -1e-4, -1e-5}, [](double x, double, double) { return 3.1 + 2.0 / (1.0 + x); });
+  const auto f =
+      family({-1e-3, -1e-4, -1e-5}, [](double x, double, double) { return 3.1 + 2.0 / (1.0 + x); });
   const auto collapse = fc::kurtosis_collapse(f.against_inverse_gamma, f.against_tau);
   EXPECT_EQ(collapse.inverse_gamma.curves, 3u);
   EXPECT_LT(collapse.inverse_gamma.spread, 2e-3);
@@ -57,9 +58,8 @@ TEST(KurtosisCollapse, FunctionsOfInverseGammaCollapse) {
 
 TEST(KurtosisCollapse, FunctionsOfTauDoNot) {
   // Inelastic clusters at a fixed time whatever phi (the paper's upper line at r = 0.6).
-  const auto in_time = family({-1e-3, -1e-4}, [](double, double tau, double) {
-    return 3.1 + 2.0 * tau / (10.0 + tau);
-  });
+  const auto in_time = family(
+      {-1e-3, -1e-4}, [](double, double tau, double) { return 3.1 + 2.0 * tau / (10.0 + tau); });
   const auto exact = fc::kurtosis_collapse(in_time.against_inverse_gamma, in_time.against_tau);
   EXPECT_LT(exact.tau.spread, 1e-12);
   EXPECT_GT(exact.inverse_gamma.spread, 0.1);
@@ -84,7 +84,7 @@ TEST(CurveSpread, TwoConstantCurvesSpreadByHalfTheirDistance) {
 TEST(CurveSpread, UndefinedWithoutTwoOverlappingCurves) {
   const fc::Curve a{{1.0, 10.0}, {3.0, 3.0}}, b{{20.0, 200.0}, {3.0, 3.0}};
   EXPECT_EQ(fc::curve_spread({a}).spread, -1.0);
-  EXPECT_EQ(fc::curve_spread({a, b}).spread, -1.0);  // ranges do not meet
+  EXPECT_EQ(fc::curve_spread({a, b}).spread, -1.0);      // ranges do not meet
   const fc::Curve c{{0.0, -1.0, 5.0}, {3.0, 3.0, 3.0}};  // one usable sample
   EXPECT_EQ(fc::curve_spread({a, c}).spread, -1.0);
   EXPECT_EQ(fc::kurtosis_collapse({a}, {a, a}).ratio, -1.0);

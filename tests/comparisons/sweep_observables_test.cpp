@@ -53,10 +53,9 @@ void write_point(const fs::path& points_dir, const SweepPoint& p, double bump_he
 }  // namespace
 
 TEST(SweepObservables, PhiFamiliesShareEverythingButPhi) {
-  const std::vector<SweepPoint> points = {point(0, 0.9, -1e-4), point(1, 0.9, 0.0),
-                                          point(2, 0.9, -1e-3), point(3, 0.9, 1e-3),
-                                          point(4, 0.6, -1e-3), point(5, 0.9, -1e-2, 2),
-                                          point(6, 0.6, -1e-2)};
+  const std::vector<SweepPoint> points = {
+      point(0, 0.9, -1e-4), point(1, 0.9, 0.0),      point(2, 0.9, -1e-3), point(3, 0.9, 1e-3),
+      point(4, 0.6, -1e-3), point(5, 0.9, -1e-2, 2), point(6, 0.6, -1e-2)};
   const auto families = phi_families(points);
   ASSERT_EQ(families.size(), 2u);  // wells at r = 0.9 seed 1; wells at r = 0.6
   EXPECT_EQ(families[0], (std::vector<std::size_t>{0, 2}));  // by |phi|
@@ -64,7 +63,8 @@ TEST(SweepObservables, PhiFamiliesShareEverythingButPhi) {
 }
 
 TEST(SweepObservables, BumpsAndKurtosisCollapseGoToTheSweepFile) {
-  const auto directory = fs::temp_directory_path() / ("freecool_observables_" + std::to_string(getpid()));
+  const auto directory =
+      fs::temp_directory_path() / ("freecool_observables_" + std::to_string(getpid()));
   fs::remove_all(directory);
   SweepSpec spec;
   spec.points = {point(0, 0.99, -1e-3), point(1, 0.99, -1e-4), point(2, 0.99, -1e-5)};
@@ -83,7 +83,8 @@ TEST(SweepObservables, BumpsAndKurtosisCollapseGoToTheSweepFile) {
   EXPECT_EQ(points.read_doubles("bump_onset_tau"), (std::vector<double>{-1.0, 2.0, -1.0}));
   const auto collapse = file.open_group("kurtosis_collapse");
   EXPECT_EQ(collapse.read_doubles("curves"), (std::vector<double>{2.0}));
-  EXPECT_EQ(collapse.read_strings("points"), (std::vector<std::string>{"point1 point0"}));  // by |phi|
+  EXPECT_EQ(collapse.read_strings("points"),
+            (std::vector<std::string>{"point1 point0"}));  // by |phi|
   EXPECT_EQ(collapse.read_doubles("phi_sign"), (std::vector<double>{-1.0}));
   EXPECT_LT(collapse.read_doubles("spread_inverse_gamma")[0], 1e-3);
   EXPECT_GT(collapse.read_doubles("spread_tau")[0], 0.1);
