@@ -227,7 +227,7 @@ StateHistory history_of(const std::vector<SampleAnalysis>& samples,
   return state_history(tau, states, criteria.persistence_decades);
 }
 
-// 6. Structure factors, states, clusters, the linear prediction, onsets and cooling.
+// 6. Structure factors, states, clusters, the linear prediction, onsets, cooling, energies.
 ComparisonResults analyse(const Comparison& comparison, const SeriesTable& theory,
                           const ParticleRun& particles, const HydroRun& hydro) {
   const auto start = Clock::now();
@@ -253,6 +253,7 @@ ComparisonResults analyse(const Comparison& comparison, const SeriesTable& theor
       {series(theory, "tau"), series(theory, "granular_temperature")},
       homogeneous_until(results.particles));
   results.kurtosis = kurtosis_series(particles.series, c);
+  results.energy = energy_series(particles.series, c);
   results.onset = onset_times(results.particles, results.hydro, results.prediction,
                               analysis.criteria);
   results.analysis_seconds = seconds_since(start);

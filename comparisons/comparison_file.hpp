@@ -8,6 +8,7 @@
 
 #include "comparisons/analysis.hpp"
 #include "comparisons/cooling_comparison.hpp"
+#include "comparisons/energy_bump.hpp"
 #include "comparisons/state_history.hpp"
 #include "core/case.hpp"
 
@@ -19,6 +20,7 @@ struct ComparisonResults {
   LinearPrediction prediction;
   CoolingComparison cooling;
   KurtosisSeries kurtosis;
+  EnergySeries energy;                    // particles' energies, pressure, kinetic-energy bump
   OnsetTimes onset;
   AnalysisOptions analysis;               // the criteria and cluster contact distance used
   StateHistory particle_history;  // of results.particles' states (state_history.hpp)

@@ -8,6 +8,7 @@
 #include "comparisons/reclassification.hpp"
 #include "comparisons/state_history.hpp"
 #include "comparisons/state_history_file.hpp"
+#include "comparisons/sweep_observables.hpp"
 #include "core/h5.hpp"
 #include "stability/linear.hpp"
 #include "stability/lines.hpp"
@@ -258,6 +259,8 @@ void write_sweep_file(const std::filesystem::path& result_file, const SweepSpec&
   const auto points = collect_points(file, spec, points_dir, criteria);
   collect_grid(file, spec, points);
   write_lines(file, spec);
+  // The figures' observables: kinetic-energy bumps, kurtosis collapse (sweep_observables.hpp).
+  write_sweep_observables(file, spec, points_dir);
   file.attribute("ranks", ranks);
   file.commit();
 }

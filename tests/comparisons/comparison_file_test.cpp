@@ -44,6 +44,13 @@ SampleAnalysis sample(double tau, CoolingState state, double density, double she
   s.largest_cluster = 3;
   s.cluster_sizes = {{1.0, 2.0, 3.0}, {382.0, 7.0, 1.0}, {382.0 / 390.0, 389.0 / 390.0, 1.0},
                      {1.0 / 3.0, 2.0 / 3.0, 1.0}};
+  // Shapes of three of the clusters (labels 0: a triangle, 1: a pair, 2: a single particle).
+  s.cluster_size = {3, 2, 1};
+  s.cluster_shapes.radius_of_gyration = {0.577, 0.5, 0.0};
+  s.cluster_shapes.local_packing = {0.2, 0.1, 0.05};
+  s.cluster_shapes.percolating = {0, 0, 0};
+  s.cluster_shapes.by_size = {0, 1, 2};
+  s.cluster_shapes.mean_local_packing = 0.06;
   return s;
 }
 
@@ -84,6 +91,15 @@ ComparisonResults synthetic_results() {
                                       CoolingState::strong_shear}, 0.0);
   r.hydro_history = state_history({0.0, 1.0, 2.0}, std::vector<CoolingState>(3), 0.0);
   r.analysis.criteria.persistence_decades = 0.0;
+  auto& e = r.energy;
+  e.tau = {0.0, 1.0, 2.0};
+  e.kinetic_energy = {400.0, 100.0, 150.0};
+  e.potential_energy = {-1.0, -2.0, -40.0};
+  e.pressure = {0.06, 0.02, 0.01};
+  e.granular_temperature = {1.0, 0.25, 0.375};
+  e.number_density = 0.064;
+  e.hard_core_compressibility = 1.1;
+  e.bump = {true, 1.5, 1.0, 2.0};
   return r;
 }
 
@@ -123,8 +139,13 @@ TEST(ComparisonFile, WritesEveryNameItsReadersUse) {
       {"structure_factor/linear", {"tau", "collisions_per_particle", "density_kmin",
                                    "transverse_kmin", "density_enhancement", "shear_enhancement",
                                    "shear_rate_kmin", "density_rate_kmin"}},
-      {"clusters", {"tau", "clusters", "largest"}},
-      {"clusters/0002", {"size", "count", "cumulative", "normalised_size"}},
+      {"clusters", {"tau", "clusters", "largest", "largest_radius_of_gyration",
+                    "largest_local_packing", "largest_percolating", "large_clusters_local_packing",
+                    "mean_local_packing", "fractal_dimension", "fractal_minimum_size",
+                    "fractal_maximum_size", "fractal_clusters", "fractal_bins"}},
+      {"clusters/0002", {"size", "count", "cumulative", "normalised_size", "shape_size",
+                         "radius_of_gyration", "local_packing", "percolating"}},
+      {"energy", {"tau", "kinetic_energy", "potential_energy", "pressure", "granular_temperature"}},
       {"kurtosis", {"tau", "component", "speed", "inverse_gamma"}},
       {"cooling", {"particles_tau", "particles_q_haff", "theory_tau", "theory_q_haff",
                    "hydro_tau", "hydro_q_haff"}},
@@ -136,8 +157,11 @@ TEST(ComparisonFile, WritesEveryNameItsReadersUse) {
                           "shear_threshold", "band_threshold", "persistence_decades",
                           "state_sequence", "final_state", "transient"}},
       {"hydro_classification", {"rule", "state_sequence", "final_state", "transient"}},
-      {"clusters", {"contact_distance"}},
-      {"clusters/0000", {"tau", "granular_temperature"}},
+      {"clusters", {"contact_distance", "packing_inner_radius", "packing_radius", "minimum_size",
+                    "largest_count"}},
+      {"clusters/0000", {"tau", "granular_temperature", "fractal_dimension"}},
+      {"energy", {"number_density", "hard_core_compressibility", "bump_found", "bump_height",
+                  "bump_onset_tau", "bump_peak_tau", "bump_after_tau", "bump_minimum_rise"}},
       {"kurtosis", {"maxwell_speed", "cooling_component"}},
       {"cooling", {"homogeneous_until_tau", "hydro_max_relative_deviation",
                    "theory_max_relative_deviation", "hydro_compared_until_tau",
@@ -190,6 +214,17 @@ TEST(ComparisonFile, ValuesComeBackAsGiven) {
   EXPECT_EQ(spectrum.read_doubles("harmonic"),
             (std::vector<double>{1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 1.0, 1.0, 0.0}));
   EXPECT_EQ(file.open_group("clusters").read_doubles("largest"), (std::vector<double>(3, 3.0)));
+  // Shapes: clusters of >= 2 particles, largest first; the series take the largest.
+  const auto shapes = file.open_group("clusters/0001");
+  EXPECT_EQ(shapes.read_doubles("shape_size"), (std::vector<double>{3.0, 2.0}));
+  EXPECT_EQ(shapes.read_doubles("radius_of_gyration"), (std::vector<double>{0.577, 0.5}));
+  EXPECT_EQ(file.open_group("clusters").read_doubles("largest_local_packing"),
+            (std::vector<double>(3, 0.2)));
+  const auto energy = file.open_group("energy");
+  EXPECT_EQ(energy.read_doubles("kinetic_energy"), (std::vector<double>{400.0, 100.0, 150.0}));
+  EXPECT_EQ(energy.read_integer_attribute("bump_found"), 1);
+  EXPECT_DOUBLE_EQ(energy.read_double_attribute("bump_height"), 1.5);
+  EXPECT_DOUBLE_EQ(energy.read_double_attribute("bump_onset_tau"), 1.0);
   const auto onset = file.open_group("onset");
   EXPECT_EQ(onset.read_strings("kind"), (std::vector<std::string>{"shear", "clustering"}));
   EXPECT_EQ(onset.read_doubles("predicted_tau"), (std::vector<double>{1.5, -1.0}));
