@@ -117,11 +117,12 @@ class PairLists {
 
  private:
   void grow() {
-    const int capacity = capacity_ * 2;
-    if (capacity > int(std::numeric_limits<Count>::max()))
-      throw std::runtime_error(std::string("Engine: more than ") +
-                               std::to_string(int(std::numeric_limits<Count>::max())) + " " +
+    // Doubling, up to the largest length `Count` holds.
+    const int limit = int(std::numeric_limits<Count>::max());
+    if (capacity_ >= limit)
+      throw std::runtime_error(std::string("Engine: more than ") + std::to_string(limit) + " " +
                                what_ + " of one particle");
+    const int capacity = std::min(capacity_ * 2, limit);
     std::vector<std::int32_t> grown;
     reserve_on_huge_pages(grown, std::size_t(particles_) * capacity);
     grown.assign(std::size_t(particles_) * capacity, -1);

@@ -15,6 +15,7 @@ target_compile_options(particles_pair_events_vector_test PRIVATE -ffp-contract=o
 freecool_test(particles_calendar_queue_test SOURCES calendar_queue_test.cpp LIBS freecool_particles)
 freecool_test(particles_preparation_test SOURCES preparation_test.cpp LIBS freecool_particles)
 freecool_test(particles_cell_grid_test SOURCES cell_grid_test.cpp LIBS freecool_particles)
+freecool_test(particles_pair_lists_test SOURCES pair_lists_test.cpp LIBS freecool_particles)
 freecool_test(particles_renumbering_test SOURCES renumbering_test.cpp LIBS freecool_particles)
 freecool_test(particles_checkpoint_integrity_test SOURCES checkpoint_integrity_test.cpp LIBS freecool_particles)
 freecool_test(particles_engine_tuning_limits_test SOURCES engine_tuning_limits_test.cpp LIBS freecool_particles)
