@@ -20,6 +20,10 @@ void register_compare_command(CLI::App& app) {
       "and compare them; writes DIR/comparison.h5 and DIR/report/index.html");
   add_case_options(*command, *options);
   command->add_flag("--no-hydro", *no_hydro, "skip the hydro stage");
+  auto no_particles = std::make_shared<bool>(false);
+  command->add_flag("--no-particles", *no_particles,
+                    "skip the particles: the hydro alone from the case's hydro.initial, "
+                    "classified by its growth (no report)");
   command->add_flag("--no-report", *no_report, "skip the HTML report");
   auto no_stability = std::make_shared<bool>(false);
   command->add_flag("--no-stability", *no_stability, "skip the stability stage");
@@ -37,11 +41,12 @@ void register_compare_command(CLI::App& app) {
   add_classification_options(*command, compare->analysis.criteria);
   command->add_option("--petsc", compare->hydro_petsc_args,
                       "PETSc options for the hydro stage (repeatable, e.g. --petsc=-ts_type)");
-  command->callback([options, compare, no_hydro, no_report, no_stability] {
+  command->callback([options, compare, no_hydro, no_particles, no_report, no_stability] {
     comparisons::CompareOptions run = *compare;
     run.user_case = load_case(*options);  // validates before any stage starts
     run.out_dir = options->out_dir;
     run.run_hydro = !*no_hydro;
+    run.run_particles = !*no_particles;
     run.write_report = !*no_report;
     run.run_stability = !*no_stability;
     // The analysis defaults for the case's dimension, with the criteria given here.

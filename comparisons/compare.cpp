@@ -136,6 +136,11 @@ Case with_compare_grid(const Case& user_case, std::string& note) {
 // Checks the case, creates the folder and writes DIR/case.toml.
 Comparison start(const CompareOptions& options) {
   require_comparable(options.user_case);
+  if (!options.run_particles) {
+    if (!options.run_hydro)
+      throw InputError("--no-particles with --no-hydro: nothing would run; give one of them");
+    require_hydro_start(options.user_case);
+  }
   std::string grid_note;
   const Case user_case = with_compare_grid(options.user_case, grid_note);
   const auto directory = run_directory(options.out_dir, options.user_case.name);
@@ -201,17 +206,28 @@ struct HydroRun {
   std::vector<HydroFieldSample> fields;  // empty without hydro
   SeriesTable series;                    // /timeseries
 };
+// The hydro stage's PETSc options: "--" then --petsc's, or none.
+std::vector<std::string> hydro_petsc_arguments(const Comparison& comparison) {
+  const auto& given = comparison.options.hydro_petsc_args;
+  if (given.empty()) return {};
+  std::vector<std::string> petsc = {"--"};
+  petsc.insert(petsc.end(), given.begin(), given.end());
+  return petsc;
+}
+
 HydroRun run_hydro(const Comparison& comparison, const Snapshot& initial) {
   const auto initial_file = coarse_grain_initial_state(comparison, initial);
   const auto case_file = comparison.file("hydro_case.toml");
   write_case_file(case_file, hydro_case(comparison.run_case, initial_file));
-  std::vector<std::string> petsc;
-  if (!comparison.options.hydro_petsc_args.empty()) {
-    petsc.push_back("--");
-    petsc.insert(petsc.end(), comparison.options.hydro_petsc_args.begin(),
-                 comparison.options.hydro_petsc_args.end());
-  }
-  run_stage_once(comparison, "hydro", "hydro.h5", case_file, petsc);
+  run_stage_once(comparison, "hydro", "hydro.h5", case_file, hydro_petsc_arguments(comparison));
+  return {read_hydro_fields(comparison.file("hydro.h5")),
+          read_series_group(comparison.file("hydro.h5"), "timeseries")};
+}
+
+// 5'. Hydro alone (no particles): on DIR/case.toml, from the case's own hydro.initial.
+HydroRun run_hydro_alone(const Comparison& comparison) {
+  run_stage_once(comparison, "hydro", "hydro.h5", comparison.case_file,
+                 hydro_petsc_arguments(comparison));
   return {read_hydro_fields(comparison.file("hydro.h5")),
           read_series_group(comparison.file("hydro.h5"), "timeseries")};
 }
@@ -238,12 +254,16 @@ ComparisonResults analyse(const Comparison& comparison, const SeriesTable& theor
   if (!hydro.fields.empty())
     results.hydro = analyse_hydro_fields(hydro.fields, c.system.dimension, c.hydro.cells,
                                          c.box_side(), c.system.packing_fraction, analysis);
+  results.hydro_history = history_of(results.hydro, analysis.criteria);
+  if (particles.snapshots.empty()) {  // the hydro alone
+    results.analysis_seconds = seconds_since(start);
+    return results;
+  }
   results.particles =
       analyse_particle_snapshots(particles.snapshots, c.system.packing_fraction, analysis);
   results.prediction =
       predict_linear_growth(c, theory, results.particles.front(), analysis.criteria);
   results.particle_history = history_of(results.particles, analysis.criteria);
-  results.hydro_history = history_of(results.hydro, analysis.criteria);
   const auto& hydro_T = series(hydro.series, "kinetic_temperature").empty()
                             ? series(hydro.series, "granular_temperature")
                             : series(hydro.series, "kinetic_temperature");
@@ -267,17 +287,32 @@ std::filesystem::path write_report(const Comparison& comparison) {
   return page;
 }
 
-void print_summary(const ComparisonResults& results, Clock::time_point started) {
+// The state table of one engine's samples (the hydro's measures are its growth factors).
+void print_states(const std::vector<SampleAnalysis>& samples, const StateHistory& history,
+                  bool hydro) {
   fmt::print("{:>10} {:>12} {:>6} {:>10} {:>10} {:>10} {:>10}\n", "tau", "T_g", "state",
-             "persistent", "S/S_hom", "S_T", "band_aniso");
-  const auto& history = results.particle_history;
-  for (std::size_t i = 0; i < results.particles.size(); ++i) {
-    const auto& s = results.particles[i];
+             "persistent", hydro ? "S growth" : "S/S_hom", hydro ? "S_T growth" : "S_T",
+             "band_aniso");
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const auto& s = samples[i];
     fmt::print("{:10.4g} {:12.5g} {:>6} {:>10} {:10.3g} {:10.3g} {:10.3g}\n", s.tau,
                s.granular_temperature, state_label(s.state),
-               persistent_label(history.persistent[i]), s.measures.density_enhancement,
-               s.measures.shear_enhancement, s.measures.band_anisotropy);
+               persistent_label(history.persistent[i]),
+               hydro ? s.growth.density : s.measures.density_enhancement,
+               hydro ? s.growth.shear : s.measures.shear_enhancement, s.measures.band_anisotropy);
   }
+}
+
+void print_summary(const ComparisonResults& results, Clock::time_point started) {
+  if (results.particles.empty()) {
+    print_states(results.hydro, results.hydro_history, true);
+    fmt::print("hydro states: {} (final {}); wall {:.1f} s\n",
+               results.hydro_history.sequence_text(),
+               persistent_label(results.hydro_history.final_state), seconds_since(started));
+    return;
+  }
+  const auto& history = results.particle_history;
+  print_states(results.particles, history, false);
   const auto& cooling = results.cooling;
   fmt::print("states: {} (final {}); max |T/T_particles - 1| while homogeneous (tau <= {:.3g}): "
              "hydro {:.3g} (compared to tau {:.3g}), theory {:.3g} (to tau {:.3g}); wall {:.1f} s\n",
@@ -292,11 +327,12 @@ CompareSummary summary_of(const Comparison& comparison, const ComparisonResults&
   CompareSummary summary;
   summary.directory = comparison.directory;
   summary.comparison_file = comparison.file("comparison.h5");
-  for (const auto& s : results.particles) {
+  const bool alone = results.particles.empty();  // the hydro alone
+  for (const auto& s : alone ? results.hydro : results.particles) {
     summary.tau.push_back(s.tau);
     summary.states.push_back(s.state);
   }
-  summary.history = results.particle_history;
+  summary.history = alone ? results.hydro_history : results.particle_history;
   summary.hydro_temperature_deviation = results.cooling.hydro_max_relative_deviation;
   summary.theory_temperature_deviation = results.cooling.theory_max_relative_deviation;
   return summary;
@@ -310,16 +346,21 @@ CompareSummary run_comparison(const CompareOptions& options) {
   const Comparison comparison = start(options);
   const auto theory = run_theory(comparison);
   if (options.run_stability) run_stability(comparison);
-  const auto particles = run_particles(comparison);
-  const auto hydro =
-      options.run_hydro ? run_hydro(comparison, particles.snapshots.front()) : HydroRun{};
+  const auto particles = options.run_particles ? run_particles(comparison) : ParticleRun{};
+  const auto hydro = !options.run_hydro        ? HydroRun{}
+                     : options.run_particles ? run_hydro(comparison, particles.snapshots.front())
+                                             : run_hydro_alone(comparison);
   const auto results = analyse(comparison, theory, particles, hydro);
   // 7. comparison.h5.
   write_comparison_file(comparison.file("comparison.h5"), comparison.run_case, results);
   comparison.say(fmt::format("analysis: {} particle snapshots, {} hydro samples -> comparison.h5",
                              results.particles.size(), results.hydro.size()));
   auto summary = summary_of(comparison, results);
-  if (options.write_report) summary.report_file = write_report(comparison);
+  if (options.write_report && options.run_particles)
+    summary.report_file = write_report(comparison);
+  else if (options.write_report)
+    comparison.say("report: not drawn for the hydro alone (it lays the hydro beside the "
+                   "particles); comparison.h5 holds the hydro's classification");
   if (!options.quiet) print_summary(results, started);
   return summary;
 }

@@ -11,6 +11,10 @@
 //                   prediction, onset times, cooling deviations;
 //   7. write      - comparison.h5 (comparison_file.hpp);
 //   8. report     - report/index.html (comparisons/report/make_report.py, figures embedded).
+// With the hydro alone (--no-particles) stages 3 and 4 are skipped: hydro runs on DIR/case.toml
+// from the case's own hydro.initial (not "homogeneous"), the analysis classifies the hydro
+// fields alone (growth against the first sample), comparison.h5 holds the hydro's groups
+// only, and no report is drawn (it lays the hydro beside the particles).
 #pragma once
 
 #include <filesystem>
@@ -26,6 +30,7 @@ struct CompareOptions {
   Case user_case;                      // the case file with its --set overrides
   std::filesystem::path out_dir;       // empty: runs/<case stem>/
   bool run_hydro = true;
+  bool run_particles = true;           // false: the hydro alone (run_hydro must be true)
   bool run_stability = true;
   bool write_report = true;
   bool reuse = false;                  // keep stage results that already exist in out_dir
@@ -39,7 +44,7 @@ struct CompareOptions {
 struct CompareSummary {
   std::filesystem::path directory, comparison_file, report_file;
   std::vector<double> tau;
-  std::vector<CoolingState> states;    // particles, per snapshot
+  std::vector<CoolingState> states;    // particles, per snapshot (the hydro's without particles)
   StateHistory history;                // of those states (state_history.hpp)
   double hydro_temperature_deviation = -1.0;   // max |T_hydro/T_particles - 1| while HC
   double theory_temperature_deviation = -1.0;  // max |T_theory/T_particles - 1| while HC

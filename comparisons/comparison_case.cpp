@@ -46,6 +46,19 @@ void require_comparable(const Case& user_case) {
   stability::base_state(user_case);
 }
 
+void require_hydro_start(const Case& user_case) {
+  if (user_case.hydro.initial == "homogeneous")
+    throw InputError(
+        "hydro.initial = \"homogeneous\": the hydro alone (compare --no-particles, a sweep's "
+        "particle_runs = false) needs a perturbed start to classify growth against; allowed: "
+        "\"random\" (with hydro.perturbation > 0), \"mode\" or \"file\"");
+  if (user_case.hydro.initial != "file" && user_case.hydro.perturbation <= 0.0)
+    throw InputError(fmt::format(
+        "hydro.perturbation = {}: the hydro alone (compare --no-particles, a sweep's "
+        "particle_runs = false) needs a perturbed start; allowed: > 0",
+        user_case.hydro.perturbation));
+}
+
 Case comparison_case(const Case& user_case, int snapshots_per_decade) {
   const auto taus =
       analysis_snapshot_taus(user_case, snapshots_per_decade, analysis_clock_end(user_case));

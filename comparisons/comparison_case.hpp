@@ -26,6 +26,11 @@ std::vector<double> analysis_snapshot_taus(const Case& user_case, int per_decade
 // dimension (stability/analysis.hpp base_state). Checked before any stage runs.
 void require_comparable(const Case& user_case);
 
+// Throws InputError naming hydro.initial if the hydro cannot run alone from the case: a
+// "homogeneous" start has nothing to grow against (its classification is from growth over the
+// first sample), so the hydro alone needs "random", "mode" or "file".
+void require_hydro_start(const Case& user_case);
+
 // The user's case with those snapshot times and hydro.cells = "auto" resolved to its count
 // (hydro_grid.hpp).
 Case comparison_case(const Case& user_case, int snapshots_per_decade);

@@ -185,14 +185,37 @@ void write_onset(h5::Group onset, const OnsetTimes& times) {
 
 void write_case_attributes(h5::File& file, const Case& run_case, const ComparisonResults& results) {
   file.attribute("analysis_seconds", results.analysis_seconds);
-  file.attribute("final_state", persistent_label(results.particle_history.final_state));
-  file.attribute("state_sequence", results.particle_history.sequence_text());
+  const bool particles = !results.particles.empty(), hydro = !results.hydro.empty();
+  file.attribute("engines", std::string(particles ? "particles" : "") +
+                                (particles && hydro ? " " : "") + (hydro ? "hydro" : ""));
+  if (particles) {
+    file.attribute("final_state", persistent_label(results.particle_history.final_state));
+    file.attribute("state_sequence", results.particle_history.sequence_text());
+  }
+  if (hydro) {
+    file.attribute("hydro_final_state", persistent_label(results.hydro_history.final_state));
+    file.attribute("hydro_state_sequence", results.hydro_history.sequence_text());
+  }
   file.attribute("dimension", run_case.system.dimension);
   file.attribute("box_side", run_case.box_side());
   file.attribute("particles", std::int64_t(run_case.system.particles));
   file.attribute("packing_fraction", run_case.system.packing_fraction);
   file.attribute("restitution", run_case.system.restitution);
   file.attribute("phi", run_case.potential.phi);
+}
+
+// Everything measured on (or against) the particles; absent for the hydro alone.
+void write_particle_groups(h5::File& file, h5::Group& spectra, const ComparisonResults& results,
+                           const std::vector<double>& lines) {
+  write_samples(file.create_group("classification"), results.particles,
+                results.particle_history, results.analysis.criteria, lines, false);
+  write_spectra(spectra.create_group("particles"), results.particles);
+  write_linear_prediction(spectra.create_group("linear"), results.prediction);
+  write_clusters(file.create_group("clusters"), results.particles,
+                 results.analysis.contact_distance);
+  write_kurtosis(file.create_group("kurtosis"), results.kurtosis);
+  write_cooling(file.create_group("cooling"), results.cooling);
+  write_onset(file.create_group("onset"), results.onset);
 }
 
 }  // namespace
@@ -202,20 +225,12 @@ void write_comparison_file(const std::filesystem::path& path, const Case& run_ca
   auto file = h5::File::create(path, run_case.text);
   const auto& criteria = results.analysis.criteria;
   const auto& lines = run_case.stability.temperatures;
-  write_samples(file.create_group("classification"), results.particles,
-                results.particle_history, criteria, lines, false);
   if (!results.hydro.empty())
     write_samples(file.create_group("hydro_classification"), results.hydro,
                   results.hydro_history, criteria, lines, true);
   auto spectra = file.create_group("structure_factor");
-  write_spectra(spectra.create_group("particles"), results.particles);
   if (!results.hydro.empty()) write_spectra(spectra.create_group("hydro"), results.hydro);
-  write_linear_prediction(spectra.create_group("linear"), results.prediction);
-  write_clusters(file.create_group("clusters"), results.particles,
-                 results.analysis.contact_distance);
-  write_kurtosis(file.create_group("kurtosis"), results.kurtosis);
-  write_cooling(file.create_group("cooling"), results.cooling);
-  write_onset(file.create_group("onset"), results.onset);
+  if (!results.particles.empty()) write_particle_groups(file, spectra, results, lines);
   write_case_attributes(file, run_case, results);
   file.commit();
 }
