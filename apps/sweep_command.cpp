@@ -36,7 +36,7 @@ struct MpiSession {
 
 struct Options {
   std::string sweep_file, out_dir;
-  bool quick = false, no_draw = false, list = false, collect = false;
+  bool quick = false, no_draw = false, list = false, collect = false, no_particles = false;
   long long point_index = -1;
   std::optional<long long> point;
   comparisons::CollectOptions collect_options;
@@ -46,6 +46,9 @@ struct Options {
 // "memory 12 MB, time >= 3 s" of a point: its particle run's peak memory (and its hydro's, the
 // larger of the two stages that run one after the other), and point_needs.hpp's rough time.
 std::string point_needs(const comparisons::SweepSpec& spec, const comparisons::SweepPoint& point) {
+  if (!spec.particle_runs)
+    return fmt::format("memory {:.0f} MB (the hydro alone)",
+                       (hydro::estimate_run_needs(point.run_case).memory_bytes + 50.0e6) / 1.0e6);
   double memory = particles::estimate_run_needs(point.run_case).memory_bytes;
   if (spec.hydro)
     memory = std::max(memory, hydro::estimate_run_needs(point.run_case).memory_bytes + 50.0e6);
@@ -61,7 +64,9 @@ void run(const Options& options) {
     throw InputError(fmt::format("--result {}: names where a collection writes sweep.h5; "
                                  "allowed without --list and --point only",
                                  options.result_file));
-  const auto spec = comparisons::load_sweep(options.sweep_file, options.quick);
+  const auto spec =
+      comparisons::load_sweep(options.sweep_file, options.quick,
+                              options.no_particles ? std::optional<bool>(false) : std::nullopt);
   if (options.list) {
     fmt::print("{}", comparisons::list_points(spec, [&](const comparisons::SweepPoint& p) {
                  return point_needs(spec, p);
@@ -111,6 +116,9 @@ void register_sweep_command(CLI::App& app) {
       "output folder (default: runs/<sweep stem>/, runs/<stem>-quick/ with --quick)");
   command->add_flag("--quick", options->quick, "apply the sweep file's [quick] table");
   command->add_flag("--no-draw", options->no_draw, "write sweep.h5 but no figures");
+  command->add_flag("--no-particles", options->no_particles,
+                    "the hydro alone at every point, as the sweep file's particle_runs = false "
+                    "(its points have folders of their own)");
   command->add_flag("--list", options->list,
                     "print the points (index, folder, keys, memory and time) and exit");
   auto* point = command->add_option(

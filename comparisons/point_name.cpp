@@ -16,12 +16,14 @@ std::uint64_t fnv1a_64(std::string_view text) {
   return hash;
 }
 
-std::string case_hash(const Case& c, int digits) {
-  return fmt::format("{:016x}", fnv1a_64(result_identity(c))).substr(0, std::size_t(digits));
+std::string case_hash(const Case& c, int digits, bool particle_runs) {
+  const std::string identity =
+      result_identity(c) + (particle_runs ? "" : "\nparticle_runs = false");
+  return fmt::format("{:016x}", fnv1a_64(identity)).substr(0, std::size_t(digits));
 }
 
-std::string point_folder_name(const Case& c, const std::string& stem) {
-  return case_hash(c) + "_" + stem;
+std::string point_folder_name(const Case& c, const std::string& stem, bool particle_runs) {
+  return case_hash(c, 10, particle_runs) + "_" + stem + (particle_runs ? "" : "_hydro");
 }
 
 }  // namespace freecool::comparisons

@@ -48,17 +48,22 @@ ChildProcess start_point(const SweepSpec& spec, const SweepPoint& point,
                                         "--snapshots-per-decade",
                                         std::to_string(spec.snapshots_per_decade)};
   if (!spec.hydro) arguments.push_back("--no-hydro");
+  if (!spec.particle_runs) arguments.push_back("--no-particles");
   return ChildProcess::start(arguments, dir / "compare.log");
 }
 
-// Whether a finished point's comparison.h5 holds the analysis of a hydro run.
+// Whether a finished point's comparison.h5 holds the analysis of a hydro run, of a particle run.
 bool has_hydro(const std::filesystem::path& comparison) {
   return h5::InputFile(comparison).exists("hydro_classification");
+}
+bool has_particles(const std::filesystem::path& comparison) {
+  return h5::InputFile(comparison).exists("classification");
 }
 
 // A point is finished when its folder has a comparison.h5 of the point's case now (the case
 // its compare run resolves: comparison_case.hpp) and, when the sweep runs hydro, with hydro
-// results. Otherwise `stale` names the keys in which its results differ ("" if none).
+// results, and with particle results unless the sweep runs the hydro alone. Otherwise `stale`
+// names the keys in which its results differ ("" if none).
 struct PointStatus {
   bool finished = false;
   std::string stale;
@@ -72,6 +77,8 @@ PointStatus point_status(const SweepSpec& spec, const SweepPoint& point,
       comparison, comparison_case(point.run_case, spec.snapshots_per_decade));
   if (spec.hydro && differences.empty() && !has_hydro(comparison))
     differences.push_back({"hydro", "false", "true"});
+  if (spec.particle_runs && differences.empty() && !has_particles(comparison))
+    differences.push_back({"particle_runs", "false", "true"});
   if (differences.empty()) return {true, {}};
   return {false, describe(differences)};
 }

@@ -36,11 +36,13 @@ StateProbabilities state_probabilities(const std::vector<std::string>& labels) {
 
 namespace {
 
-// What the grid needs of one point ("none" throughout for an unfinished one).
+// What the grid needs of one point ("none" throughout for an unfinished one, and for an
+// engine that did not run there).
 struct PointSummary {
   bool finished = false, transient = false;
   std::string final_state = "none", sequence = "none";
   std::vector<std::string> at_temperature;  // one per sweep temperature line
+  std::string hydro_final_state = "none", hydro_sequence = "none";
 };
 
 void write_criteria(h5::Group& group, const ClassificationCriteria& criteria) {
@@ -51,13 +53,41 @@ void write_criteria(h5::Group& group, const ClassificationCriteria& criteria) {
   group.attribute("persistence_decades", criteria.persistence_decades);
   group.attribute("classification_source",
                   "each point's /structure_factor/particles, states decided again with these "
-                  "criteria (comparisons/reclassification.hpp, state_history.hpp)");
+                  "criteria (comparisons/reclassification.hpp, state_history.hpp); hydro: "
+                  "each point's /hydro_classification states as its run decided them, "
+                  "persistence with these criteria");
 }
 
-// One finished point's classification over time, decided with `criteria` -> /points/<name>.
-PointSummary collect_point(h5::Group& points_group, const SweepSpec& spec, const SweepPoint& point,
-                           const std::filesystem::path& comparison,
-                           const ClassificationCriteria& criteria) {
+// The hydro's states of a finished point (/hydro_classification, as the run decided them)
+// with the persistence of `criteria` -> /points/<name>/hydro; its final state and sequence.
+void collect_hydro(h5::Group& point_group, const SweepSpec& spec,
+                   const std::filesystem::path& comparison, const ClassificationCriteria& criteria,
+                   PointSummary& summary) {
+  const h5::InputFile file(comparison);
+  const auto stored = file.open_group("hydro_classification");
+  const auto tau = stored.read_doubles("tau");
+  const auto temperature = stored.read_doubles("granular_temperature");
+  const auto labels = stored.read_strings("state");
+  std::vector<CoolingState> states;
+  for (const auto& label : labels) states.push_back(state_from_label(label));
+  const auto history = state_history(tau, states, criteria.persistence_decades);
+  auto g = point_group.create_group("hydro");
+  g.write("tau", tau);
+  g.write("granular_temperature", temperature);
+  g.write("state", labels);
+  for (const char* growth : {"density_growth", "shear_growth"})
+    g.write(growth, stored.read_doubles(growth));
+  write_state_history(g, history,
+                      states_at_temperatures(tau, temperature, history, spec.temperatures),
+                      criteria.persistence_decades);
+  summary.hydro_final_state = persistent_label(history.final_state);
+  summary.hydro_sequence = history.sequence_text();
+}
+
+// The particles' classification over time of a finished point, decided again with `criteria`
+// (reclassification.hpp) -> /points/<name>; its summary into `summary`.
+void collect_particles(h5::Group& g, const SweepSpec& spec, const std::filesystem::path& comparison,
+                       const ClassificationCriteria& criteria, PointSummary& summary) {
   const auto samples = reclassify_particles(comparison, criteria);
   const auto history = state_history(samples.tau, samples.states, criteria.persistence_decades);
   const auto crossings = states_at_temperatures(samples.tau, samples.granular_temperature, history,
@@ -71,10 +101,11 @@ PointSummary collect_point(h5::Group& points_group, const SweepSpec& spec, const
     band.push_back(samples.measures[i].band_fraction);
     anisotropy.push_back(samples.measures[i].band_anisotropy);
   }
-  PointSummary summary{true, history.transient(), persistent_label(history.final_state),
-                       history.sequence_text(), {}};
+  summary.transient = history.transient();
+  summary.final_state = persistent_label(history.final_state);
+  summary.sequence = history.sequence_text();
+  summary.at_temperature.clear();
   for (const auto& c : crossings) summary.at_temperature.push_back(persistent_label(c.state));
-  auto g = points_group.create_group(point.name);
   g.write("tau", samples.tau);
   g.write("granular_temperature", samples.granular_temperature);
   g.write("state", states);
@@ -83,10 +114,24 @@ PointSummary collect_point(h5::Group& points_group, const SweepSpec& spec, const
   g.write("band_fraction", band);
   g.write("band_anisotropy", anisotropy);
   write_state_history(g, history, crossings, criteria.persistence_decades);
+}
+
+// One finished point: its particles' classification over time, decided with `criteria`, and
+// its hydro's when it ran -> /points/<name>.
+PointSummary collect_point(h5::Group& points_group, const SweepSpec& spec, const SweepPoint& point,
+                           const std::filesystem::path& comparison,
+                           const ClassificationCriteria& criteria) {
+  PointSummary summary;
+  summary.finished = true;
+  summary.at_temperature.assign(spec.temperatures.size(), "none");
+  auto g = points_group.create_group(point.name);
   g.attribute("restitution", point.restitution);
   g.attribute("phi", point.phi);
   g.attribute("width", point.width);
   g.attribute("seed", std::int64_t(point.seed));
+  if (h5::InputFile(comparison).exists("hydro_classification"))
+    collect_hydro(g, spec, comparison, criteria, summary);
+  if (spec.particle_runs) collect_particles(g, spec, comparison, criteria, summary);
   return summary;
 }
 
@@ -96,7 +141,7 @@ std::vector<PointSummary> collect_points(h5::File& file, const SweepSpec& spec,
                                          const ClassificationCriteria& criteria) {
   std::vector<double> restitution, phi, packing, particles, dimension, width, finished;
   std::vector<std::int64_t> seed, grid_index, transient;
-  std::vector<std::string> names, final_state, sequence;
+  std::vector<std::string> names, final_state, sequence, hydro_final_state, hydro_sequence;
   std::vector<PointSummary> summaries;
   auto points_group = file.create_group("points");
   for (const auto& point : spec.points) {
@@ -116,6 +161,8 @@ std::vector<PointSummary> collect_points(h5::File& file, const SweepSpec& spec,
       summary = collect_point(points_group, spec, point, comparison, criteria);
     finished.push_back(summary.finished ? 1.0 : 0.0);
     final_state.push_back(summary.final_state);
+    hydro_final_state.push_back(summary.hydro_final_state);
+    hydro_sequence.push_back(summary.hydro_sequence);
     sequence.push_back(summary.sequence);
     transient.push_back(summary.transient ? 1 : 0);
     summaries.push_back(std::move(summary));
@@ -133,6 +180,10 @@ std::vector<PointSummary> collect_points(h5::File& file, const SweepSpec& spec,
   points_group.write("final_state", final_state);
   points_group.write("state_sequence", sequence);
   points_group.write("transient", transient);
+  if (spec.hydro) {
+    points_group.write("hydro_final_state", hydro_final_state);
+    points_group.write("hydro_state_sequence", hydro_sequence);
+  }
   write_criteria(points_group, criteria);
   return summaries;
 }
@@ -160,7 +211,8 @@ void write_probabilities(h5::Group& group, const std::vector<std::vector<std::st
 // /grid/at_temperature/NN of the state at each temperature line.
 void collect_grid(h5::File& file, const SweepSpec& spec, const std::vector<PointSummary>& points) {
   const std::size_t lines = spec.temperatures.size();
-  std::vector<std::vector<std::string>> final_labels(spec.grid_points);
+  std::vector<std::vector<std::string>> final_labels(spec.grid_points),
+      hydro_labels(spec.grid_points);
   std::vector<std::vector<std::vector<std::string>>> line_labels(
       lines, std::vector<std::vector<std::string>>(spec.grid_points));
   std::vector<const SweepPoint*> first(spec.grid_points, nullptr);
@@ -170,6 +222,7 @@ void collect_grid(h5::File& file, const SweepSpec& spec, const std::vector<Point
     const auto& summary = points[point.index];
     const std::size_t g = point.grid_index;
     final_labels[g].push_back(summary.final_state);
+    hydro_labels[g].push_back(summary.hydro_final_state);
     for (std::size_t l = 0; l < lines; ++l) line_labels[l][g].push_back(summary.at_temperature[l]);
     ++realisations[g];
     finished[g] += summary.finished;
@@ -198,6 +251,10 @@ void collect_grid(h5::File& file, const SweepSpec& spec, const std::vector<Point
   grid.write("finished", finished);
   grid.write("transient_fraction", transient);
   write_probabilities(grid, final_labels);
+  if (spec.hydro) {
+    auto hydro = grid.create_group("hydro");
+    write_probabilities(hydro, hydro_labels);
+  }
   for (std::size_t l = 0; l < lines; ++l) {
     auto at = grid.create_group(fmt::format("at_temperature/{:02d}", l));
     write_probabilities(at, line_labels[l]);
@@ -259,6 +316,8 @@ void write_sweep_file(const std::filesystem::path& result_file, const SweepSpec&
   collect_grid(file, spec, points);
   write_lines(file, spec);
   file.attribute("ranks", ranks);
+  file.attribute("particle_runs", spec.particle_runs ? 1 : 0);
+  file.attribute("hydro", spec.hydro ? 1 : 0);
   file.commit();
 }
 

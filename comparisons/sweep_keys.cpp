@@ -23,6 +23,9 @@ std::vector<KeyDoc> sweep_key_docs() {
        "ones) or the seeds; sweep.h5 /grid gives their state probabilities"},
       {"set", "array of strings", "[]", "\"KEY=VALUE\" of case keys", "overrides for every point"},
       {"hydro", "boolean", "false", "true, false", "run the hydro stage at every point"},
+      {"particle_runs", "boolean", "true", "true, false",
+       "run the particles at every point; false: the hydro alone, from each point's "
+       "hydro.initial (not \"homogeneous\"), as compare --no-particles"},
       {"snapshots_per_decade", "integer", "5", "1..100", "as compare --snapshots-per-decade"},
       {"diagram.critical_restitution", "float", "0", "0 <= r_c < 1",
        "r_c of the r-phi lines (0: the theory's shear r_c of the base case)"},

@@ -46,6 +46,16 @@ std::vector<double> number_list(const std::filesystem::path& file, const toml::n
 
 std::string number_text(double value) { return fmt::format("{:.9g}", value); }
 
+// A TOML value as the file gives it, for messages (a string quoted).
+std::string value_text(const toml::node& node) {
+  std::ostringstream out;
+  if (const auto* text = node.as_string())
+    out << '"' << text->get() << '"';
+  else
+    node.visit([&](auto&& n) { out << n; });
+  return out.str();
+}
+
 // A grid axis lists each value once: a repeated value would run the same points twice.
 void require_distinct(const std::filesystem::path& file, const std::string& key,
                       const std::vector<double>& values) {
@@ -84,6 +94,7 @@ Case checked_point_case(const SweepSpec& spec, const Case& base, const SweepPoin
   try {
     Case c = point_case(base, point, root);
     require_comparable(c);
+    if (!spec.particle_runs) require_hydro_start(c);
     comparison_case(c, spec.snapshots_per_decade);
     return c;
   } catch (const InputError& error) {
@@ -148,13 +159,24 @@ std::vector<std::string> common_set(const std::filesystem::path& file, const tom
   return common;
 }
 
-// hydro, snapshots_per_decade and [diagram].
+// hydro and particle_runs: which engines run at every point (`particle_runs`: the command's
+// --no-particles if given, else the file's).
+void read_engines(const std::filesystem::path& file, const toml::table& root, SweepSpec& spec,
+                  std::optional<bool> particle_runs) {
+  for (const char* key : {"hydro", "particle_runs"})
+    if (root[key] && !root[key].value_exact<bool>())
+      bad(file, fmt::format("{} = {}: allowed true or false", key, value_text(*root[key].node())));
+  spec.hydro = root["hydro"].value_or(false);
+  spec.particle_runs = particle_runs.value_or(root["particle_runs"].value_or(true));
+  if (spec.particle_runs) return;
+  if (root["hydro"] && !spec.hydro)
+    bad(file, "particle_runs = false with hydro = false: nothing would run at a point; allowed: "
+              "hydro = true or no hydro key (the hydro alone runs)");
+  spec.hydro = true;
+}
+
+// snapshots_per_decade and [diagram].
 void read_run_options(const std::filesystem::path& file, const toml::table& root, SweepSpec& spec) {
-  if (root["hydro"]) {
-    auto h = root["hydro"].value<bool>();
-    if (!h) bad(file, "'hydro' must be true or false");
-    spec.hydro = *h;
-  }
   if (root["snapshots_per_decade"]) {
     auto s = root["snapshots_per_decade"].value<int64_t>();
     if (!s || *s < 1 || *s > 100) bad(file, "'snapshots_per_decade' must be an integer in 1..100");
@@ -276,7 +298,8 @@ void add_point(SweepSpec& spec, const toml::table& root, const Case& base, Sweep
       fmt::format("D{}_N{}_nu{}_w{}_r{}_phi{}_seed{}", point.dimension, point.particles,
                   number_text(point.packing_fraction), number_text(point.width),
                   number_text(point.restitution), number_text(point.phi), point.seed);
-  point.name = point_folder_name(comparison_case(point.run_case, spec.snapshots_per_decade), stem);
+  point.name = point_folder_name(comparison_case(point.run_case, spec.snapshots_per_decade), stem,
+                                 spec.particle_runs);
   spec.points.push_back(std::move(point));
 }
 
@@ -313,7 +336,8 @@ void add_points(SweepSpec& spec, const toml::table& root, const Case& base, cons
 
 }  // namespace
 
-SweepSpec load_sweep(const std::filesystem::path& file, bool quick) {
+SweepSpec load_sweep(const std::filesystem::path& file, bool quick,
+                     std::optional<bool> particle_runs) {
   SweepSpec spec;
   spec.sweep_file = file;
   const toml::table root = read_sweep_table(file, quick, spec.text);
@@ -332,6 +356,7 @@ SweepSpec load_sweep(const std::filesystem::path& file, bool quick) {
   require_distinct(file, "restitution", restitutions);
   require_distinct(file, "phi", phis);
   const auto common = common_set(file, root);
+  read_engines(file, root, spec, particle_runs);
   read_run_options(file, root, spec);
   const Case base = load_case(spec.base_case, common);
   add_points(spec, root, base, read_axes(spec, root, base, restitutions, phis));

@@ -13,6 +13,8 @@
 //                                     preparation.seed and the next ones) or the seed values
 //   set = ["run.stop_tau=10"]         --set overrides for every point
 //   hydro = false                     run hydro at every point too
+//   particle_runs = true              false: the hydro alone (compare --no-particles), from
+//                                     each point's hydro.initial; its folders are its own
 //   snapshots_per_decade = 5
 //   [diagram] critical_restitution = 0.97 (0: the theory's shear r_c of the base case),
 //             gamma_critical_restitutions = [0.9, 0.6], temperatures = [1e-3, 1e-4, 1e-5] (> 0)
@@ -21,6 +23,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -46,6 +49,7 @@ struct SweepSpec {
   std::vector<SweepPoint> points;
   std::size_t grid_points = 0, seeds_per_point = 1;
   bool hydro = false;
+  bool particle_runs = true;  // false: the hydro alone at every point (hydro is then true)
   int snapshots_per_decade = 5;
   double critical_restitution = 0.0;  // r-phi lines; 0 = theory
   std::vector<double> gamma_critical_restitutions = {0.9, 0.6};
@@ -54,7 +58,9 @@ struct SweepSpec {
 
 // Parses and validates a sweep file and every point's case, including what compare checks
 // before it runs (InputError naming the key, or the point, for bad input); `quick` applies
-// its [quick] table.
-SweepSpec load_sweep(const std::filesystem::path& file, bool quick);
+// its [quick] table; `particle_runs`, when given, replaces the file's key (sweep
+// --no-particles).
+SweepSpec load_sweep(const std::filesystem::path& file, bool quick,
+                     std::optional<bool> particle_runs = std::nullopt);
 
 }  // namespace freecool::comparisons
