@@ -3,7 +3,8 @@
 # points, the "auto" hydro grid against the closed-form mean free path, the identity of a
 # stored result, the comparison.h5 writer and the cooling comparison; the child processes of the
 # stages; the scheduling of a sweep's points over ranks; result-file provenance and units; the
-# compare and sweep commands end to end.
+# compare and sweep commands end to end, and the hydro alone (compare --no-particles, a
+# sweep's particle_runs = false).
 freecool_test(comparisons_analysis_test
   SOURCES coarse_grain_test.cpp structure_factor_test.cpp clusters_test.cpp
           classification_test.cpp state_history_test.cpp linear_prediction_test.cpp
@@ -40,4 +41,7 @@ freecool_test(comparisons_reclassification_test
   LIBS freecool_comparisons)
 freecool_test(comparisons_sweep_cluster_test
   SOURCES sweep_cluster_test.cpp
+  LIBS freecool_comparisons)
+freecool_test(comparisons_hydro_sweep_test
+  SOURCES hydro_sweep_test.cpp
   LIBS freecool_comparisons)

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "comparisons/point_name.hpp"
+#include "core/case_identity.hpp"
 #include "comparisons/point_needs.hpp"
 #include "comparisons/sweep.hpp"
 #include "comparisons/sweep_collect.hpp"
@@ -262,4 +263,42 @@ TEST(SweepPointNeeds, CollisionsFollowHaffsLawToTheFirstStop) {
   EXPECT_DOUBLE_EQ(estimated_particle_seconds(c),
                    0.5 * 4000 * (95.0 + 5.0) / estimated_collisions_per_second);
   EXPECT_DOUBLE_EQ(estimated_particle_seconds(with_run("stop_tau = 1e6\nstop_wall_seconds = 3\n")), 3.0);
+}
+
+// particle_runs = false (the hydro alone) is another result of each point's case: every point
+// gets a folder of its own, never the one of its particle run.
+TEST(SweepSpec, HydroAlonePointsHaveFoldersOfTheirOwn) {
+  SweepFolder folder;
+  const std::string two = "case = \"base.toml\"\nrestitution = [0.8, 0.9]\nphi = [0.0]\n";
+  const auto particles = load_sweep(folder.write(two), false);
+  const auto alone = load_sweep(folder.write(two + "particle_runs = false\n"), false);
+  const auto flag = load_sweep(folder.write(two), false, false);  // sweep --no-particles
+  ASSERT_EQ(alone.points.size(), 2u);
+  EXPECT_TRUE(particles.particle_runs);
+  EXPECT_FALSE(alone.particle_runs);
+  EXPECT_TRUE(alone.hydro);  // the hydro alone runs the hydro
+  for (std::size_t i = 0; i < 2; ++i) {
+    const auto& name = alone.points[i].name;
+    EXPECT_EQ(name.substr(name.size() - 6), "_hydro") << name;
+    EXPECT_NE(name.substr(0, 10), particles.points[i].name.substr(0, 10)) << "same hash";
+    EXPECT_EQ(flag.points[i].name, name);
+    EXPECT_EQ(result_identity(alone.points[i].run_case),
+              result_identity(particles.points[i].run_case));  // the same case
+  }
+}
+
+TEST(SweepSpec, ParticleRunsKeyIsChecked) {
+  SweepFolder folder;
+  const auto wrong_type = load_error(folder, grid + "particle_runs = \"no\"\n");
+  EXPECT_NE(wrong_type.find("particle_runs = \"no\": allowed true or false"), std::string::npos)
+      << wrong_type;
+  const auto nothing = load_error(folder, grid + "particle_runs = false\nhydro = false\n");
+  EXPECT_NE(nothing.find("particle_runs = false with hydro = false"), std::string::npos)
+      << nothing;
+  const auto homogeneous =
+      load_error(folder, grid + "particle_runs = false\nset = [\"hydro.initial=homogeneous\"]\n");
+  EXPECT_NE(homogeneous.find("hydro.initial = \"homogeneous\""), std::string::npos)
+      << homogeneous;
+  EXPECT_EQ(load_error(folder, grid + "particle_runs = true\nset = [\"hydro.initial=homogeneous\"]\n"),
+            "");
 }
