@@ -8,15 +8,23 @@
       when its T_g first fell below that line, beside that line alone;
   (2) r-Gamma* plane: the invariant lines Gamma*_c(r) for each given r_c (paper fig. "phase2"),
       with every point's path Gamma*(t) = phi / T_g(t) coloured by its persistent state.
+  (3) with the hydro (sweep key hydro = true, or the hydro alone: particle_runs = false): the
+      r-phi plane of the hydro's final persistent states (growth against the first sample),
+      and, when the particles ran too or another sweep's sweep.h5 of the particles is given
+      (--compare-with), the two side by side with a map of where they agree: where continuum
+      theory with psi holds and where it fails.
 States and their persistence: comparisons/state_history.hpp. Writes phase_diagram_r_phi.png,
-phase_diagram_temperatures.png, phase_diagram_r_gamma.png, sweep_cooling_kurtosis.png and
+phase_diagram_temperatures.png, phase_diagram_r_gamma.png, sweep_cooling_kurtosis.png (with
+particles), phase_diagram_hydro.png and phase_diagram_agreement.png (with hydro) and
 phase_diagram.html (figures embedded, readable offline) beside the sweep file. Reads the files
 with the freecool Python package.
 
-Usage: PYTHON phase_diagram.py OUT [SWEEP_FILE]   (SWEEP_FILE: default OUT/sweep.h5, e.g. a
-reclassification written by `freecool sweep --collect --result FILE`; with the freecool
-package importable: `freecool sweep` runs it so; by hand, PYTHONPATH=python/ from the source
-tree, or an installed freecool)
+Usage: PYTHON phase_diagram.py OUT [SWEEP_FILE] [--compare-with PARTICLE_SWEEP_FILE]
+(SWEEP_FILE: default OUT/sweep.h5, e.g. a reclassification written by `freecool sweep
+--collect --result FILE`; PARTICLE_SWEEP_FILE: the sweep.h5 of a particle sweep over the same
+grid, for the agreement map of a hydro-only sweep; with the freecool package importable:
+`freecool sweep` runs it so; by hand, PYTHONPATH=python/ from the source tree, or an installed
+freecool)
 """
 import html
 import os
@@ -176,6 +184,86 @@ def r_gamma_diagram(sweep, out_dir):
     return save(fig, os.path.join(out_dir, "phase_diagram_r_gamma.png"))
 
 
+def has_particles(sweep):
+    return int(sweep.attrs.get("particle_runs", 1)) == 1
+
+
+def has_hydro(sweep):
+    return "points" in sweep and "hydro_final_state" in sweep["points"]
+
+
+def final_states(sweep, engine):
+    """{(r, phi): state} of one engine ("particles" or "hydro"): each point's final persistent
+    state, or with several seeds per grid point the most probable one over them."""
+    if np.max(np.asarray(sweep["grid"]["realisations"])) > 1:
+        grid = sweep["grid"]
+        states = strings((grid["hydro"] if engine == "hydro" else grid)["most_probable_state"])
+        r, phi = np.asarray(grid["restitution"]), np.asarray(grid["phi"])
+    else:
+        points = sweep["points"]
+        states = strings(points["hydro_final_state" if engine == "hydro" else "final_state"])
+        r, phi = np.asarray(points["restitution"]), np.asarray(points["phi"])
+    return {(round(float(a), 9), round(float(b), 12)): st for a, b, st in zip(r, phi, states)}
+
+
+def state_panel(ax, sweep, states, title):
+    keys = sorted(states)
+    r = np.array([k[0] for k in keys])
+    phi = np.array([k[1] for k in keys])
+    draw_lines(ax, sweep, range(len(np.asarray(sweep["lines/temperatures"]))))
+    draw_states(ax, r, phi, [states[k] for k in keys], size=45)
+    phi_axes(ax)
+    ax.set_title(title, fontsize=9)
+    ax.legend(fontsize=7, loc="lower left")
+
+
+def hydro_diagram(sweep, out_dir):
+    """The r-phi plane of the hydro's final persistent states (its growth over the first sample)."""
+    fig, ax = plt.subplots(figsize=(7, 5))
+    state_panel(ax, sweep, final_states(sweep, "hydro"),
+                r"hydro: final persistent states (growth against the first sample; x: none)")
+    return save(fig, os.path.join(out_dir, "phase_diagram_hydro.png"))
+
+
+def agreement_diagram(hydro_sweep, particle_sweep, out_dir):
+    """Particles, hydro, and where their final states agree, at the (r, phi) both hold; returns
+    the figure and (agreeing, compared) counts."""
+    hydro, particles = final_states(hydro_sweep, "hydro"), final_states(particle_sweep, "particles")
+    common = sorted(k for k in hydro if k in particles and "none" not in (hydro[k], particles[k]))
+    fig, axes = plt.subplots(1, 3, figsize=(16, 4.8), sharex=True, sharey=True)
+    state_panel(axes[0], hydro_sweep, {k: particles[k] for k in common}, "particles: final persistent states")
+    state_panel(axes[1], hydro_sweep, {k: hydro[k] for k in common}, "hydro: final persistent states")
+    same = [k for k in common if hydro[k] == particles[k]]
+    differ = [k for k in common if hydro[k] != particles[k]]
+    ax = axes[2]
+    draw_lines(ax, hydro_sweep, range(len(np.asarray(hydro_sweep["lines/temperatures"]))))
+    for chosen, marker, colour, label in ((same, "o", "#1a9641", "same state"), (differ, "X", "#d7191c", "different")):
+        if chosen:
+            ax.scatter([k[1] for k in chosen], [k[0] for k in chosen], marker=marker, c=colour, s=70,
+                       edgecolors="k", label=label, zorder=3)
+    for k in differ:
+        ax.annotate("%s/%s" % (particles[k], hydro[k]), (k[1], k[0]), textcoords="offset points",
+                    xytext=(-12, -14), fontsize=6)
+    phi_axes(ax)
+    ax.set_title("agreement: %d of %d points (labels: particles/hydro)" % (len(same), len(common)), fontsize=9)
+    ax.legend(fontsize=7, loc="lower left")
+    return save(fig, os.path.join(out_dir, "phase_diagram_agreement.png")), (len(same), len(common))
+
+
+def hydro_section(sweep, figure_dir, compare_with):
+    """The hydro's diagram and, with particles here or in `compare_with`, the agreement map."""
+    if not has_hydro(sweep):
+        return ""
+    parts = ["<h2>The hydro</h2>", hydro_diagram(sweep, figure_dir)]
+    particle_sweep = freecool.read_result(compare_with) if compare_with else (sweep if has_particles(sweep) else None)
+    if particle_sweep is not None:
+        figure, (same, compared) = agreement_diagram(sweep, particle_sweep, figure_dir)
+        parts += ["<h2>Hydro against the particles</h2><p>Final persistent states agree at %d of %d points "
+                  "classified by both%s.</p>" % (same, compared, " (particles: %s)" % html.escape(compare_with)
+                                                 if compare_with else ""), figure]
+    return "".join(parts)
+
+
 def point_label(group):
     return r"r=%.3g, $\phi$=%.3g, $\omega$=%.3g" % (group.attrs["restitution"], group.attrs["phi"], group.attrs.get("width", 1.5))
 
@@ -223,25 +311,32 @@ def points_table(sweep):
     points = sweep["points"]
     temperatures = np.asarray(sweep["lines/temperatures"])
     head = "".join("<th>T<sub>g</sub> &lt; %.3g</th>" % t for t in temperatures)
+    hydro = strings(points["hydro_state_sequence"]) if has_hydro(sweep) else None
     rows = []
-    for name, r, p, final, sequence in zip(strings(points["name"]), points["restitution"], points["phi"],
-                                           strings(points["final_state"]), strings(points["state_sequence"])):
+    for index, (name, r, p, final, sequence) in enumerate(zip(strings(points["name"]), points["restitution"], points["phi"],
+                                                              strings(points["final_state"]), strings(points["state_sequence"]))):
         group = points.groups.get(name)
-        at = strings(group["temperature_lines/state"]) if group is not None else ["none"] * len(temperatures)
-        rows.append("<tr><td>%s</td><td>%.4g</td><td>%.4g</td><td>%s</td><td>%s</td>%s</tr>"
-                    % (html.escape(name), r, p, final, html.escape(sequence), "".join("<td>%s</td>" % s for s in at)))
-    return ("<table><tr><th>point</th><th>r</th><th>phi</th><th>final state</th><th>sequence</th>%s</tr>%s</table>"
-            % (head, "".join(rows)))
+        at = ["none"] * len(temperatures)
+        if group is not None and "temperature_lines" in group:
+            at = strings(group["temperature_lines/state"])
+        rows.append("<tr><td>%s</td><td>%.4g</td><td>%.4g</td><td>%s</td><td>%s</td>%s%s</tr>"
+                    % (html.escape(name), r, p, final, html.escape(sequence), "".join("<td>%s</td>" % s for s in at),
+                       "<td>%s</td>" % html.escape(hydro[index]) if hydro else ""))
+    return ("<table><tr><th>point</th><th>r</th><th>phi</th><th>final state</th><th>sequence</th>%s%s</tr>%s</table>"
+            % (head, "<th>hydro sequence</th>" if hydro else "", "".join(rows)))
 
 
-def main(out_dir, sweep_file=None):
+def main(out_dir, sweep_file=None, compare_with=None):
     sweep_file = sweep_file or os.path.join(out_dir, "sweep.h5")
     figure_dir = os.path.dirname(os.path.abspath(sweep_file))
     sweep = freecool.read_result(sweep_file)
-    first = r_phi_diagram(sweep, figure_dir)
-    at_lines = temperature_diagrams(sweep, figure_dir)
-    second = r_gamma_diagram(sweep, figure_dir)
-    third = overlays(sweep, out_dir, figure_dir)
+    first = at_lines = second = third = ""
+    if has_particles(sweep):
+        first = r_phi_diagram(sweep, figure_dir)
+        at_lines = temperature_diagrams(sweep, figure_dir)
+        second = r_gamma_diagram(sweep, figure_dir)
+        third = overlays(sweep, out_dir, figure_dir)
+    first = hydro_section(sweep, figure_dir, compare_with) + first
     criteria = sweep["points"].attrs
     text = sweep.case_text
     page = ("<!DOCTYPE html><html><head><meta charset='utf-8'><title>freecool phase diagram</title><style>"
@@ -259,7 +354,21 @@ def main(out_dir, sweep_file=None):
     write_page(os.path.join(figure_dir, "phase_diagram.html"), page)
 
 
-if __name__ == "__main__":
-    if len(sys.argv) not in (2, 3):
+def parse_arguments(arguments):
+    """(OUT, SWEEP_FILE or None, PARTICLE_SWEEP_FILE or None) of the command line."""
+    compare_with = None
+    if "--compare-with" in arguments:
+        at = arguments.index("--compare-with")
+        if at + 1 >= len(arguments):
+            sys.exit("--compare-with needs the sweep.h5 of a particle sweep\n" + __doc__)
+        compare_with = arguments[at + 1]
+        if not os.path.exists(compare_with):
+            sys.exit("--compare-with %s: no such file (allowed: the sweep.h5 of a particle sweep)" % compare_with)
+        arguments = arguments[:at] + arguments[at + 2:]
+    if len(arguments) not in (1, 2):
         sys.exit(__doc__)
-    main(*sys.argv[1:])
+    return arguments[0], (arguments[1] if len(arguments) == 2 else None), compare_with
+
+
+if __name__ == "__main__":
+    main(*parse_arguments(sys.argv[1:]))
