@@ -272,7 +272,7 @@ TEST(SweepKeyTable, TheDocumentedTableIsTheOneFreecoolPrints) {
   EXPECT_EQ(unknown.status, 2) << unknown.output;
   EXPECT_NE(unknown.output.find("unknown key 'seed' (allowed: case, restitution, phi, particles, "
                                 "packing_fraction, dimension, width, seeds, set, hydro, "
-                                "snapshots_per_decade, quick, diagram"),
+                                "particle_runs, snapshots_per_decade, quick, diagram"),
             std::string::npos)
       << unknown.output;
   fs::remove_all(directory);
