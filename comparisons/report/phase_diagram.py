@@ -255,7 +255,8 @@ def hydro_section(sweep, figure_dir, compare_with):
     if not has_hydro(sweep):
         return ""
     parts = ["<h2>The hydro</h2>", hydro_diagram(sweep, figure_dir)]
-    particle_sweep = freecool.read_result(compare_with) if compare_with else (sweep if has_particles(sweep) else None)
+    # A sweep.h5 under any name (e.g. the shipped docs/paper/phase-diagram.h5).
+    particle_sweep = freecool.SweepResult(compare_with) if compare_with else (sweep if has_particles(sweep) else None)
     if particle_sweep is not None:
         figure, (same, compared) = agreement_diagram(sweep, particle_sweep, figure_dir)
         parts += ["<h2>Hydro against the particles</h2><p>Final persistent states agree at %d of %d points "
