@@ -50,10 +50,7 @@ void write_samples(h5::Group group, const std::vector<SampleAnalysis>& samples,
     group.write("shear_growth", shear_growth);
   }
   group.attribute("source", hydro ? "hydro.h5 fields" : "particles.h5 snapshots");
-  group.attribute("modes", criteria.modes);
-  group.attribute("cluster_threshold", criteria.cluster_threshold);
-  group.attribute("shear_threshold", criteria.shear_threshold);
-  group.attribute("band_threshold", criteria.band_threshold);
+  write_criteria_attributes(group, criteria);
   if (!samples.empty())
     group.attribute("homogeneous_structure_factor",
                     samples.front().measures.homogeneous_structure_factor);

@@ -5,6 +5,13 @@
 
 namespace freecool::comparisons {
 
+void write_criteria_attributes(h5::Group& group, const ClassificationCriteria& criteria) {
+  group.attribute("modes", criteria.modes);
+  group.attribute("cluster_threshold", criteria.cluster_threshold);
+  group.attribute("shear_threshold", criteria.shear_threshold);
+  group.attribute("band_threshold", criteria.band_threshold);
+}
+
 void write_state_history(h5::Group& group, const StateHistory& history,
                          const std::vector<TemperatureCrossing>& crossings,
                          double persistence_decades) {

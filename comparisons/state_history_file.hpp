@@ -11,6 +11,7 @@
 
 #include <vector>
 
+#include "comparisons/classification.hpp"
 #include "comparisons/state_history.hpp"
 #include "core/h5.hpp"
 
@@ -19,5 +20,9 @@ namespace freecool::comparisons {
 void write_state_history(h5::Group& group, const StateHistory& history,
                          const std::vector<TemperatureCrossing>& crossings,
                          double persistence_decades);
+
+// The criteria the states were decided with, as attributes of `group`: @modes,
+// @cluster_threshold, @shear_threshold, @band_threshold (persistence: write_state_history).
+void write_criteria_attributes(h5::Group& group, const ClassificationCriteria& criteria);
 
 }  // namespace freecool::comparisons

@@ -47,10 +47,7 @@ struct PointSummary {
 };
 
 void write_criteria(h5::Group& group, const ClassificationCriteria& criteria) {
-  group.attribute("modes", criteria.modes);
-  group.attribute("cluster_threshold", criteria.cluster_threshold);
-  group.attribute("shear_threshold", criteria.shear_threshold);
-  group.attribute("band_threshold", criteria.band_threshold);
+  write_criteria_attributes(group, criteria);
   group.attribute("persistence_decades", criteria.persistence_decades);
   group.attribute("classification_source",
                   "each point's /structure_factor/particles, states decided again with these "
