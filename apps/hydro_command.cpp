@@ -65,7 +65,7 @@ void run_hydro_command(const HydroCommandOptions& options) {
   fmt::print("hydro: D = {}, nu = {}, r = {}, phi = {}, {} cells per direction, {} MPI rank(s)\n",
              run_case.system.dimension, run_case.system.packing_fraction,
              run_case.system.restitution, run_case.potential.phi,
-             summary.final_fields.cells[0], summary.ranks);
+             summary.cells[0], summary.ranks);
   fmt::print("{:>12} {:>14} {:>14} {:>14} {:>14}\n", "tau", "T", "density var", "flow KE",
              "shear amp");
   const std::size_t stride = std::max<std::size_t>(1, s.size() / 12);

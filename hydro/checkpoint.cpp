@@ -19,6 +19,7 @@
 #include "core/crc32c.hpp"
 #include "core/h5.hpp"
 #include "core/write_failure.hpp"
+#include "hydro/equations.hpp"
 #include "hydro/petsc_support.hpp"
 
 namespace freecool::hydro {
@@ -190,8 +191,8 @@ CheckpointScalars check_checkpoint(const std::filesystem::path& path, const Case
   if (saved_cells.size() != 3 || int(saved_cells[0]) != cells[0] ||
       int(saved_cells[1]) != cells[1] || int(saved_cells[2]) != cells[2])
     throw InputError(fmt::format("--resume: checkpoint {} has another grid", path.string()));
-  const std::size_t dofs = std::size_t(cells[0]) * std::size_t(cells[1]) *
-                           std::size_t(cells[2]) * std::size_t(run_case.system.dimension + 3);
+  const std::size_t dofs = std::size_t(cells[0]) * std::size_t(cells[1]) * std::size_t(cells[2]) *
+                           std::size_t(dof_count(run_case.system.dimension));
   if (state_values != dofs)
     throw InputError(corrupt(path, fmt::format("state has {} values, the grid needs {}",
                                                state_values, dofs)));
@@ -215,8 +216,8 @@ Checkpoint read_checkpoint(const std::filesystem::path& path, const Case& run_ca
                            std::array<int, 3> cells) {
   Checkpoint checkpoint;
   checkpoint.scalars = check_checkpoint(path, run_case, cells);
-  checkpoint.state = read_state(path, h5::GridBlock::whole(cells), run_case.system.dimension + 3,
-                                MPI_COMM_SELF);
+  checkpoint.state = read_state(path, h5::GridBlock::whole(cells),
+                                dof_count(run_case.system.dimension), MPI_COMM_SELF);
   return checkpoint;
 }
 

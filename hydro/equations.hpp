@@ -18,8 +18,10 @@
 
 namespace freecool::hydro {
 
+// The conserved fields per cell: density, D momenta, total and internal energy.
+constexpr int dof_count(int dimension) { return dimension + 3; }
 inline constexpr int max_dimension = 3;
-inline constexpr int max_dof = max_dimension + 3;
+inline constexpr int max_dof = dof_count(max_dimension);
 
 // Below this share of E the internal energy E - n|u|^2/2 is taken from e instead.
 inline constexpr double dual_energy_switch = 0.1;
@@ -246,7 +248,7 @@ class GranularGas {
   template <int D>
   void riemann_flux_of(int a, RiemannSolver solver, double nL, const double* uL, double TL,
                        double nR, const double* uR, double TR, double* flux) const {
-    constexpr int dof = D + 3;
+    constexpr int dof = dof_count(D);
     double pL, cL, pR, cR;
     equation_of_state(nL, TL, pL, cL);
     equation_of_state(nR, TR, pR, cR);

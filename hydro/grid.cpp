@@ -7,12 +7,13 @@
 #include <stdexcept>
 
 #include "core/case.hpp"
+#include "hydro/equations.hpp"
 #include "hydro/petsc_support.hpp"
 
 namespace freecool::hydro {
 
 Grid::Grid(int dimension, std::array<int, 3> cells, double box_side)
-    : dimension_(dimension), dof_(dimension + 3), box_side_(box_side) {
+    : dimension_(dimension), dof_(dof_count(dimension)), box_side_(box_side) {
   int ranks = 1;
   MPI_Comm_rank(PETSC_COMM_WORLD, &rank_);
   MPI_Comm_size(PETSC_COMM_WORLD, &ranks);

@@ -460,13 +460,16 @@ Summary Solver::summary(const std::string& stop_reason, double stepping_seconds,
   summary.cell_updates_per_second =
       grid_.total_cells() * double(s.steps - steps_before) / stepping_seconds;
   summary.ranks = ranks_;
+  summary.cells = grid_.cells();
   summary.stop_reason = stop_reason;
   summary.interrupted = interrupted_;
   if (options_.write_files && interrupted_) summary.checkpoint_file = checkpoint_path(options_.out_dir);
   if (options_.write_files && !interrupted_) summary.result_file = options_.out_dir / "hydro.h5";
   summary.timeseries = sampler_.series;
-  const auto natural = grid_.gather_natural(stepper_.solution());
-  if (rank_ == 0) summary.final_fields = fields_from_natural(grid_, gas_, natural);
+  if (options_.keep_final_fields) {
+    const auto natural = grid_.gather_natural(stepper_.solution());
+    if (rank_ == 0) summary.final_fields = fields_from_natural(grid_, gas_, natural);
+  }
   return summary;
 }
 

@@ -66,6 +66,9 @@ struct RunOptions {
   std::vector<std::string> petsc_args;    // PETSc options, e.g. {"-ts_type", "rk"}
   bool resume = false;                    // continue from out_dir/hydro.checkpoint.h5
   bool write_files = true;                // false: only the returned Summary (tests)
+  // Gather the final state to rank 0 into Summary::final_fields (tests and library callers);
+  // off, no rank ever holds the whole grid (the result files are written collectively).
+  bool keep_final_fields = false;
   bool progress = true;                   // progress line on stderr (rank 0)
   // SIGINT/SIGTERM: finish the step, write the checkpoint, return with interrupted = true
   // (the command sets it; off by default so that library callers keep the default action).
@@ -92,12 +95,13 @@ struct Summary {
   double stepping_seconds = 0.0;          // wall time of the step loop (no set-up, no output)
   double cell_updates_per_second = 0.0;   // cells x steps / stepping_seconds (all ranks)
   int ranks = 1;
+  std::array<int, 3> cells{1, 1, 1};      // the grid (nz = 1 in 2D)
   std::string stop_reason;                // "SIGINT" / "SIGTERM" when interrupted
   bool interrupted = false;               // by a signal: only the checkpoint was written
   std::filesystem::path result_file;      // empty when write_files = false or interrupted
   std::filesystem::path checkpoint_file;  // when interrupted
   Timeseries timeseries;                  // on every rank
-  Fields final_fields;                    // rank 0 only (empty elsewhere)
+  Fields final_fields;                    // with keep_final_fields, on rank 0 only
 };
 
 // A write of the run's output failed (core/write_failure.hpp).

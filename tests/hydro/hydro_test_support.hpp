@@ -37,6 +37,7 @@ perturbation = 1e-3
 inline RunOptions quiet_options() {
   RunOptions options;
   options.write_files = false;
+  options.keep_final_fields = true;
   options.progress = false;
   return options;
 }
