@@ -109,6 +109,12 @@ class GasTransport {
   const TransportOptions& options() const { return options_; }
 
   ContactValue contact(double packing_fraction) const;
+  // The packing fraction from which the contact value is held constant: just below random
+  // close packing for the dense correlation (where g diverges), 1 for the standard one.
+  double contact_cap() const {
+    return options_.correlation == ContactCorrelation::dense ? cap_ : 1.0;
+  }
+  double close_packing() const { return close_packing_; }  // Torquato's nu_c
   TransportCoefficients coefficients(double packing_fraction, double granular_temperature,
                                      ContactValue contact) const;
   TransportDerivatives derivatives(double packing_fraction, ContactValue contact) const;

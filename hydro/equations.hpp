@@ -79,13 +79,19 @@ class GranularGas {
   int dimension() const { return dimension_; }
   double particle_volume() const { return particle_volume_; }
   // Conserved variables per cell: n, n u_1..n u_D, E, e.
-  int dof() const { return dimension_ + 3; }
+  int dof() const { return dof_count(dimension_); }
   // With false, T always comes from E - n|u|^2/2 (the total-energy update alone; e is still
   // carried). PETSc option -hydro_energy dual (default) | total.
   void set_dual_energy(bool dual) { dual_energy_ = dual; }
   bool dual_energy() const { return dual_energy_; }
   int energy_index() const { return dimension_ + 1; }
   int internal_energy_index() const { return dimension_ + 2; }
+
+  // The packing fraction at which the dense contact value stops following its divergence at
+  // random close packing (core/transport.hpp): a cell there is a density singularity of the
+  // equations, not a state they describe.
+  double contact_cap() const { return transport_.contact_cap(); }
+  double close_packing() const { return transport_.close_packing(); }
 
   // Enskog mean free path at packing fraction nu with the gas's contact value
   // (core/kinetic.hpp mean_free_path).

@@ -136,6 +136,7 @@ class Solver {
  private:
   void start();                    // initial state or checkpoint, first sample
   std::string step_to_the_end();   // the stop reason
+  void report_density_singularity() const;
   const char* reached_stop() const;  // the name of a stop off the clock, or null
   void finish(const std::string& stop_reason);
   Summary summary(const std::string& stop_reason, double stepping_seconds,
@@ -325,23 +326,39 @@ const char* Solver::reached_stop() const {
   const auto& stop = run_case_.run;
   const StepState& s = stepper_.state();
   const int signal = pending_stop_signal();
-  const bool reached[5] = {
+  constexpr int count = 6;
+  const bool reached[count] = {
       signal == SIGINT,
       signal == SIGTERM,
+      s.max_packing_fraction >= gas_.contact_cap(),
       stop.stop_temperature && s.mean_temperature <= *stop.stop_temperature,
       stop.stop_collisions_per_particle && run_case_.dissipative() &&
           s.collisions >= *stop.stop_collisions_per_particle,
       stop.stop_wall_seconds && wall_seconds() >= *stop.stop_wall_seconds};
-  double flags[5];
-  for (int q = 0; q < 5; ++q) flags[q] = reached[q] ? 1.0 : 0.0;
+  double flags[count];
+  for (int q = 0; q < count; ++q) flags[q] = reached[q] ? 1.0 : 0.0;
   // Rank 0 decides (wall clocks and signals differ between ranks).
-  MPI_Bcast(flags, 5, MPI_DOUBLE, 0, PETSC_COMM_WORLD);
-  const char* names[5] = {"SIGINT", "SIGTERM", "stop_temperature",
-                          "stop_collisions_per_particle", "stop_wall_seconds"};
-  for (int q = 0; q < 5; ++q)
+  MPI_Bcast(flags, count, MPI_DOUBLE, 0, PETSC_COMM_WORLD);
+  const char* names[count] = {"SIGINT",           "SIGTERM",
+                              "density_singularity", "stop_temperature",
+                              "stop_collisions_per_particle", "stop_wall_seconds"};
+  for (int q = 0; q < count; ++q)
     if (flags[q] != 0.0) return names[q];
   if (options_.max_steps > 0 && s.steps >= options_.max_steps) return "max_steps";
   return nullptr;
+}
+
+// The continuum equations can collapse a cluster to a point in finite time (Efrati, Livne &
+// Meerson, PRL 94, 088001 (2005)); with the dense contact value the pressure diverges at random
+// close packing and is held finite just below it, where the equations no longer describe hard
+// particles. The run stops there and says so (its samples up to that step are written).
+void Solver::report_density_singularity() const {
+  const StepState& s = stepper_.state();
+  fmt::print(stderr,
+             "hydro: the equations formed a density singularity at tau = {:.6g} (t = {:.6g}): a "
+             "cell reached nu = {:.4f}, at random close packing (nu_c = {}), where the contact "
+             "value is capped; the run stops here (stop reason density_singularity).\n",
+             tau_of(run_case_, s.time), s.time, s.max_packing_fraction, gas_.close_packing());
 }
 
 std::string Solver::step_to_the_end() {
@@ -377,6 +394,7 @@ std::string Solver::step_to_the_end() {
     throw;
   }
   if (options_.progress && rank_ == 0) progress.finish(progress_text(true));
+  if (stop_reason == "density_singularity" && rank_ == 0) report_density_singularity();
   return stop_reason;
 }
 

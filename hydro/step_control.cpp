@@ -121,8 +121,8 @@ Inspection Stepper::inspect(Vec U, bool rhs_domain_error, Vec previous,
   const std::size_t count = grid_.owned_count();
   // Sums: sink, n T, n, inadmissible cells, checkpoint wanted, inadmissible stages.
   double local[6] = {0, 0, 0, 0, checkpoint_wanted ? 1.0 : 0.0, rhs_domain_error ? 1.0 : 0.0};
-  // Max rates: all terms, advection and sink, diffusion.
-  double local_rate[3] = {0.0, 0.0, 0.0};
+  // Max rates: all terms, advection and sink, diffusion; and the largest density.
+  double local_rate[4] = {0.0, 0.0, 0.0, 0.0};
   double inverse_h2 = 0.0;
   for (int a = 0; a < dimension; ++a) inverse_h2 += 1.0 / (h[a] * h[a]);
   for (std::size_t c = 0; c < count; ++c) {
@@ -151,15 +151,16 @@ Inspection Stepper::inspect(Vec U, bool rhs_domain_error, Vec previous,
     local_rate[0] = std::max(local_rate[0], hyperbolic + parabolic);
     local_rate[1] = std::max(local_rate[1], hyperbolic);
     local_rate[2] = std::max(local_rate[2], parabolic);
+    local_rate[3] = std::max(local_rate[3], cell.n);
     local[0] += cell.sink;
     local[1] += cell.n * cell.T;
     local[2] += cell.n;
   }
   check(VecRestoreArrayRead(U, &u), "VecRestoreArrayRead");
   if (previous) check(VecRestoreArrayRead(previous, &old), "VecRestoreArrayRead");
-  double total[6], rate[3];
+  double total[6], rate[4];
   MPI_Allreduce(local, total, 6, MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD);
-  MPI_Allreduce(local_rate, rate, 3, MPI_DOUBLE, MPI_MAX, PETSC_COMM_WORLD);
+  MPI_Allreduce(local_rate, rate, 4, MPI_DOUBLE, MPI_MAX, PETSC_COMM_WORLD);
   Inspection result;
   result.admissible = total[3] == 0.0 && total[5] == 0.0;
   result.inadmissible_cells = std::int64_t(total[3]);
@@ -168,6 +169,7 @@ Inspection Stepper::inspect(Vec U, bool rhs_domain_error, Vec previous,
   result.max_rate = rate[0];
   result.hyperbolic_rate = rate[1];
   result.parabolic_rate = rate[2];
+  result.max_packing_fraction = rate[3] * gas_.particle_volume();
   result.mean_temperature = total[2] > 0.0 ? total[1] / total[2] : 0.0;
   result.checkpoint_due = total[4] > 0.0;
   return result;
@@ -177,6 +179,7 @@ void Stepper::take_rates(const Inspection& inspection) {
   state_.max_rate = inspection.max_rate;
   state_.hyperbolic_rate = inspection.hyperbolic_rate;
   state_.parabolic_rate = inspection.parabolic_rate;
+  state_.max_packing_fraction = inspection.max_packing_fraction;
 }
 
 double Stepper::step_length(double t_limit, bool& hits_limit) const {

@@ -40,6 +40,7 @@ struct StepState {
   double sink_total = 0.0;         // sum I dV of the current state
   double collisions = 0.0;         // integral of the Enskog frequency at the mean T
   double mean_temperature = 1.0;
+  double max_packing_fraction = 0.0;  // of the densest cell
   std::int64_t steps = 0, rejected = 0;
   std::int64_t parabolic_stages = 0;  // RKL2 stages taken (accepted and rejected steps)
 };
@@ -49,6 +50,7 @@ struct Inspection {
   bool admissible = true;
   double sink_total = 0.0, max_rate = 0.0, mean_temperature = 1.0;
   double hyperbolic_rate = 0.0, parabolic_rate = 0.0;
+  double max_packing_fraction = 0.0;
   bool checkpoint_due = false;
   std::int64_t inadmissible_cells = 0;  // after the step
   bool inadmissible_stages = false;     // in an intermediate stage (or a ghost cell)

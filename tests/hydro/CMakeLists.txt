@@ -4,10 +4,10 @@
 # budget, grid convergence, linear mode rates against stability/, MPI = serial, the clustering
 # case, the `freecool hydro` command (bad input, resume; the "auto" grid, the Knudsen number,
 # unknown PETSc options, the progress line); RKL2 super-time-stepping; cold supersonic flow;
-# collective I/O and resume across rank counts.
+# collective I/O and resume across rank counts; the density-singularity stop.
 set(hydro_tests equations initial_state right_hand_side super_time_stepping cold_flow checkpoint
                 results sample_clock cooling conservation convergence modes clustering command
-                command_grid parallel_io)
+                command_grid parallel_io density_singularity)
 foreach(test ${hydro_tests})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${test}_test.cpp)
     freecool_test(hydro_${test}_test SOURCES ${test}_test.cpp
