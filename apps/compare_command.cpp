@@ -35,6 +35,10 @@ void register_compare_command(CLI::App& app) {
   command->add_option("--smoothing-particles", compare->smoothing_particles,
                       "particles per Gaussian kernel when coarse-graining for hydro (default 20)")
       ->check(CLI::PositiveNumber);
+  command->add_option("--perturbation-scale", compare->perturbation_scale,
+                      "scale the hydro start's deviation from homogeneity (the coarse-grained "
+                      "noise) by this factor (default 1; comparisons/initial_perturbation.hpp)")
+      ->check(CLI::PositiveNumber);
   command->add_option("--contact-distance", compare->analysis.contact_distance,
                       "cluster criterion: centres closer than this (diameters, default 1.1)")
       ->check(CLI::PositiveNumber);

@@ -18,6 +18,8 @@
 #include "comparisons/comparison_case.hpp"
 #include "comparisons/comparison_file.hpp"
 #include "comparisons/cooling_comparison.hpp"
+#include "comparisons/equal_resolution.hpp"
+#include "comparisons/initial_perturbation.hpp"
 #include "comparisons/python_environment.hpp"
 #include "comparisons/stage_runner.hpp"
 #include "comparisons/stored_case.hpp"
@@ -183,21 +185,29 @@ ParticleRun run_particles(const Comparison& comparison) {
   return run;
 }
 
+// The kernel the hydro starts from: CIC on its cells, smoothed to hold ~smoothing_particles.
+CoarseGrainOptions hydro_start_kernel(const Comparison& comparison) {
+  const Case& c = comparison.run_case;
+  const int cells = c.hydro.cells;
+  return {cells, smoothing_length_for(c.system.dimension, c.number_density(), c.box_side() / cells,
+                                      comparison.options.smoothing_particles)};
+}
+
 // 4. The tau = 0 snapshot coarse-grained onto the hydro grid: hydro_initial.h5.
 std::filesystem::path coarse_grain_initial_state(const Comparison& comparison,
                                                  const Snapshot& initial) {
-  const Case& c = comparison.run_case;
-  const int cells = c.hydro.cells;
-  const double sigma = smoothing_length_for(c.system.dimension, c.number_density(),
-                                            c.box_side() / cells,
-                                            comparison.options.smoothing_particles);
-  const auto fields = coarse_grain(initial.configuration, {cells, sigma});
+  const auto kernel = hydro_start_kernel(comparison);
+  auto fields = coarse_grain(initial.configuration, kernel);
+  const double scale = comparison.options.perturbation_scale;
+  scale_perturbation(fields, scale);
   const auto file = comparison.file("hydro_initial.h5");
-  write_hydro_initial_file(file, fields, c.text,
-                           fmt::format("cloud-in-cell + Gaussian sigma = {:.4g} d "
-                                       "(~{} particles per kernel) of particles.h5 snapshot {}",
-                                       sigma, comparison.options.smoothing_particles,
-                                       initial.name));
+  write_hydro_initial_file(
+      file, fields, comparison.run_case.text,
+      fmt::format("cloud-in-cell + Gaussian sigma = {:.4g} d (~{} particles per kernel) of "
+                  "particles.h5 snapshot {}{}",
+                  kernel.smoothing_length, comparison.options.smoothing_particles, initial.name,
+                  scale == 1.0 ? std::string()
+                               : fmt::format(", perturbation scaled by {}", scale)));
   return file;
 }
 
@@ -276,6 +286,10 @@ ComparisonResults analyse(const Comparison& comparison, const SeriesTable& theor
   results.energy = energy_series(particles.series, c);
   results.onset = onset_times(results.particles, results.hydro, results.prediction,
                               analysis.criteria);
+  if (!hydro.fields.empty())
+    results.equal_resolution = compare_at_equal_resolution(
+        particles.snapshots, hydro.fields,
+        {hydro_start_kernel(comparison), {0.0, 10.0, 100.0}, 40, analysis.spectrum.max_harmonic});
   results.analysis_seconds = seconds_since(start);
   return results;
 }

@@ -5,11 +5,14 @@
 //   1. theory     - mean-field cooling (freecool theory -> theory.h5);
 //   2. stability  - r_c, k's and lines (freecool stability -> stability.h5);
 //   3. particles  - the event-driven truth, with snapshots at tau = 0 and on a log clock;
-//   4. coarse-grain the tau = 0 snapshot onto the hydro grid -> hydro_initial.h5;
+//   4. coarse-grain the tau = 0 snapshot onto the hydro grid -> hydro_initial.h5 (its noise
+//                   optionally scaled, initial_perturbation.hpp);
 //   5. hydro      - started from those fields (DIR/hydro_case.toml: hydro.initial = "file");
 //   6. analysis   - structure factors, clusters and their shapes, states of particles and
 //                   hydro, the linear prediction, onset times, cooling deviations, the
-//                   particles' energies and pressure with the kinetic-energy bump;
+//                   particles' energies and pressure with the kinetic-energy bump, the
+//                   particles coarse-grained as the hydro's start against the hydro fields
+//                   (S(k) and density PDFs at equal resolution, equal_resolution.hpp);
 //   7. write      - comparison.h5 (comparison_file.hpp);
 //   8. report     - report/index.html (comparisons/report/make_report.py, figures embedded).
 // With the hydro alone (--no-particles) stages 3 and 4 are skipped: hydro runs on DIR/case.toml
@@ -37,6 +40,7 @@ struct CompareOptions {
   bool reuse = false;                  // keep stage results that already exist in out_dir
   int snapshots_per_decade = 5;        // analysis clock in tau (plus tau = 0)
   double smoothing_particles = 20.0;   // Gaussian width chosen to hold this many particles
+  double perturbation_scale = 1.0;     // the hydro start's deviation from homogeneity times this
   std::vector<std::string> hydro_petsc_args;
   AnalysisOptions analysis{};          // filled by default_analysis_options when grid = 0
   bool quiet = false;

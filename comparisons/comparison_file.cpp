@@ -273,6 +273,56 @@ void write_onset(h5::Group onset, const OnsetTimes& times) {
                                 "-1 = not within the run");
 }
 
+// The particles coarse-grained with the hydro's start kernel: their spectra beside the hydro's
+// and the density PDFs of both at the chosen samples.
+void write_equal_resolution(h5::File& file, h5::Group& spectra, const EqualResolution& equal) {
+  if (equal.particles.empty()) return;
+  auto coarse = spectra.create_group("particles_coarse");
+  write_spectra(spectra.open_group("particles_coarse"), equal.particles);
+  const auto& kernel = equal.options.kernel;
+  coarse.attribute("cells", kernel.cells);
+  coarse.attribute("smoothing_length", kernel.smoothing_length);
+  coarse.attribute("kernel", "each particle snapshot coarse-grained as the hydro's start "
+                             "(cloud-in-cell on the hydro's cells + Gaussian smoothing_length), "
+                             "spectra as the hydro's, without window correction "
+                             "(comparisons/equal_resolution.hpp)");
+  auto pdf = file.create_group("density_pdf");
+  std::vector<double> target, tau, edges, particles, hydro, ks, l1, pm, hm, pd, hd;
+  for (const auto& s : equal.pdf) {
+    target.push_back(s.target_tau);
+    tau.push_back(s.tau);
+    edges.insert(edges.end(), s.particles.edges.begin(), s.particles.edges.end());
+    particles.insert(particles.end(), s.particles.density.begin(), s.particles.density.end());
+    hydro.insert(hydro.end(), s.hydro.density.begin(), s.hydro.density.end());
+    ks.push_back(s.kolmogorov_smirnov);
+    l1.push_back(s.l1);
+    pm.push_back(s.particles_mean);
+    hm.push_back(s.hydro_mean);
+    pd.push_back(s.particles_deviation);
+    hd.push_back(s.hydro_deviation);
+  }
+  const std::size_t samples = equal.pdf.size(), bins = std::size_t(equal.options.pdf_bins);
+  pdf.write("target_tau", target);
+  pdf.write("tau", tau);
+  pdf.write("edges", edges, samples, bins + 1);
+  pdf.write("particles", particles, samples, bins);
+  pdf.write("hydro", hydro, samples, bins);
+  pdf.write("kolmogorov_smirnov", ks);
+  pdf.write("l1_distance", l1);
+  pdf.write("particles_mean", pm);
+  pdf.write("hydro_mean", hm);
+  pdf.write("particles_deviation", pd);
+  pdf.write("hydro_deviation", hd);
+  pdf.attribute("cells", kernel.cells);
+  pdf.attribute("smoothing_length", kernel.smoothing_length);
+  pdf.attribute("definition",
+                "histograms (probability density in the packing fraction) over the cells of the "
+                "particles coarse-grained as the hydro's start and of the hydro's field at the "
+                "sample nearest target_tau in log tau; kolmogorov_smirnov = sup |F_p - F_h| of "
+                "the cells' values, l1_distance = int |p_p - p_h| dnu on the common bins "
+                "(comparisons/density_pdf.hpp)");
+}
+
 void write_case_attributes(h5::File& file, const Case& run_case, const ComparisonResults& results) {
   file.attribute("analysis_seconds", results.analysis_seconds);
   const bool particles = !results.particles.empty(), hydro = !results.hydro.empty();
@@ -321,6 +371,7 @@ void write_comparison_file(const std::filesystem::path& path, const Case& run_ca
   auto spectra = file.create_group("structure_factor");
   if (!results.hydro.empty()) write_spectra(spectra.create_group("hydro"), results.hydro);
   if (!results.particles.empty()) write_particle_groups(file, spectra, results, lines);
+  write_equal_resolution(file, spectra, results.equal_resolution);
   write_case_attributes(file, run_case, results);
   file.commit();
 }

@@ -9,6 +9,7 @@
 #include "comparisons/analysis.hpp"
 #include "comparisons/cooling_comparison.hpp"
 #include "comparisons/energy_bump.hpp"
+#include "comparisons/equal_resolution.hpp"
 #include "comparisons/state_history.hpp"
 #include "core/case.hpp"
 
@@ -22,6 +23,7 @@ struct ComparisonResults {
   KurtosisSeries kurtosis;
   EnergySeries energy;                    // particles' energies, pressure, kinetic-energy bump
   OnsetTimes onset;
+  EqualResolution equal_resolution;       // particles at the hydro's resolution; empty without hydro
   AnalysisOptions analysis;               // the criteria and cluster contact distance used
   StateHistory particle_history;  // of results.particles' states (state_history.hpp)
   StateHistory hydro_history;     // of results.hydro's; empty without hydro

@@ -125,6 +125,17 @@ const std::map<std::string, std::string, std::less<>>& table() {
       {"kurtosis_collapse/inverse_gamma_high", one},
       {"kurtosis_collapse/tau_low", one},
       {"kurtosis_collapse/tau_high", one},
+      // comparison.h5 /density_pdf: histograms in the packing fraction and their distances.
+      {"density_pdf/target_tau", one},
+      {"density_pdf/edges", one},
+      {"density_pdf/particles", one},
+      {"density_pdf/hydro", one},
+      {"density_pdf/kolmogorov_smirnov", one},
+      {"density_pdf/l1_distance", one},
+      {"density_pdf/particles_mean", one},
+      {"density_pdf/hydro_mean", one},
+      {"density_pdf/particles_deviation", one},
+      {"density_pdf/hydro_deviation", one},
       // sweep.h5: realisations of a grid point and their state probabilities.
       {"seed", one},
       {"grid_index", one},

@@ -9,7 +9,7 @@
 freecool_test(comparisons_analysis_test
   SOURCES coarse_grain_test.cpp structure_factor_test.cpp clusters_test.cpp cluster_shape_test.cpp
           energy_bump_test.cpp kurtosis_collapse_test.cpp classification_test.cpp
-          state_history_test.cpp linear_prediction_test.cpp
+          state_history_test.cpp linear_prediction_test.cpp equal_resolution_test.cpp
   LIBS freecool_comparisons freecool_stability)
 freecool_test(comparisons_comparison_file_test
   SOURCES comparison_file_test.cpp cooling_comparison_test.cpp sweep_observables_test.cpp
