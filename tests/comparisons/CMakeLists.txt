@@ -47,3 +47,10 @@ freecool_test(comparisons_sweep_cluster_test
 freecool_test(comparisons_hydro_sweep_test
   SOURCES hydro_sweep_test.cpp
   LIBS freecool_comparisons)
+# The validation report (comparisons/report/validation_table.py) on constructed result files,
+# with the Python suites' label.
+add_test(NAME python_validation_table
+         COMMAND ${FREECOOL_PYTHON} -m pytest -q -p no:cacheprovider
+                 ${CMAKE_CURRENT_SOURCE_DIR}/test_validation_table.py)
+set_tests_properties(python_validation_table PROPERTIES LABELS python TIMEOUT 120
+  ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/python;FREECOOL_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
