@@ -12,7 +12,8 @@ Per (r, phi), over the seeds of that grid point:
     C) of S(k_min) and S_T(k_min), particles, hydro and linear theory, over the linear window
     0 < tau <= the particles' onset of that instability in that seed;
   - the distances (Kolmogorov-Smirnov, L1) between the density PDFs of the particles at the
-    hydro's resolution and of the hydro at tau = 10 and 100 (comparison.h5 /density_pdf).
+    hydro's resolution and of the hydro at tau = 0, 10 and 100 (comparison.h5 /density_pdf),
+    and the relative spread std/mean of each field's packing fraction over its cells.
 With --variants WORK (made by validation_knobs.py): for each knob variant of a grid point, the
 paired shift of the hydro's onsets and rates against the base run, beside the base's
 seed-to-seed standard error.
@@ -119,7 +120,9 @@ def point_measures(comparison):
         pdf = c["density_pdf"]
         for i, target in enumerate(pdf["target_tau"]):
             m["pdf"][float(target)] = (float(pdf["tau"][i]), float(pdf["kolmogorov_smirnov"][i]),
-                                       float(pdf["l1_distance"][i]))
+                                       float(pdf["l1_distance"][i]),
+                                       float(pdf["particles_deviation"][i] / pdf["particles_mean"][i]),
+                                       float(pdf["hydro_deviation"][i] / pdf["hydro_mean"][i]))
     return m
 
 
@@ -147,6 +150,13 @@ def fmt(mean, se, digits=3):
     if not np.isfinite(se):
         return "%.*g" % (digits, mean)
     return "%.*g +- %.2g" % (digits, mean, se)
+
+
+def cell(value, seeds, digits=3):
+    """mean +- se of a (mean, se, count) triple, with [count] when not every seed has one
+    (an onset not reached within the run)."""
+    text = fmt(value[0], value[1], digits)
+    return text + (" [%d]" % value[2] if value[2] < seeds and value[2] > 0 else "")
 
 
 def summary(seeds):
@@ -179,7 +189,7 @@ def summary(seeds):
     targets = sorted({t for v in values for t in v["pdf"]})
     for target in targets:
         got = [v["pdf"][target] for v in values if target in v["pdf"]]
-        s["pdf"][target] = tuple(mean_se([g[j] for g in got]) for j in range(3))
+        s["pdf"][target] = tuple(mean_se([g[j] for g in got]) for j in range(5))
     return s
 
 
@@ -192,18 +202,20 @@ def print_point(key, s):
     print("  onset (tau)          particles          hydro              particles - hydro  linear theory")
     for kind in KINDS:
         o = s["onset"][kind]
-        print("    %-17s " % kind + "".join("%-19s" % fmt(*o[n][:2]) for n in ("particles", "hydro", "difference", "predicted")))
+        print("    %-17s " % kind + "".join("%-19s" % cell(o[n], s["seeds"]) for n in ("particles", "hydro", "difference", "predicted")))
     g = s["growth_onset"]
     print("    S(k_min) x%g      %-19s%-19s%-19s(particles at the hydro's resolution)" % (
-        GROWTH_FACTOR, fmt(*g["coarse"][:2]), fmt(*g["hydro"][:2]), fmt(*g["difference"][:2])))
+        GROWTH_FACTOR, cell(g["coarse"], s["seeds"]), cell(g["hydro"], s["seeds"]), cell(g["difference"], s["seeds"])))
+    print("    [n]: only n seeds reached that onset within the run")
     print("  growth rate per collision, 0 < tau <= particles' onset")
     print("                       particles          hydro              linear theory")
     for series, label in (("density_kmin", "S(k_min)"), ("transverse_kmin", "S_T(k_min)")):
         rates = s["rate"][series]
         print("    %-17s " % label + "".join("%-19s" % fmt(*rates[n][:2]) for n in ("particles", "hydro", "linear")))
-    print("  density PDF, particles against hydro at equal resolution")
-    for target, (tau, ks, l1) in sorted(s["pdf"].items()):
-        print("    tau %-6g (sample %-6.3g)  KS %-18s L1 %s" % (target, tau[0], fmt(*ks[:2]), fmt(*l1[:2])))
+    print("  density PDF, particles against hydro at equal resolution (std/mean of nu over cells)")
+    for target, (tau, ks, l1, spread_p, spread_h) in sorted(s["pdf"].items()):
+        print("    tau %-6g (sample %-6.3g)  KS %-18s L1 %-18s std/mean: particles %-18s hydro %s" % (
+            target, tau[0], fmt(*ks[:2]), fmt(*l1[:2]), fmt(*spread_p[:2]), fmt(*spread_h[:2])))
     print()
 
 
@@ -220,8 +232,8 @@ def print_markdown(grid):
         ks = " / ".join(fmt(*pdf[t][1][:2], 2) if t in pdf else "-" for t in (10.0, 100.0))
         print("| %g | %g | %s | %s | %s | %s | %s |" % (
             key[0], key[1],
-            " / ".join(fmt(*c[n][:2]) for n in ("particles", "hydro", "difference", "predicted")),
-            " / ".join(fmt(*sh[n][:2]) for n in ("particles", "hydro", "predicted")),
+            " / ".join(cell(c[n], s["seeds"]) for n in ("particles", "hydro", "difference", "predicted")),
+            " / ".join(cell(sh[n], s["seeds"]) for n in ("particles", "hydro", "predicted")),
             " / ".join(fmt(*rd[n][:2], 2) for n in ("particles", "hydro", "linear")),
             " / ".join(fmt(*rt[n][:2], 2) for n in ("particles", "hydro", "linear")), ks))
 

@@ -86,6 +86,9 @@ def write_comparison(path, onset_particles, onset_hydro, rates, ks, hydro_growth
         pdf["tau"] = np.array([0.0, 10.0, 100.0])
         pdf["kolmogorov_smirnov"] = np.array([0.0, ks[0], ks[1]])
         pdf["l1_distance"] = np.array([0.0, 2 * ks[0], 2 * ks[1]])
+        pdf["particles_mean"] = pdf["hydro_mean"] = np.full(3, 0.05)
+        pdf["particles_deviation"] = np.array([0.01, 0.02, 0.04])
+        pdf["hydro_deviation"] = np.array([0.01, 0.01, 0.03])
 
 
 def write_sweep(out, seeds):
@@ -136,8 +139,9 @@ def test_summary_of_a_constructed_sweep(sweep):
     assert s["growth_onset"]["coarse"][0] == pytest.approx(10 ** (0.8 + 0.2 / 3))
     assert s["growth_onset"]["hydro"][0] == pytest.approx(1.0)
     # PDF distances: KS at tau = 10 of 0.1 and 0.2.
-    tau10, ks10, l110 = s["pdf"][10.0]
+    tau10, ks10, l110, spread_particles, spread_hydro = s["pdf"][10.0]
     assert ks10[0] == pytest.approx(0.15) and l110[0] == pytest.approx(0.3) and ks10[1] == pytest.approx(0.05)
+    assert spread_particles[0] == pytest.approx(0.4) and spread_hydro[0] == pytest.approx(0.2)
 
 
 def test_knob_shifts_against_the_seed_to_seed_error(sweep, tmp_path_factory):
