@@ -8,6 +8,8 @@ Per (r, phi), over the seeds of that grid point:
     hydro, their paired difference (particles minus hydro, per seed), and the linear theory's;
     and the onset of a fourfold growth of S(k_min) over its tau = 0 value for the particles
     coarse-grained as the hydro's start and for the hydro (both start from the same field);
+  - S(k_min) and S_T(k_min) of the particles at the hydro's resolution over the hydro's, at
+    the samples nearest tau = 10 and 100;
   - growth rates per collision (slope of ln S against the mean field's collisions per particle
     C) of S(k_min) and S_T(k_min), particles, hydro and linear theory, over the linear window
     0 < tau <= the particles' onset of that instability in that seed;
@@ -116,6 +118,14 @@ def point_measures(comparison):
             continue
         s = np.asarray(group["density_kmin"], float)
         m["growth_onset"][name] = first_crossing(group["tau"], s / s[0], GROWTH_FACTOR)
+    m["equal_resolution"] = {}
+    if coarse is not None:
+        for target in (10.0, 100.0):
+            i = int(np.argmin(np.abs(np.log(np.maximum(coarse["tau"], 1e-300) / target))))
+            j = int(np.argmin(np.abs(np.asarray(hydro["tau"]) - coarse["tau"][i])))
+            m["equal_resolution"][target] = (float(coarse["tau"][i]),
+                                              float(coarse["density_kmin"][i] / hydro["density_kmin"][j]),
+                                              float(coarse["transverse_kmin"][i] / hydro["transverse_kmin"][j]))
     if "density_pdf" in c:
         pdf = c["density_pdf"]
         for i, target in enumerate(pdf["target_tau"]):
@@ -186,6 +196,11 @@ def summary(seeds):
     for series in ("density_kmin", "transverse_kmin"):
         s["rate"][series] = {name: mean_se([v["rate"][series][name] for v in values])
                              for name in ("particles", "hydro", "linear")}
+    s["equal_resolution"] = {}
+    for target in (10.0, 100.0):
+        got = [v["equal_resolution"][target] for v in values if target in v.get("equal_resolution", {})]
+        if got:
+            s["equal_resolution"][target] = tuple(mean_se([g[j] for g in got]) for j in range(3))
     targets = sorted({t for v in values for t in v["pdf"]})
     for target in targets:
         got = [v["pdf"][target] for v in values if target in v["pdf"]]
@@ -212,6 +227,9 @@ def print_point(key, s):
     for series, label in (("density_kmin", "S(k_min)"), ("transverse_kmin", "S_T(k_min)")):
         rates = s["rate"][series]
         print("    %-17s " % label + "".join("%-19s" % fmt(*rates[n][:2]) for n in ("particles", "hydro", "linear")))
+    for target, (tau, density, transverse) in sorted(s["equal_resolution"].items()):
+        print("    at tau %-6g particles / hydro at equal resolution: S(k_min) %s, S_T(k_min) %s" % (
+            tau[0], fmt(*density[:2]), fmt(*transverse[:2])))
     print("  density PDF, particles against hydro at equal resolution (std/mean of nu over cells)")
     for target, (tau, ks, l1, spread_p, spread_h) in sorted(s["pdf"].items()):
         print("    tau %-6g (sample %-6.3g)  KS %-18s L1 %-18s std/mean: particles %-18s hydro %s" % (

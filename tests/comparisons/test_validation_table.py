@@ -142,6 +142,10 @@ def test_summary_of_a_constructed_sweep(sweep):
     tau10, ks10, l110, spread_particles, spread_hydro = s["pdf"][10.0]
     assert ks10[0] == pytest.approx(0.15) and l110[0] == pytest.approx(0.3) and ks10[1] == pytest.approx(0.05)
     assert spread_particles[0] == pytest.approx(0.4) and spread_hydro[0] == pytest.approx(0.2)
+    # At tau = 10: coarse S = 10 against the hydro's 8; S_T of both 0.3 exp(rate C).
+    tau, density, transverse = s["equal_resolution"][10.0]
+    assert tau[0] == pytest.approx(10.0) and density[0] == pytest.approx(10.0 / 8.0)
+    assert transverse[0] == pytest.approx(math.exp((0.2 - 0.24) * 2 * math.log(11.0)))
 
 
 def test_knob_shifts_against_the_seed_to_seed_error(sweep, tmp_path_factory):
