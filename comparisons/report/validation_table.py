@@ -256,12 +256,12 @@ def print_markdown(grid):
             " / ".join(fmt(*rt[n][:2], 2) for n in ("particles", "hydro", "linear")), ks))
 
 
-def knob_measures(m):
-    """The hydro's numbers a knob may move: its two onsets and its two growth rates."""
-    return {"shear onset": m["onset"]["hydro"]["shear"],
-            "clustering onset": m["onset"]["hydro"]["clustering"],
-            "rate of S(k_min)": m["rate"]["density_kmin"]["hydro"],
-            "rate of S_T(k_min)": m["rate"]["transverse_kmin"]["hydro"]}
+def knob_measures(m, engine="hydro"):
+    """The numbers a knob may move (the hydro's): the two onsets and the two growth rates."""
+    return {"shear onset": m["onset"][engine]["shear"],
+            "clustering onset": m["onset"][engine]["clustering"],
+            "rate of S(k_min)": m["rate"]["density_kmin"][engine],
+            "rate of S_T(k_min)": m["rate"]["transverse_kmin"][engine]}
 
 
 def read_variants(work, grid, out):
@@ -282,7 +282,8 @@ def read_variants(work, grid, out):
 
 
 def knob_table(base, variants):
-    """Rows (variant, measure, paired shift mean, its se, base seed-to-seed se, within)."""
+    """Rows (variant, measure, paired shift mean, its se, the hydro's seed-to-seed se, within
+    it, the particles' seed-to-seed se)."""
     rows = []
     for variant, seeds in sorted(variants.items()):
         for measure in ("shear onset", "clustering onset", "rate of S(k_min)", "rate of S_T(k_min)"):
@@ -291,7 +292,8 @@ def knob_table(base, variants):
             mean, se, _ = mean_se(shift)
             base_se = mean_se([knob_measures(b)[measure] for b in base.values()])[1]
             within = bool(np.isfinite(mean) and np.isfinite(base_se) and abs(mean) < base_se)
-            rows.append((variant, measure, mean, se, base_se, within))
+            particles_se = mean_se([knob_measures(b, "particles")[measure] for b in base.values()])[1]
+            rows.append((variant, measure, mean, se, base_se, within, particles_se))
     return rows
 
 
@@ -312,9 +314,11 @@ def main(argv=None):
     if args.variants:
         for key, variants in sorted(read_variants(args.variants, grid, args.out).items()):
             print("knobs at r = %g, phi = %g: hydro's shift against the base run (paired over seeds)" % key)
-            for variant, measure, mean, se, base_se, within in knob_table(grid[key], variants):
-                print("  %-16s %-20s shift %-20s seed-to-seed se %-10.2g %s" % (
-                    variant, measure, fmt(mean, se), base_se, "within" if within else "OUTSIDE"))
+            print("  variant           measure              shift (mean +- se)   hydro's se  "
+                  "within it  particles' se")
+            for variant, measure, mean, se, base_se, within, particles_se in knob_table(grid[key], variants):
+                print("  %-17s %-20s %-20s %-11.2g %-10s %.2g" % (
+                    variant, measure, fmt(mean, se), base_se, "yes" if within else "NO", particles_se))
 
 
 if __name__ == "__main__":

@@ -159,10 +159,12 @@ def test_knob_shifts_against_the_seed_to_seed_error(sweep, tmp_path_factory):
                              [h[0], h[1] + delay], RATES, (0.1, 0.3), 1.0)
     grid = table.read_sweep(sweep)
     variants = table.read_variants(work, grid, sweep)
-    rows = {(v, m): (mean, se, base_se, within)
-            for v, m, mean, se, base_se, within in table.knob_table(grid[(0.8, -1e-3)], variants[(0.8, -1e-3)])}
-    mean, se, base_se, within = rows[("small", "clustering onset")]
+    rows = {(v, m): (mean, se, base_se, within, particles_se)
+            for v, m, mean, se, base_se, within, particles_se
+            in table.knob_table(grid[(0.8, -1e-3)], variants[(0.8, -1e-3)])}
+    mean, se, base_se, within, particles_se = rows[("small", "clustering onset")]
     assert mean == pytest.approx(0.1) and base_se == pytest.approx(0.25) and within
+    assert particles_se == pytest.approx(0.5)  # particles' onsets 2 and 3
     assert not rows[("large", "clustering onset")][3]
     assert rows[("small", "rate of S(k_min)")][0] == pytest.approx(0.0, abs=1e-12)
 
