@@ -100,6 +100,19 @@ TEST(CompareCommand, WritesComparisonAndSelfContainedReport) {
   EXPECT_TRUE(comparison.exists("structure_factor/hydro/transverse_kmin"));
   EXPECT_TRUE(comparison.exists("structure_factor/linear/density_kmin"));
   EXPECT_TRUE(comparison.exists("onset/predicted_tau"));
+  // The particles at the hydro's resolution: at tau = 0 they are the field the hydro started
+  // from, so its density spectrum and its PDF are the hydro's (a tie between two cells' values
+  // may move one cell of the KS statistic).
+  const auto coarse = comparison.open_group("structure_factor/particles_coarse");
+  const auto hydro_spectrum = comparison.open_group("structure_factor/hydro");
+  EXPECT_EQ(coarse.read_doubles("tau").front(), 0.0);
+  const double s_coarse = coarse.read_doubles("density_kmin").front();
+  EXPECT_NEAR(s_coarse, hydro_spectrum.read_doubles("density_kmin").front(), 1e-9 * s_coarse);
+  const auto pdf = comparison.open_group("density_pdf");
+  EXPECT_EQ(pdf.read_doubles("tau").front(), 0.0);
+  EXPECT_LT(pdf.read_doubles("kolmogorov_smirnov").front(), 2.0 / (24 * 24));
+  EXPECT_NEAR(pdf.read_doubles("l1_distance").front(), 0.0, 1e-9);
+  EXPECT_NEAR(pdf.read_doubles("particles_mean").front(), 0.0578, 1e-12);
   // A freshly prepared gas is homogeneous.
   EXPECT_EQ(states.front(), "HC");
 
