@@ -9,7 +9,7 @@
 freecool_test(comparisons_analysis_test
   SOURCES coarse_grain_test.cpp structure_factor_test.cpp clusters_test.cpp cluster_shape_test.cpp
           energy_bump_test.cpp kurtosis_collapse_test.cpp classification_test.cpp
-          state_history_test.cpp linear_prediction_test.cpp
+          state_history_test.cpp linear_prediction_test.cpp equal_resolution_test.cpp
   LIBS freecool_comparisons freecool_stability)
 freecool_test(comparisons_comparison_file_test
   SOURCES comparison_file_test.cpp cooling_comparison_test.cpp sweep_observables_test.cpp
@@ -47,3 +47,10 @@ freecool_test(comparisons_sweep_cluster_test
 freecool_test(comparisons_hydro_sweep_test
   SOURCES hydro_sweep_test.cpp
   LIBS freecool_comparisons)
+# The validation report (comparisons/report/validation_table.py) on constructed result files,
+# with the Python suites' label.
+add_test(NAME python_validation_table
+         COMMAND ${FREECOOL_PYTHON} -m pytest -q -p no:cacheprovider
+                 ${CMAKE_CURRENT_SOURCE_DIR}/test_validation_table.py)
+set_tests_properties(python_validation_table PROPERTIES LABELS python TIMEOUT 120
+  ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/python;FREECOOL_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
