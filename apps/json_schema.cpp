@@ -86,7 +86,15 @@ std::string key_schema(const KeyDoc& key) {
   const auto range = bounds(key.allowed);
   const auto choice = choices(key.allowed);
   const bool or_auto = key.type.find("\"auto\"") != std::string::npos;
-  if (or_auto) {
+  // "X or array of Xs" (a count or a list, as the sweep's seeds): either form.
+  static const std::regex scalar_or_array(R"re(^(\w+) or array of \w+$)re");
+  std::smatch scalar;
+  if (std::regex_match(key.type, scalar, scalar_or_array)) {
+    const std::string item = type_of(scalar[1]);
+    members.push_back(fmt::format(
+        "\"anyOf\": [{{\"type\": \"{0}\"}}, {{\"type\": \"array\", \"items\": {{\"type\": \"{0}\"}}}}]",
+        item));
+  } else if (or_auto) {
     std::string integer = "{\"type\": \"integer\"";
     static const std::regex with_auto(R"re(^(.*) or "auto"$)re");
     std::smatch m;

@@ -78,3 +78,12 @@ def test_accepted_values_and_a_missing_required_key():
     del missing["system"]["restitution"]
     assert not validator.is_valid(missing)
     assert not validator.is_valid({})
+
+
+def test_the_sweep_seeds_are_a_count_or_a_list():
+    # freecool sweep takes `seeds = 8` (a count) and `seeds = [3, 5]` (the seeds themselves).
+    validator = schema("--sweep")
+    base = {"case": "system-2d.toml", "restitution": [0.9], "phi": [0.0]}
+    for seeds in (8, [3, 5]):
+        assert validator.is_valid(dict(base, seeds=seeds)), seeds
+    assert not validator.is_valid(dict(base, seeds="eight"))
