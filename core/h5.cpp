@@ -351,6 +351,17 @@ void Group::write(const std::string& name, std::span<const double> values, std::
   label_dataset(dataset.id());
 }
 
+void Group::write(const std::string& name, std::span<const std::int32_t> values, std::size_t rows,
+                  std::size_t columns) {
+  if (rows * columns != values.size()) throw Error("HDF5: write " + name + ": shape mismatch");
+  Handle space = columns == 1 ? simple_space({rows}) : simple_space({rows, columns});
+  Handle dataset(check(H5Dcreate2(id(), name.c_str(), H5T_NATIVE_INT32, space.id(), H5P_DEFAULT,
+                                  H5P_DEFAULT, H5P_DEFAULT),
+                       "H5Dcreate " + name));
+  if (!values.empty()) write_from_root(dataset.id(), H5T_NATIVE_INT32, values.data(), access_, name);
+  label_dataset(dataset.id());
+}
+
 void Group::write(const std::string& name, std::span<const std::int64_t> values) {
   Handle space = simple_space({values.size()});
   Handle dataset(check(H5Dcreate2(id(), name.c_str(), H5T_NATIVE_INT64, space.id(), H5P_DEFAULT,

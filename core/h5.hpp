@@ -112,6 +112,8 @@ class Group {
   void write(const std::string& name, std::span<const std::int64_t> values);
   void write(const std::string& name, std::span<const double> values, std::size_t rows,
              std::size_t columns);
+  void write(const std::string& name, std::span<const std::int32_t> values, std::size_t rows,
+             std::size_t columns);
   void write(const std::string& name, const std::vector<std::string>& values);  // not collective
   // A grid dataset of block.grid_cells() cells with `width` values each, of which this rank
   // writes `values` (block.cells() * width values, the block's cells in natural order).

@@ -41,6 +41,7 @@ const std::map<std::string, std::string, std::less<>>& table() {
       {"pressure", "T0/d^D"},
       {"momentum", "sqrt(m T0)"},
       {"position", "d"},
+      {"image", "L (box sides: the unwrapped position is position + image L)"},
       {"velocity", velocity},
       {"shear_mode_amplitude", velocity},
       {"width", "d"},

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -51,6 +52,19 @@ inline int step_cell(int c, int side, int n) {
   c += side;
   c += n & -int(c < 0);
   return c & -int(c != n);
+}
+
+// Coordinate x wrapped into [0, L) (x - L floor(x / L), with a result rounded up to L put at
+// 0), and in `periods` the number of box sides taken off: x = wrapped + periods L.
+inline double wrap_into_box(double x, double box_side, std::int32_t& periods) {
+  const double shift = std::floor(x / box_side);
+  x -= box_side * shift;
+  periods = std::int32_t(shift);
+  if (x >= box_side) {
+    x = 0.0;
+    ++periods;
+  }
+  return x;
 }
 
 template <int D>

@@ -43,6 +43,7 @@ Engine<D>::Engine(const EngineParameters& parameters, std::span<const double> po
   reserve_on_huge_pages(schedule_, std::size_t(count_));
   schedule_.resize(count_);
   last_core_.resize(D == 3 ? count_ : 0);
+  image_.resize(count_);
   for (std::int64_t i = 0; i < count_; ++i) {
     Particle& p = particles_[i];
     Schedule& s = schedule_[i];
@@ -52,6 +53,7 @@ Engine<D>::Engine(const EngineParameters& parameters, std::span<const double> po
       double x = std::fmod(positions[i * D + d], box_side_);
       if (x < 0.0) x += box_side_;
       if (x >= box_side_) x = 0.0;
+      image_[i][d] = std::int32_t(std::lround((positions[i * D + d] - x) / box_side_));
       p.position[d] = x;
       p.velocity[d] = velocities[i * D + d];
       s.cell[d] = std::int16_t(std::min(int(x / grid_.cell_side()), grid_.cells_per_side() - 1));
@@ -365,6 +367,9 @@ void Engine<D>::handle_cell_crossing(std::int32_t i) {
   const int cell = step_cell(s.cell[axis], side, n);
   s.cell[axis] = std::int16_t(cell);
   p.position[axis] = (cell + 1 - up) * grid_.cell_side();
+  // Through a face of the box: up into cell 0 (from L to 0), down into cell n - 1 (0 to L).
+  const int wrap = int(up & (cell == 0)) - int(!up & (cell == n - 1));
+  if (wrap != 0) [[unlikely]] image_[i][axis] += wrap;
   insert_in_cell(i);
   ++counts_.cell_crossing;
   // Only the slab of cells that has just come into range can hold new partners.
@@ -494,6 +499,13 @@ void Engine<D>::restart_clock(double temperature) {
     ++p.counter;
   }
   for (std::int32_t i = 0; i < count_; ++i) last_core(i) = -never;
+  // Image counts start at 0: the unwrapped positions are the wrapped ones at t = 0.
+  for (std::int32_t i = 0; i < count_; ++i)
+    for (int d = 0; d < D; ++d) {
+      std::int32_t periods = 0;
+      wrap_into_box(particles_[i].position[d], box_side_, periods);
+      image_[i][d] = -periods;
+    }
   now_ = 0.0;
   velocity_scale_ = 1.0;
   time_offset_ = 0.0;

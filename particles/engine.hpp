@@ -141,6 +141,11 @@ class Engine {
   const EventCounts& counts() const { return counts_; }
   // Positions at true time t (>= current_time()), wrapped into [0, L), and velocities.
   void positions_at(double true_time, std::vector<double>& out) const;
+  // The same positions with their image counts: the signed number of times each particle
+  // crossed the periodic boundary along each axis since restart_clock (or construction), so
+  // that position + image L is its unwrapped position (N*D values each, input order).
+  void positions_at(double true_time, std::vector<double>& out,
+                    std::vector<std::int32_t>& images) const;
   void velocities(std::vector<double>& out) const;
   // Moments of the velocity distribution, independent of the velocity scale.
   struct VelocityMoments { double kurtosis_component, kurtosis_speed; };
@@ -231,7 +236,8 @@ class Engine {
   void add_neighbours(std::int32_t i);  // from the anchor cells around i, both directions
   template <class Visit>  // visit(j) for every j != i with |a_i - a_j| < range + skin
   void for_each_within_list_range(std::int32_t i, Visit&& visit) const;
-  // Wraps i's position into the box and sets its cell (and, in list mode, its anchor).
+  // Wraps i's position into the box, counting the wrap in its image, and sets its cell
+  // (and, in list mode, its anchor).
   void place_in_box(std::int32_t i);
 
   // prefetch.hpp: cache hints.
@@ -339,6 +345,10 @@ class Engine {
   EventCounts counts_;
   PairEventHook pair_event_hook_ = nullptr;
   void* pair_event_context_ = nullptr;
+  // Periods of the box crossed per axis: the unwrapped position is position + image L. Only
+  // the wraps touch it (a crossing of the box's faces, or place_in_box), so it stays out of
+  // the records the event loop reads.
+  std::vector<std::array<std::int32_t, D>> image_;
 };
 
 }  // namespace freecool::particles

@@ -10,9 +10,9 @@
 namespace freecool::particles {
 
 namespace {
-// The format tag, "FCE9". Any change to the table (or to the queue's and the pair lists' own
+// The format tag, "FCEA". Any change to the table (or to the queue's and the pair lists' own
 // fields, or to a saved record's layout) takes the next tag.
-constexpr std::uint32_t checkpoint_format = 0x46434539;
+constexpr std::uint32_t checkpoint_format = 0x46434541;
 
 struct CheckpointWriter {
   static constexpr bool loading = false;
@@ -56,6 +56,7 @@ void Engine<D>::checkpoint_fields(Self& e, Io& io) {
   io.vector(e.schedule_);  // with the queue links
   io.vector(e.last_core_);  // 3D (2D: in the schedules)
   io.vector(e.original_id_);
+  io.vector(e.image_);
   decltype(e.queue_)::fields(e.queue_, io);
   io.lists(e.partners_, "partners inside the step");
   io.value(e.inside_pairs_);
@@ -95,7 +96,8 @@ Engine<D>::Engine(const EngineParameters& parameters, BinaryReader& r) : paramet
   CheckpointReader io{r};
   checkpoint_fields(*this, io);
   if (std::int64_t(particles_.size()) != count_ || std::int64_t(schedule_.size()) != count_ ||
-      std::int64_t(last_core_.size()) != (D == 3 ? count_ : 0))
+      std::int64_t(last_core_.size()) != (D == 3 ? count_ : 0) ||
+      std::int64_t(image_.size()) != count_)
     throw std::runtime_error("checkpoint: inconsistent engine state");
   // Derived state.
   set_interaction();

@@ -89,6 +89,7 @@ std::size_t Engine<D>::bytes() const {
   return particles_.capacity() * sizeof(Particle) + schedule_.capacity() * sizeof(Schedule) +
          queue_.bytes() +
          original_id_.capacity() * sizeof(std::int32_t) +
+         image_.capacity() * sizeof(std::array<std::int32_t, D>) +
          last_core_.capacity() * sizeof(double) +
          grid_.bytes() + partners_.bytes() + neighbours_.bytes() +
          anchor_.capacity() * sizeof(std::array<double, D>) +

@@ -116,6 +116,7 @@ void Engine<D>::reorder_by_cell() {
   renumbered.resize(count_);
   schedules.resize(count_);
   std::vector<std::int32_t> ids(count_);
+  std::vector<std::array<std::int32_t, D>> images(count_);
   std::vector<double> last_core(last_core_.size());  // 3D (2D: in the schedules)
   std::vector<std::array<double, D>> anchors(anchor_.size());
   for (std::int32_t k = 0; k < count_; ++k) {
@@ -126,10 +127,12 @@ void Engine<D>::reorder_by_cell() {
     if constexpr (D == 3) last_core[k] = last_core_[old];
     if (schedules[k].partner >= 0) schedules[k].partner = rank[schedules[k].partner];
     ids[k] = original_id_[old];
+    images[k] = image_[old];
   }
   particles_.swap(renumbered);
   schedule_.swap(schedules);
   original_id_.swap(ids);
+  image_.swap(images);
   last_core_.swap(last_core);
   partners_.renumber(order, rank);
   if (lists_) neighbours_.renumber(order, rank);

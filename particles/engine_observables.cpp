@@ -36,15 +36,27 @@ std::array<double, D> Engine<D>::total_momentum() const {
 
 template <int D>
 void Engine<D>::positions_at(double true_time, std::vector<double>& out) const {
+  std::vector<std::int32_t> images;
+  positions_at(true_time, out, images);
+}
+
+template <int D>
+void Engine<D>::positions_at(double true_time, std::vector<double>& out,
+                             std::vector<std::int32_t>& images) const {
   out.resize(std::size_t(count_) * D);
+  images.resize(std::size_t(count_) * D);
   const double t = (true_time - time_offset_) * velocity_scale_;
   for (std::int64_t i = 0; i < count_; ++i) {
     const Particle& p = particles_[i];
     for (int d = 0; d < D; ++d) {
-      double x = p.position[d] + p.velocity[d] * (t - p.time);
-      x -= box_side_ * std::floor(x / box_side_);
-      if (x >= box_side_) x = 0.0;
-      out[std::size_t(original_id_[i]) * D + d] = x;
+      // The stored position may lie outside the box (list mode, or moved on since its last
+      // wrap): the periods of this wrap add to the particle's image count.
+      std::int32_t periods = 0;
+      const double x =
+          wrap_into_box(p.position[d] + p.velocity[d] * (t - p.time), box_side_, periods);
+      const std::size_t k = std::size_t(original_id_[i]) * D + d;
+      out[k] = x;
+      images[k] = image_[i][d] + periods;
     }
   }
 }
@@ -119,6 +131,8 @@ double Engine<D>::take_pressure(double true_time) {
   template double Engine<D>::kinetic_energy() const; \
   template std::array<double, D> Engine<D>::total_momentum() const; \
   template void Engine<D>::positions_at(double, std::vector<double>&) const; \
+  template void Engine<D>::positions_at(double, std::vector<double>&, \
+                                        std::vector<std::int32_t>&) const; \
   template void Engine<D>::velocities(std::vector<double>&) const; \
   template Engine<D>::VelocityMoments Engine<D>::velocity_moments() const; \
   template double Engine<D>::pressure_at(double) const; \

@@ -14,9 +14,17 @@ void Engine<D>::place_in_box(std::int32_t i) {
   Particle& p = particles_[i];
   for (int d = 0; d < D; ++d) {
     double x = p.position[d];
-    if (x < 0.0) x += box_side_;
-    else if (x >= box_side_) x -= box_side_;
-    if (!(x >= 0.0 && x < box_side_)) x = 0.0;  // -tiny + L rounded to L
+    if (x < 0.0) {
+      x += box_side_;
+      --image_[i][d];
+    } else if (x >= box_side_) {
+      x -= box_side_;
+      ++image_[i][d];
+    }
+    if (!(x >= 0.0 && x < box_side_)) {  // -tiny + L rounded to L: the particle is at 0
+      x = 0.0;
+      ++image_[i][d];
+    }
     p.position[d] = x;
     schedule_[i].cell[d] = std::int16_t(std::min(int(x / grid_.cell_side()), grid_.cells_per_side() - 1));
     if (lists_) anchor_[i][d] = x;

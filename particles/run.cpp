@@ -76,7 +76,7 @@ struct RunState {
 };
 
 // The format line of the sealed checkpoint file (checkpoint_file.hpp).
-constexpr std::string_view checkpoint_magic = "freecool particles checkpoint v4\n";
+constexpr std::string_view checkpoint_magic = "freecool particles checkpoint v5\n";
 
 constexpr std::string_view snapshots_group = "snapshots";
 
@@ -227,12 +227,14 @@ class ParticleRun {
     s.time = time;
     s.tau = tau_of(time);
     std::vector<double> position, velocity;
-    engine_->positions_at(time, position);
+    std::vector<std::int32_t> image;
+    engine_->positions_at(time, position, image);
     engine_->velocities(velocity);
     write_result_file([&] {
       auto group = output::create_snapshot(*file_, std::string(snapshots_group),
                                            state_.snapshots.size(), s.time, s.tau);
       group.write("position", position, std::size_t(case_.system.particles), D);
+      group.write("image", image, std::size_t(case_.system.particles), D);
       group.write("velocity", velocity, std::size_t(case_.system.particles), D);
       group.attribute("box", std::vector<double>(std::size_t(D), case_.box_side()));
       file_->flush();

@@ -28,3 +28,4 @@ add_dependencies(particles_full_disk_test freecool_fail_writes)
 target_compile_definitions(particles_full_disk_test PRIVATE
   FREECOOL_FAIL_WRITES_LIBRARY="$<TARGET_FILE:freecool_fail_writes>")
 freecool_test(particles_run_needs_test SOURCES run_needs_test.cpp LIBS freecool_particles)
+freecool_test(particles_image_counts_test SOURCES image_counts_test.cpp LIBS freecool_particles)
