@@ -29,6 +29,29 @@ inline std::string seal_checkpoint(std::string_view format, const std::string& p
   return file;
 }
 
+// The format line of `bytes` when it is `format` with another version ("... v4" for
+// "... v5\n"), else "".
+inline std::string other_version(std::string_view bytes, std::string_view format) {
+  const auto stem = format.substr(0, format.rfind(' ') + 1);
+  const auto end = bytes.find('\n');
+  if (bytes.substr(0, stem.size()) != stem || end == std::string_view::npos || end > 80) return {};
+  return std::string(bytes.substr(0, end));
+}
+
+// Throws the InputError for a file that does not start with `format`: another version of it
+// (a checkpoint written by another freecool), or not a checkpoint of this kind at all.
+[[noreturn]] inline void refuse_format(const std::filesystem::path& path, std::string_view bytes,
+                                       std::string_view format, std::string_view what) {
+  const auto expected = format.substr(0, format.size() - 1);
+  if (const auto older = other_version(bytes, format); !older.empty())
+    throw InputError(fmt::format("{}: '{}' is a checkpoint of another format ('{}'; this build "
+                                 "reads '{}' only): run without {} to start again", what,
+                                 path.string(), older, expected, what));
+  throw InputError(fmt::format("{}: '{}' is not a freecool checkpoint of this format ({}, "
+                               "expected '{}')", what, path.string(),
+                               bytes.empty() ? "empty file" : "other header", expected));
+}
+
 // The payload of the checkpoint at `path`; throws InputError naming the file (what = e.g.
 // "--resume") when it is missing, unreadable, of another format, truncated or corrupt.
 inline std::string open_checkpoint(const std::filesystem::path& path, std::string_view format,
@@ -49,10 +72,7 @@ inline std::string open_checkpoint(const std::filesystem::path& path, std::strin
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const std::size_t header = format.size() + sizeof(std::uint64_t) + sizeof(std::uint32_t);
   if (bytes.size() < format.size() || std::string_view(bytes).substr(0, format.size()) != format)
-    throw InputError(fmt::format("{}: '{}' is not a freecool checkpoint of this format ({}, "
-                                 "expected '{}')", what, path.string(),
-                                 bytes.empty() ? "empty file" : "other header",
-                                 format.substr(0, format.size() - 1)));
+    refuse_format(path, bytes, format, what);
   std::uint64_t size = 0;
   std::uint32_t stored = 0;
   if (bytes.size() >= header) {

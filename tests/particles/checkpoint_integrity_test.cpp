@@ -96,6 +96,19 @@ TEST_F(CheckpointIntegrity, TruncatedEmptyAndGarbageCheckpointsAreRefused) {
   EXPECT_EQ(resume_message(original_), "");  // the intact checkpoint resumes
 }
 
+TEST_F(CheckpointIntegrity, ACheckpointOfAnotherFormatVersionIsRefusedNamingBoth) {
+  // The same sealed payload under the format line of an older version.
+  const std::string current = "freecool particles checkpoint v5\n";
+  ASSERT_EQ(original_.substr(0, current.size()), current);
+  std::string older = original_;
+  older[current.size() - 2] = '4';
+  const std::string message = resume_message(older);
+  EXPECT_NE(message.find("'freecool particles checkpoint v4'"), std::string::npos) << message;
+  EXPECT_NE(message.find("reads 'freecool particles checkpoint v5' only"), std::string::npos)
+      << message;
+  EXPECT_NE(message.find(checkpoint().string()), std::string::npos) << message;
+}
+
 TEST_F(CheckpointIntegrity, TheCommandExitsWith2OnAFlippedBit) {
   std::string bytes = original_;
   bytes[bytes.size() / 3] = char(bytes[bytes.size() / 3] ^ 0x01);
