@@ -49,8 +49,8 @@ void register_export_command(CLI::App& app) {
       ->check(CLI::ExistingDirectory);
   command
       ->add_flag("--gsd", options->gsd,
-                 "GSD trajectory (HOOMD schema: box, N, positions in [-L/2, L/2), velocities, "
-                 "diameters)")
+                 "GSD trajectory (HOOMD schema: box, N, positions in [-L/2, L/2) with their "
+                 "image counts, velocities, diameters)")
       ->required();
   command->add_option("--output", options->output, "output file (default DIR/particles.gsd)");
   command->callback([options] { exec_python_export(*options); });

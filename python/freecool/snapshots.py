@@ -1,6 +1,7 @@
-"""Snapshots of a run: particle positions and velocities (particles.h5 /snapshots/NNNN) and
-hydro fields (hydro.h5 /fields/NNNN), each with its time, tau and periodic box. The arrays are
-read from the file when first used, so loading a run with large snapshots stays cheap."""
+"""Snapshots of a run: particle positions, image counts and velocities (particles.h5
+/snapshots/NNNN) and hydro fields (hydro.h5 /fields/NNNN), each with its time, tau and
+periodic box. The arrays are read from the file when first used, so loading a run with large
+snapshots stays cheap."""
 from functools import cached_property
 
 import numpy as np
@@ -27,18 +28,40 @@ class _LazySnapshot:
         with h5py.File(self.path, "r") as handle:
             return np.asarray(handle[self.group][name][()])
 
+    def _has(self, name):
+        import h5py
+
+        with h5py.File(self.path, "r") as handle:
+            return name in handle[self.group]
+
     @property
     def dimension(self):
         return self.box.dimension
 
 
 class ParticleSnapshot(_LazySnapshot):
-    """Positions [N, D] in [0, L) and velocities [N, D] at `time` and `tau`; `box` is the
-    periodic box (the snapshot's own `box` attribute when stored, else the case's)."""
+    """Positions [N, D] in [0, L), image counts [N, D] and velocities [N, D] at `time` and
+    `tau`; `box` is the periodic box (the snapshot's own `box` attribute when stored, else the
+    case's)."""
 
     @cached_property
     def position(self):
         return self._read("position")
+
+    @cached_property
+    def image(self):
+        """Integer [N, D]: the signed number of times each particle crossed the periodic
+        boundary along each axis since cooling started (0 in the prepared state), or None when
+        the snapshot holds no image counts."""
+        return self._read("image").astype(np.int64) if self._has("image") else None
+
+    @cached_property
+    def unwrapped(self):
+        """Unwrapped positions [N, D], position + image * L: differences between snapshots
+        are the true displacements (mean-square displacement, diffusion)."""
+        if self.image is None:
+            raise ValueError("%s %s holds no image counts: unwrapped positions are unknown" % (self.path, self.group))
+        return self.position + self.image * np.asarray(self.box.lengths, dtype=float)
 
     @cached_property
     def velocity(self):
