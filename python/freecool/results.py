@@ -9,7 +9,7 @@ import numpy as np
 from .box import Box
 from .case import case_box, parse_case
 from .snapshots import FieldSnapshot, ParticleSnapshot, numbered
-from .tables import attributes, read_table
+from .tables import Table, attributes, read_table
 
 
 class ResultFile:
@@ -69,6 +69,21 @@ class ParticlesResult(ResultFile):
     @property
     def timeseries(self):
         return self.table["timeseries"]
+
+    @cached_property
+    def energy(self):
+        """The energies of the whole system per sample, as the time series holds them: a Table
+        of time, tau, kinetic_energy, potential_energy (phi times the pairs inside the step),
+        total_energy (their sum) and energy_dissipated (cumulative; total_energy +
+        energy_dissipated stays the prepared total energy)."""
+        series = self.timeseries
+        names = ("time", "tau", "kinetic_energy", "potential_energy", "energy_dissipated")
+        arrays = {name: series[name] for name in names}
+        arrays["total_energy"] = arrays["kinetic_energy"] + arrays["potential_energy"]
+        units = {name: series.dataset_attrs[name] for name in names if name in series.dataset_attrs}
+        if "kinetic_energy" in units:
+            units["total_energy"] = units["kinetic_energy"]
+        return Table(series.path, arrays, {}, units)
 
     @property
     def performance(self):
@@ -165,14 +180,34 @@ class ComparisonResult(ResultFile):
         return self.group("hydro_classification")
 
     @property
+    def engines(self):
+        """The engines analysed: ("particles", "hydro"), or one of them (`compare
+        --no-particles`, `--no-hydro`)."""
+        return tuple(str(self.attrs.get("engines", "")).split())
+
+    @property
     def final_state(self):
-        """The particles' last persistent state: "HC", "CL", "SS", "SB" or "none"."""
-        return self.attrs["final_state"]
+        """The particles' last persistent state: "HC", "CL", "SS", "SB" or "none" (no state
+        persisted); None when no particles were run (`compare --no-particles`: the hydro's
+        state is `hydro_final_state`)."""
+        return self.attrs.get("final_state")
 
     @property
     def state_sequence(self):
-        """The particles' persistent states in order, e.g. "HC>CL>HC" ("none" if none)."""
-        return self.attrs["state_sequence"]
+        """The particles' persistent states in order, e.g. "HC>CL>HC" ("none" if none); None
+        when no particles were run."""
+        return self.attrs.get("state_sequence")
+
+    @property
+    def hydro_final_state(self):
+        """The hydro's last persistent state ("HC", "CL", "SS", "SB" or "none"); None when
+        the hydro was not run (`compare --no-hydro`)."""
+        return self.attrs.get("hydro_final_state")
+
+    @property
+    def hydro_state_sequence(self):
+        """The hydro's persistent states in order; None when the hydro was not run."""
+        return self.attrs.get("hydro_state_sequence")
 
     @property
     def box(self):
@@ -189,6 +224,12 @@ class ComparisonResult(ResultFile):
     @property
     def kurtosis(self):
         return self.group("kurtosis")
+
+    @property
+    def energy(self):
+        """The particles' energies and pressure at the analysed samples, with the kinetic-energy
+        bump (None when no particles were run)."""
+        return self.group("energy")
 
     @property
     def cooling(self):
