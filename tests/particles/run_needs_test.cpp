@@ -86,7 +86,7 @@ TEST(RunNeeds, OutputFolderWithoutRoomForTheFirstCheckpointIsRefused) {
   const auto message = refusal(case_text(2, 10000, 0.1), out);
   EXPECT_NE(message.find("the output folder " + out.string() + " has 1 kB free"),
             std::string::npos) << message;
-  EXPECT_NE(message.find("first checkpoint (particles.checkpoint) needs about 1.6 MB"),
+  EXPECT_NE(message.find("first checkpoint (particles.checkpoint) needs about 1.68 MB"),
             std::string::npos) << message;
 }
 
