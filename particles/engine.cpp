@@ -364,12 +364,11 @@ void Engine<D>::handle_cell_crossing(std::int32_t i) {
   const int up = p.velocity[axis] > 0.0;
   const int side = 2 * up - 1;
   const int n = grid_.cells_per_side();
+  const int next = s.cell[axis] + side;  // before wrapping: -1 or n through a face of the box
   const int cell = step_cell(s.cell[axis], side, n);
   s.cell[axis] = std::int16_t(cell);
   p.position[axis] = (cell + 1 - up) * grid_.cell_side();
-  // Through a face of the box: up into cell 0 (from L to 0), down into cell n - 1 (0 to L).
-  const int wrap = int(up & (cell == 0)) - int(!up & (cell == n - 1));
-  if (wrap != 0) [[unlikely]] image_[i][axis] += wrap;
+  if (unsigned(next) >= unsigned(n)) [[unlikely]] image_[i][axis] += side;
   insert_in_cell(i);
   ++counts_.cell_crossing;
   // Only the slab of cells that has just come into range can hold new partners.
