@@ -66,10 +66,3 @@ def test_a_hydro_only_comparison_gives_the_hydros_state_and_no_particle_state(hy
     states = list(comparison.hydro_classification["persistent_state"])
     assert states[-1] == stored
     assert comparison.energy is None
-
-
-def test_a_full_comparison_names_both_engines(compare_run):
-    comparison = compare_run.comparison
-    assert comparison.engines == ("particles", "hydro")
-    assert comparison.final_state in STATES and comparison.hydro_final_state in STATES
-    assert comparison.energy is not None and "kinetic_energy" in comparison.energy

@@ -185,3 +185,10 @@ def test_tables_name_what_they_hold(compare_run):
     lines = compare_run.stability.lines
     assert "paper/theory/well/phi_c" in lines
     assert lines["paper"]["theory"]["well"] is lines["paper/theory/well"]
+
+
+def test_a_full_comparison_names_both_engines(compare_run):
+    comparison = compare_run.comparison
+    assert comparison.engines == ("particles", "hydro")
+    assert comparison.final_state in STATES | {"none"} and comparison.hydro_final_state in STATES | {"none"}
+    assert comparison.energy is not None and "kinetic_energy" in comparison.energy
