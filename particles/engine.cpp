@@ -104,7 +104,14 @@ void Engine<D>::build_cells() {
   if (!(box_side_ > 0.0)) throw std::invalid_argument("Engine: box side must be positive");
   set_interaction();
   if (has_step_ && !(P.width > 1.0)) throw std::invalid_argument("Engine: step width must be > 1");
-  set_layout(P.neighbour_skin < 0.0 ? automatic_skin(D, packing_fraction()) : P.neighbour_skin);
+  double skin = P.neighbour_skin;
+  if (skin < 0.0) {
+    // Automatic: lists where they pay off and fit (3 cells of range + skin across the box).
+    const double range = has_step_ ? P.width : 1.0;
+    skin = automatic_skin(D, range_packing_fraction());
+    if (std::floor(box_side_ / (range + skin)) < 3.0) skin = 0.0;
+  }
+  set_layout(skin);
 }
 
 template <int D>

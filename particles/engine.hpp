@@ -252,6 +252,9 @@ class Engine {
   void set_layout(double skin);  // cells only (skin 0) or neighbour lists; allocates the cells
   void set_list_geometry();  // half_skin2_, list_range2_ from skin_ and the range
   double packing_fraction() const;
+  // nu range^D: the packing fraction of spheres of the interaction range (nu without a step);
+  // how many neighbours a search meets, and so what sets the layout.
+  double range_packing_fraction() const;
   // Automatic layout: switch between cells and lists when the run clusters or dilutes.
   bool layout_wanted(bool& lists) const;
   void relayout_cells();  // cell membership (list mode: anchors) from the positions, at now_

@@ -24,6 +24,12 @@ double Engine<D>::packing_fraction() const {
 }
 
 template <int D>
+double Engine<D>::range_packing_fraction() const {
+  const double range = has_step_ ? parameters_.width : 1.0;
+  return packing_fraction() * std::pow(range, D);
+}
+
+template <int D>
 void Engine<D>::set_list_geometry() {
   const double range = has_step_ ? parameters_.width : 1.0;
   half_skin2_ = 0.25 * skin_ * skin_;
@@ -70,7 +76,7 @@ void Engine<D>::set_layout(double skin) {
 template <int D>
 bool Engine<D>::layout_wanted(bool& lists) const {
   if (parameters_.neighbour_skin >= 0.0) return false;             // fixed by the user
-  if (automatic_skin(D, packing_fraction()) > 0.0) return false;   // dense: lists throughout
+  if (automatic_skin(D, range_packing_fraction()) > 0.0) return false;   // dense: lists throughout
   const double range = has_step_ ? parameters_.width : 1.0;
   if (std::floor(box_side_ / (range + cluster_skin)) < 3.0) return false;  // too small for lists
   const EventCounts& now = counts_;
@@ -144,6 +150,7 @@ void Engine<D>::reorder_by_cell() {
 // The members defined here, for D = 2 and 3.
 #define FREECOOL_ENGINE_LAYOUT(D) \
   template double Engine<D>::packing_fraction() const; \
+  template double Engine<D>::range_packing_fraction() const; \
   template void Engine<D>::set_list_geometry(); \
   template void Engine<D>::set_layout(double); \
   template bool Engine<D>::layout_wanted(bool&) const; \

@@ -7,8 +7,10 @@
 
 namespace freecool::particles {
 
-// The automatic neighbour-list skin (0: cells only) for a packing fraction: lists pay off once
-// a scan of the 3^D cells holds several times more candidates than the range sphere.
+// The automatic neighbour-list skin (0: cells only) for the packing fraction of the interaction
+// range (nu range^D; nu for hard particles): lists pay off once a scan of the 3^D cells holds
+// several times more candidates than the range sphere. A wide well in a dense gas (3D
+// nu = 0.157, width 3: 4.2) meets hundreds of candidates per cell scan, tens in its list.
 inline double automatic_skin(int dimension, double packing_fraction) {
   if (dimension == 3) return packing_fraction < 0.25 ? 0.0 : (packing_fraction < 0.4 ? 0.8 : 0.6);
   return packing_fraction < 0.55 ? 0.0 : 0.8;

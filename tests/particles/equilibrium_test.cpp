@@ -93,7 +93,7 @@ INSTANTIATE_TEST_SUITE_P(DisksAndSpheres, HardEquilibrium,
                                            std::make_tuple(3, 0.45, -1.0, true)));
 
 template <int D>
-void check_energy_conservation(double phi, double skin = -1.0) {
+void check_energy_conservation(double phi, double skin = 0.0) {  // 0: cells only
   const Case c = make_case(D, D == 2 ? 400 : 500, 0.1, 1.0, phi, 1.5, 5.0, 11);
   auto engine = prepare_engine<D>(c, EngineTuning{0.0, skin});
   ASSERT_EQ(engine.uses_neighbour_lists(), skin > 0.0);

@@ -90,6 +90,20 @@ TEST(AutomaticLayout, ASavedEngineContinuesBitForBitAcrossLayoutSwitches) {
   EXPECT_GE(engine.counts().layout_switches, 1);  // ...continued across a switch
 }
 
+// A search meets the particles within the interaction range, so the layout follows the packing
+// fraction of range spheres, nu omega^D: at 3D nu = 0.1 hard spheres stay on cells (0.1 < 0.25),
+// while a well of width 3 (nu omega^3 = 2.7) or 1.5 (0.34) is on lists from the start.
+TEST(AutomaticLayout, TheInteractionRangeSetsTheLayout) {
+  const auto lists = [](double phi, double width) {
+    return prepare_engine<3>(make_case(3, 1000, 0.1, 1.0, phi, width, 5.0, 9, ""))
+        .uses_neighbour_lists();
+  };
+  EXPECT_FALSE(lists(0.0, 1.5));  // no step: the range is the core
+  EXPECT_TRUE(lists(-0.1, 3.0));
+  EXPECT_TRUE(lists(+0.1, 1.5));
+  EXPECT_FALSE(lists(-0.1, 1.1));  // 0.1 x 1.331 = 0.13
+}
+
 TEST(NeighbourLists, ASavedDenseEngineContinuesBitForBit) {
   const Case c = make_case(3, 1000, 0.45, 0.9, 0.0, 1.5, 5.0, 9, "");
   auto engine = prepare_engine<3>(c);
