@@ -314,8 +314,8 @@ class Engine {
   // Neighbour lists (list mode) and the anchors.
   PairLists<std::uint16_t> neighbours_;
   std::vector<std::array<double, D>> anchor_;
-  // Scratch of list updates (derived, not checkpointed): the new list, and marks of the old
-  // neighbours (all clear between updates).
+  // Scratch of list mode (derived, not checkpointed): the new list of an update, and marks of
+  // its old neighbours or of a scanning particle's step partners (all clear between uses).
   std::vector<std::int32_t> fresh_list_;
   std::vector<std::uint8_t> list_mark_;
   std::int64_t inside_pairs_ = 0;

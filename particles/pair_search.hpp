@@ -15,6 +15,9 @@ namespace freecool::particles {
 
 // Squared-distance margin beyond which a pair's explicit step state must be "outside".
 inline constexpr double state_lookup_margin = 1e-6;
+// Above this many partners inside the step a list scan marks them (one load per candidate)
+// rather than comparing each block of candidates with every partner.
+inline constexpr int marked_partners = 8;
 
 template <int D>
 void Engine<D>::predict_cell_crossing(std::int32_t i) {
@@ -148,6 +151,11 @@ void Engine<D>::scan_list(std::int32_t i) {
   const double near2 = width2_ * (1.0 + state_lookup_margin);
   const std::int32_t* partners = partners_.begin(i);
   const int partner_count = partners_.size(i);
+  // Many partners (wide wells in dense clusters: tens): marked once, so that a candidate's step
+  // state is one load instead of a compare against every partner. Cleared before returning.
+  const bool marked = has_step_ && partner_count > marked_partners;
+  if (marked)
+    for (int m = 0; m < partner_count; ++m) list_mark_[partners[m]] = 1;
   for (int k = 0; k < n; k += lanes) {
     // A last, partial block repeats its last candidate in the missing lanes, masked off below.
     std::int32_t j[lanes];
@@ -181,9 +189,13 @@ void Engine<D>::scan_list(std::int32_t i) {
     vm pass = (approach < 0.0) & (r2 - boundary2 <= -2.0 * approach * window);
     vm near_inside{};
     if (has_step_) {
-      vm jv;
-      for (int l = 0; l < lanes; ++l) jv[l] = j[l];
-      for (int m = 0; m < partner_count; ++m) near_inside |= jv == partners[m];
+      if (marked) {
+        for (int l = 0; l < lanes; ++l) near_inside[l] = -static_cast<long long>(list_mark_[j[l]]);
+      } else {
+        vm jv;
+        for (int l = 0; l < lanes; ++l) jv[l] = j[l];
+        for (int m = 0; m < partner_count; ++m) near_inside |= jv == partners[m];
+      }
       near_inside &= r2 < near2;
       const vm core_possible = (approach < 0.0) & (r2 - 1.0 <= -2.0 * approach * window);
       const vm step_possible = ~(r2 + window * (2.0 * approach + window * speed2) < width2_);
@@ -214,6 +226,8 @@ void Engine<D>::scan_list(std::int32_t i) {
     }
     commit_best(i, best);
   }
+  if (marked)
+    for (int m = 0; m < partner_count; ++m) list_mark_[partners[m]] = 0;
   counts_.candidates += n;
 }
 

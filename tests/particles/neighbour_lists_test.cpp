@@ -104,6 +104,26 @@ TEST(AutomaticLayout, TheInteractionRangeSetsTheLayout) {
   EXPECT_FALSE(lists(-0.1, 1.1));  // 0.1 x 1.331 = 0.13
 }
 
+// A wide well in a dense gas: each particle has tens of partners inside its step, so the list
+// scans mark them (pair_search.hpp) instead of comparing. Elastic: energy is conserved, and the
+// checker finds every pair's step state right and no overlap.
+TEST(NeighbourLists, AWideWellWithTensOfPartnersKeepsEveryInvariant) {
+  const Case c = make_case(3, 1000, 0.1, 1.0, -0.3, 3.0, 5.0, 9, "");
+  auto engine = prepare_engine<3>(c);
+  ASSERT_TRUE(engine.uses_neighbour_lists());
+  const double e0 = engine.kinetic_energy() + engine.potential_energy();
+  for (int block = 0; block < 5; ++block) {
+    AdvanceLimits limits;
+    limits.core_collisions = engine.counts().core + 2 * 1000;
+    engine.advance(limits);
+    const auto report = engine.check_invariants();
+    ASSERT_TRUE(report.ok()) << "block " << block << ": " << report.describe();
+  }
+  const double e = engine.kinetic_energy() + engine.potential_energy();
+  EXPECT_LT(std::abs(e - e0) / std::abs(e0), 1e-9);
+  EXPECT_GT(engine.counts().capture, 10 * 1000);  // the step was really exercised
+}
+
 TEST(NeighbourLists, ASavedDenseEngineContinuesBitForBit) {
   const Case c = make_case(3, 1000, 0.45, 0.9, 0.0, 1.5, 5.0, 9, "");
   auto engine = prepare_engine<3>(c);
