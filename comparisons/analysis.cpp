@@ -18,8 +18,6 @@ AnalysisOptions default_analysis_options(int dimension) {
   return options;
 }
 
-namespace {
-
 void fill_first_shell(SampleAnalysis& sample) {
   int count = 0;
   for (const auto& mode : sample.spectrum.modes) {
@@ -36,8 +34,6 @@ void fill_first_shell(SampleAnalysis& sample) {
     sample.transverse_kmin /= count;
   }
 }
-
-}  // namespace
 
 std::vector<SampleAnalysis> analyse_particle_snapshots(const std::vector<Snapshot>& snapshots,
                                                        double packing_fraction,

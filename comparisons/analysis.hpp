@@ -46,6 +46,10 @@ std::vector<SampleAnalysis> analyse_particle_snapshots(const std::vector<Snapsho
                                                        double packing_fraction,
                                                        const AnalysisOptions& options);
 
+// The k_min values of a sample (density_kmin, longitudinal_kmin, transverse_kmin): the means of
+// its spectrum over the first shell, |n| = 1.
+void fill_first_shell(SampleAnalysis& sample);
+
 // Hydro fields of a cells^D grid of side L. The particle content of cell c is
 // nu_c h^D / V_particle, its momentum that times u_c, and T_g the total kinetic energy per
 // particle (flow + thermal) times 2/D, as for the particles. States from the growth of the

@@ -38,20 +38,7 @@ SampleAnalysis coarse_sample(const Snapshot& snapshot, const GridFields& fields,
   sample.spectrum = structure_spectrum_from_grid(
       fields.dimension, fields.cells, fields.box_side, fields.particles_per_cell, fields.momentum,
       sample.granular_temperature, kinetic, false, max_harmonic);
-  int count = 0;
-  for (const auto& mode : sample.spectrum.modes) {
-    const auto& n = mode.harmonic;
-    if (n[0] * n[0] + n[1] * n[1] + n[2] * n[2] != 1) continue;
-    sample.density_kmin += mode.density;
-    sample.longitudinal_kmin += mode.longitudinal;
-    sample.transverse_kmin += mode.transverse;
-    ++count;
-  }
-  if (count > 0) {
-    sample.density_kmin /= count;
-    sample.longitudinal_kmin /= count;
-    sample.transverse_kmin /= count;
-  }
+  fill_first_shell(sample);
   return sample;
 }
 
