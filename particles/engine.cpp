@@ -107,7 +107,7 @@ void Engine<D>::build_cells() {
   double skin = P.neighbour_skin;
   if (skin < 0.0) {
     // Automatic: lists where they pay off and fit (3 cells of range + skin across the box).
-    const double range = has_step_ ? P.width : 1.0;
+    const double range = interaction_range();
     skin = automatic_skin(D, range_packing_fraction());
     if (std::floor(box_side_ / (range + skin)) < 3.0) skin = 0.0;
   }
@@ -118,7 +118,7 @@ template <int D>
 void Engine<D>::set_interaction() {
   has_step_ = parameters_.phi != 0.0;
   width2_ = parameters_.width * parameters_.width;
-  const double range = has_step_ ? parameters_.width : 1.0;
+  const double range = interaction_range();
   range2_ = range * range;
   // The TC time in collision times, tc u / sqrt(T_int) with T_int = S / (D N) (see the header).
   const double tc_time = parameters_.tc * parameters_.collision_time_unit;

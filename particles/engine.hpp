@@ -252,6 +252,8 @@ class Engine {
   void set_layout(double skin);  // cells only (skin 0) or neighbour lists; allocates the cells
   void set_list_geometry();  // half_skin2_, list_range2_ from skin_ and the range
   double packing_fraction() const;
+  // The distance within which pairs interact: the step's width, or the core.
+  double interaction_range() const { return has_step_ ? parameters_.width : 1.0; }
   // nu range^D: the packing fraction of spheres of the interaction range (nu without a step);
   // how many neighbours a search meets, and so what sets the layout.
   double range_packing_fraction() const;

@@ -25,13 +25,12 @@ double Engine<D>::packing_fraction() const {
 
 template <int D>
 double Engine<D>::range_packing_fraction() const {
-  const double range = has_step_ ? parameters_.width : 1.0;
-  return packing_fraction() * std::pow(range, D);
+  return packing_fraction() * std::pow(interaction_range(), D);
 }
 
 template <int D>
 void Engine<D>::set_list_geometry() {
-  const double range = has_step_ ? parameters_.width : 1.0;
+  const double range = interaction_range();
   half_skin2_ = 0.25 * skin_ * skin_;
   list_range2_ = (range + skin_) * (range + skin_) * (1.0 + list_range_margin);
 }
@@ -39,7 +38,7 @@ void Engine<D>::set_list_geometry() {
 template <int D>
 void Engine<D>::set_layout(double skin) {
   const auto& P = parameters_;
-  const double range = has_step_ ? P.width : 1.0;
+  const double range = interaction_range();
   const double density = double(count_) / std::pow(box_side_, D);
   // Lists need at least 3 anchor cells of side range + skin per box side.
   lists_ = skin > 0.0 && std::floor(box_side_ / (range + skin)) >= 3.0;
@@ -76,8 +75,8 @@ void Engine<D>::set_layout(double skin) {
 template <int D>
 bool Engine<D>::layout_wanted(bool& lists) const {
   if (parameters_.neighbour_skin >= 0.0) return false;             // fixed by the user
-  if (automatic_skin(D, range_packing_fraction()) > 0.0) return false;   // dense: lists throughout
-  const double range = has_step_ ? parameters_.width : 1.0;
+  if (automatic_skin(D, range_packing_fraction()) > 0.0) return false;  // dense: lists throughout
+  const double range = interaction_range();
   if (std::floor(box_side_ / (range + cluster_skin)) < 3.0) return false;  // too small for lists
   const EventCounts& now = counts_;
   const EventCounts& then = counts_at_maintenance_;
