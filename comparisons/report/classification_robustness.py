@@ -17,6 +17,10 @@ line not reached) are counted apart. Reported for the final persistent state and
 at each temperature line, with the four states and again with CL and SB as one class (the band
 criterion splits density structure; the other boundaries are the paper's).
 
+System size: when the sweep has more than one particle count (an N axis, e.g.
+cases/paper/phase-diagram-size.sweep.toml), the states of each larger N under the default
+criteria are also held against those of the smallest N at the same (r, phi) and other axes.
+
 Usage: PYTHON classification_robustness.py SWEEP.toml OUT WORK [--quick]
 Writes WORK/robustness.txt (the table it prints) and WORK/<variant>/sweep.h5. The freecool
 binary: $FREECOOL_BINARY, `freecool` on PATH, or the source checkout's build.
@@ -69,6 +73,37 @@ def boundary_shift(reference, variant, coordinates):
     return changed, unclassified, shift
 
 
+def size_pairs(grid):
+    """For each particle count above the smallest: (N, indices of its grid points, indices of
+    the smallest N's grid points at the same other values), matched point by point."""
+    particles = np.asarray(grid["particles"])
+    sizes = sorted(set(particles.tolist()))
+    names = ("dimension", "packing_fraction", "width", "restitution", "phi")
+    key = [tuple(np.asarray(grid[n])[g] for n in names) for g in range(len(particles))]
+    smallest = {key[g]: g for g in range(len(particles)) if particles[g] == sizes[0]}
+    pairs = []
+    for n in sizes[1:]:
+        mine = [g for g in range(len(particles)) if particles[g] == n and key[g] in smallest]
+        pairs.append((int(n), mine, [smallest[key[g]] for g in mine]))
+    return int(sizes[0]), pairs
+
+
+def size_table(grid, coordinates, reference):
+    """Lines holding each larger N's states against the smallest N's (default criteria)."""
+    smallest, pairs = size_pairs(grid)
+    lines = []
+    for n, mine, theirs in pairs:
+        sub = [coordinates[g] for g in theirs]
+        for title, states in (("states HC, SS, CL, SB", reference), ("CL and SB as one class", merged(reference))):
+            cells = []
+            for view in states:
+                labels = states[view]
+                changed, unclassified, shift = boundary_shift([labels[g] for g in theirs], [labels[g] for g in mine], sub)
+                cells.append("%-16s" % ("%d / %s%s" % (changed, text_of_shift(shift), " +%d" % unclassified if unclassified else "")))
+            lines.append("N %d -> %d, %-24s %s" % (smallest, n, title + ":", "  ".join(cells)))
+    return lines
+
+
 def grid_states(sweep_file):
     """The grid's most probable final state and its most probable state at each temperature line."""
     sweep = freecool.read_result(sweep_file)
@@ -76,7 +111,7 @@ def grid_states(sweep_file):
     states = {"final": [str(s) for s in grid["most_probable_state"]]}
     for line, temperature in enumerate(np.asarray(sweep["lines/temperatures"])):
         states["T_g < %.3g" % temperature] = [str(s) for s in grid["at_temperature/%02d" % line]["most_probable_state"]]
-    return grid_coordinates(grid), states
+    return grid_coordinates(grid), states, grid
 
 
 def collect(sweep, out, work, name, criteria, quick):
@@ -114,7 +149,7 @@ def text_of_shift(shift):
 
 def main(sweep, out, work, quick=False):
     os.makedirs(work, exist_ok=True)
-    coordinates, reference = grid_states(collect(sweep, out, work, "reference", {}, quick))
+    coordinates, reference, grid = grid_states(collect(sweep, out, work, "reference", {}, quick))
     variants = [(name, grid_states(collect(sweep, out, work, name, criteria, quick))[1]) for name, criteria in VARIANTS]
     lines = ["criteria against the defaults (%s); per view: changed grid points / boundary shift in grid steps "
              "(+n: n grid points gained or lost a state)" % ", ".join("--%s %s" % kv for kv in DEFAULTS.items()),
@@ -122,6 +157,9 @@ def main(sweep, out, work, quick=False):
     lines += table(reference, variants, coordinates)
     lines += ["", "CL and SB as one class (density structure):"]
     lines += table(merged(reference), [(name, merged(states)) for name, states in variants], coordinates)
+    if len(set(np.asarray(grid["particles"]).tolist())) > 1:
+        lines += ["", "system size, default criteria, against the smallest N (views as above):"]
+        lines += size_table(grid, coordinates, reference)
     text = "\n".join(lines) + "\n"
     with open(os.path.join(work, "robustness.txt"), "w", encoding="utf-8") as handle:
         handle.write(text)

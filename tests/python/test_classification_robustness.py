@@ -67,6 +67,20 @@ def test_other_axes_are_separate_slices():
     assert math.isinf(robustness.boundary_shift(reference, variant, coordinates)[2])
 
 
+def test_a_larger_system_is_held_against_the_smallest_point_by_point():
+    grid = square_grid(4, 7, sizes=(6400, 25600))
+    coordinates = robustness.grid_coordinates(grid)
+    small = states_with_boundary(4, 7, lambda i: 3)
+    large = states_with_boundary(4, 7, lambda i: 4 if i < 2 else 3)  # two rows move one step
+    smallest, pairs = robustness.size_pairs(grid)
+    assert smallest == 6400 and [n for n, _, _ in pairs] == [25600]
+    lines = robustness.size_table(grid, coordinates, {"final": small + large})
+    assert lines[0].startswith("N 6400 -> 25600, states HC, SS, CL, SB:") and lines[0].split(":")[1].split() == ["2", "/", "1"]
+    moved = states_with_boundary(4, 7, lambda i: 6)  # three steps in every row
+    lines = robustness.size_table(grid, coordinates, {"final": small + moved})
+    assert lines[0].split(":")[1].split() == ["12", "/", "3"]
+
+
 SWEEP = """\
 case = "tiny.toml"
 restitution = [0.5, 0.8]
