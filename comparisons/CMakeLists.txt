@@ -20,4 +20,5 @@ set_property(SOURCE python_environment.cpp APPEND PROPERTY COMPILE_DEFINITIONS
 install(FILES report/make_report.py report/phase_diagram.py report/report_common.py
               report/classification_robustness.py report/phase_diagram_table.py
               report/validation_table.py report/validation_knobs.py
+              report/shoulder_window_table.py
         DESTINATION ${FREECOOL_INSTALL_REPORTDIR})
