@@ -234,9 +234,11 @@ void write_energy(h5::Group group, const EnergySeries& e) {
   group.attribute("bump_peak_tau", e.bump.peak_tau);
   group.attribute("bump_after_tau", e.options.after_tau);
   group.attribute("bump_minimum_rise", e.options.minimum_rise);
+  group.attribute("bump_minimum_energy_rise", e.options.minimum_energy_rise);
   group.attribute("bump_definition",
                   "over the samples with tau >= bump_after_tau, the largest kinetic_energy(peak) "
-                  "/ kinetic_energy(smallest sample before it) (height, 1 = monotone); found "
+                  "/ kinetic_energy(smallest sample before it) among the rises that gain more "
+                  "than bump_minimum_energy_rise = 0.01 N |phi| (height, 1 = monotone); found "
                   "when height > 1 + bump_minimum_rise; onset = tau of that minimum, -1 when "
                   "not found (comparisons/energy_bump.hpp)");
 }

@@ -1,6 +1,8 @@
 // The bump of the kinetic energy and the particles' energy series (energy_bump.hpp).
 #include "comparisons/energy_bump.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "comparisons/cooling_comparison.hpp"
@@ -21,7 +23,8 @@ EnergyBump detect_energy_bump(const std::vector<double>& tau, const std::vector<
       continue;
     }
     const double ratio = energy[j] / energy[minimum];
-    if (ratio > bump.height) {
+    const bool gains = energy[j] - energy[minimum] > options.minimum_energy_rise;
+    if (gains && ratio > bump.height) {
       bump.height = ratio;
       best_minimum = minimum;
       best_peak = j;
@@ -48,8 +51,11 @@ EnergySeries energy_series(const SeriesTable& particle_series, const Case& run_c
   e.number_density = kinetic::number_density(D, nu);
   e.hard_core_compressibility = kinetic::compressibility(D, nu, run_case.system.restitution);
   e.options = options;
+  e.options.minimum_energy_rise = std::max(
+      options.minimum_energy_rise, bump_bond_energy_fraction * double(run_case.system.particles) *
+                                       std::abs(run_case.potential.phi));
   if (e.kinetic_energy.size() == e.tau.size())
-    e.bump = detect_energy_bump(e.tau, e.kinetic_energy, options);
+    e.bump = detect_energy_bump(e.tau, e.kinetic_energy, e.options);
   return e;
 }
 

@@ -8,7 +8,12 @@
 // a sample to the smallest sample before it, E(peak)/E(minimum) >= 1 (the height; 1 for a
 // monotone decay). The onset is the tau of that preceding minimum, where the increase starts.
 // A bump is found when the height exceeds 1 + minimum_rise, above the sample-to-sample
-// fluctuation of the kinetic energy, which only potential-energy exchanges can raise.
+// fluctuation of the kinetic energy, which only potential-energy exchanges can raise. A rise
+// counts only when it also gains more than minimum_energy_rise: once the gas is cold, each
+// pair that falls into a well or climbs out of one moves |phi| between the potential and the
+// kinetic energy, and a few such events make the small kinetic energy that is left jump by
+// tens of percent. The energy series take that floor as a fraction of N |phi| (the energy of
+// every particle's bond), so the bump is a rearrangement of the whole gas.
 #pragma once
 
 #include <vector>
@@ -21,7 +26,11 @@ namespace freecool::comparisons {
 struct EnergyBumpOptions {
   double after_tau = 0.1;      // samples before it are the transient of the prepared state
   double minimum_rise = 0.05;  // a bump rises by more than this fraction of its minimum
+  double minimum_energy_rise = 0.0;  // and by more than this much energy (T0 units)
 };
+
+// The energy floor of a case's bump: this fraction of N |phi| (0 for hard cores).
+inline constexpr double bump_bond_energy_fraction = 0.01;
 
 struct EnergyBump {
   bool found = false;

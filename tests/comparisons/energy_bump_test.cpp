@@ -105,6 +105,42 @@ TEST(EnergyBump, OfTwoRisesTheLargerRatioWins) {
   EXPECT_DOUBLE_EQ(bump.onset_tau, tau[41]);
 }
 
+TEST(EnergyBump, ALateRiseOfFewBondEnergiesIsNotABump) {
+  const auto tau = log_clock();
+  // After the gas has cooled by 1e-5 (energy 3000 -> ~0.03), a rise of 30% gains 0.01.
+  const auto late = decay_with_bump(tau, 45, 48, 1.3);
+  const double gain = late[48] - late[45];
+  EXPECT_TRUE(fc::detect_energy_bump(tau, late, {}).found);
+  fc::EnergyBumpOptions options;
+  options.minimum_energy_rise = 2.0 * gain;
+  const auto floored = fc::detect_energy_bump(tau, late, options);
+  EXPECT_FALSE(floored.found);
+  EXPECT_EQ(floored.height, 1.0);
+  // An early rise of the same ratio gains thousands of times more and is still found.
+  const auto early = decay_with_bump(tau, 21, 26, 1.3);
+  const auto found = fc::detect_energy_bump(tau, early, options);
+  EXPECT_TRUE(found.found);
+  EXPECT_NEAR(found.height, 1.3, 1e-12);
+}
+
+TEST(EnergySeries, TheEnergyFloorIsOnePercentOfTheBondEnergy) {
+  auto run_case = freecool::parse_case(small_case_text, "small.toml");
+  const auto tau = log_clock();
+  fc::SeriesTable table;
+  table["tau"] = tau;
+  table["kinetic_energy"] = decay_with_bump(tau, 21, 26, 1.8);
+  const double bonds = double(run_case.system.particles) * std::abs(run_case.potential.phi);
+  EXPECT_DOUBLE_EQ(fc::energy_series(table, run_case).options.minimum_energy_rise, 0.01 * bonds);
+  EXPECT_TRUE(fc::energy_series(table, run_case).bump.found);
+  // A 20% rise from tau = 10^2.7, where the energy is 3000 / 503^2: it gains 0.0024, below the
+  // floor of 0.01 x 400 x 1e-3 = 0.004. A hard core has no floor.
+  table["kinetic_energy"] = decay_with_bump(tau, 48, 50, 1.2);
+  EXPECT_FALSE(fc::energy_series(table, run_case).bump.found);
+  run_case.potential.phi = 0.0;
+  EXPECT_EQ(fc::energy_series(table, run_case).options.minimum_energy_rise, 0.0);
+  EXPECT_TRUE(fc::energy_series(table, run_case).bump.found);
+}
+
 TEST(EnergySeries, CarriesTheHardCorePressureOfTheCase) {
   const auto run_case = freecool::parse_case(small_case_text, "small.toml");
   const auto tau = log_clock();
