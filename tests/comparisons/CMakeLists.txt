@@ -54,3 +54,10 @@ add_test(NAME python_validation_table
                  ${CMAKE_CURRENT_SOURCE_DIR}/test_validation_table.py)
 set_tests_properties(python_validation_table PROPERTIES LABELS python TIMEOUT 120
   ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/python;FREECOOL_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
+# The paper's figures (comparisons/report/paper_figures.py): its reduced series on constructed
+# input, with the Python suites' label.
+add_test(NAME python_paper_figures
+         COMMAND ${FREECOOL_PYTHON} -m pytest -q -p no:cacheprovider
+                 ${CMAKE_CURRENT_SOURCE_DIR}/test_paper_figures.py)
+set_tests_properties(python_paper_figures PROPERTIES LABELS python TIMEOUT 120
+  ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/python;FREECOOL_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")

@@ -1,0 +1,518 @@
+"""Draws the reference study's figures from freecool's own runs, one figure per call, each as
+the paper draws it (the same axes and quantities), with the mean-field theory and the hydro
+beside the particles where the paper shows a theory line. Writes FIGURE.png, a small
+FIGURE.h5 (the plotted series, each with the provenance attributes of the run it came from)
+and prints the numbers the figure's section in docs/paper/README.md quotes.
+
+    paper_figures.py cooling-attractive RUN OUT          # fig. coolingAtt: a sweep folder
+    paper_figures.py kurtosis-attractive RUN OUT         # fig. gammaKurtosisAtt: a sweep folder
+    paper_figures.py kurtosis-repulsive RUN OUT          # fig. gammaKurtosisRep: a sweep folder
+    paper_figures.py cooling-repulsive RUN3D RUN2D OUT   # fig. cooling2and3d: two compare folders
+    paper_figures.py snapshots RUN OUT --name NAME       # figs. 55, 56, 57: a compare folder
+    paper_figures.py cluster-sizes RUN_LEFT RUN_RIGHT OUT   # fig. CDFatt: two compare folders
+
+Results are read through the freecool package (docs/python.md) only."""
+import argparse
+import os
+import sys
+
+import h5py
+import matplotlib
+import numpy as np
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.colors import LogNorm  # noqa: E402
+
+import freecool  # noqa: E402
+
+PROVENANCE = ("freecool_version", "git_commit", "created", "command_line", "host", "case",
+              "hdf5_version", "petsc_version", "sundials_version", "fftw_version")
+
+
+# The paper's claim for each snapshot figure, by its file name (stored in the .h5).
+SNAPSHOT_CLAIMS = {
+    "transient-clusters-repulsive": "r = 0.6 with a weak shoulder: homogeneous, transient clusters (the kurtosis "
+                                    "peaks), homogeneous again once T ~ phi",
+    "strong-attraction-r0.99": "r = 0.99 with a strong well: homogeneous until Gamma ~ 1, then clusters appear "
+                               "homogeneously, as in cluster-cluster aggregation",
+    "clusters-attractive-r0.6": "r = 0.6 with a weak well: dissipative clusters form before the well acts, then "
+                                "keep their shape",
+}
+
+
+# ---- reduced series (tests/comparisons/test_paper_figures.py) ----
+
+def positive(x, *series):
+    """x and the series at the samples where x > 0 and every value is finite."""
+    x = np.asarray(x, dtype=float)
+    series = [np.asarray(s, dtype=float) for s in series]
+    keep = x > 0
+    for s in series:
+        keep &= np.isfinite(s)
+    return (x[keep],) + tuple(s[keep] for s in series)
+
+
+def interpolate_log(x, y, at):
+    """y at x = at, linear in (log x, log y) between the bracketing samples; nan outside."""
+    x, y = positive(x, y)
+    keep = y > 0
+    x, y = x[keep], y[keep]
+    if len(x) == 0 or at < x[0] or at > x[-1]:
+        return float("nan")
+    return float(np.exp(np.interp(np.log(at), np.log(x), np.log(y))))
+
+
+def first_crossing(x, y, level, above=True):
+    """The first x (in sample order) at which y reaches level from below (above=True) or from
+    above (above=False), linear in log x between the two samples; the first sample's x when
+    it already is past the level; nan when y never gets there."""
+    x, y = positive(x, y)
+    past = y >= level if above else y <= level
+    hits = np.flatnonzero(past)
+    if len(hits) == 0:
+        return float("nan")
+    i = hits[0]
+    if i == 0:
+        return float(x[0])
+    fraction = (level - y[i - 1]) / (y[i] - y[i - 1])
+    return float(np.exp(np.log(x[i - 1]) + fraction * (np.log(x[i]) - np.log(x[i - 1]))))
+
+
+def nearest_log(values, target):
+    """Index of the positive value nearest to target in log."""
+    values = np.asarray(values, dtype=float)
+    distance = np.where(values > 0, np.abs(np.log(np.where(values > 0, values, 1.0)) - np.log(target)), np.inf)
+    return int(np.argmin(distance))
+
+
+def transient_frames(tau, states, enhancement):
+    """Three sample indices for a row of snapshots: the last homogeneous (HC) sample before the
+    first structured one, the sample where the density enhancement peaks after it, and the last
+    sample. A run that never leaves HC gives its first, middle and last samples."""
+    tau = np.asarray(tau, dtype=float)
+    enhancement = np.asarray(enhancement, dtype=float)
+    structured = [i for i, s in enumerate(states) if s != "HC" and tau[i] > 0]
+    last = len(tau) - 1
+    if not structured:
+        return 0, last // 2, last
+    onset = structured[0]
+    before = max(onset - 1, 0)
+    peak = onset + int(np.argmax(enhancement[onset:]))
+    if peak == last and last - before >= 2:
+        # a structure that keeps growing: the middle frame halfway in log tau
+        peak = before + 1 + nearest_log(tau[before + 1:last], np.sqrt(max(tau[before], tau[1]) * tau[last]))
+    return before, peak, last
+
+
+# ---- reading ----
+
+def provenance(result):
+    """The provenance attributes of a result object (run file or sweep.h5)."""
+    return {key: result.attrs[key] for key in PROVENANCE if key in result.attrs}
+
+
+def sweep_points(run_dir):
+    """(point attributes, comparison) of each finished point of a sweep folder."""
+    run = freecool.load(run_dir)
+    if run.sweep is None:
+        raise SystemExit("%s: no sweep.h5 (expected a `freecool sweep` folder)" % run_dir)
+    points = []
+    for name in run.sweep.point_names:
+        point = run.points[name]
+        if point.comparison is not None:
+            points.append((dict(run.sweep.points.groups[name].attrs), point.comparison))
+    return run, points
+
+
+def load_compare(run_dir):
+    run = freecool.load(run_dir)
+    if run.particles is None or run.comparison is None:
+        raise SystemExit("%s: no particles.h5 and comparison.h5 (expected a `freecool compare` folder)" % run_dir)
+    return run
+
+
+def attribute(value):
+    """A value HDF5 can store as an attribute (numpy strings become str)."""
+    if isinstance(value, (str, np.str_)):
+        return str(value)
+    if isinstance(value, np.ndarray) and value.dtype.kind == "U":
+        return value.astype(h5py.string_dtype())
+    return value
+
+
+class Summary:
+    """The figure's small HDF5 file: one group per series, provenance on each group."""
+
+    def __init__(self, path, figure, claim):
+        self.path = path
+        self.partial = path + ".partial"
+        self.file = h5py.File(self.partial, "w")
+        self.file.attrs["figure"] = figure
+        self.file.attrs["paper_claim"] = claim
+        self.file.attrs["drawn_by"] = "comparisons/report/paper_figures.py"
+
+    def series(self, name, attrs, source, **arrays):
+        group = self.file.create_group(name)
+        for key, value in arrays.items():
+            value = np.asarray(value)
+            if value.dtype.kind == "U":
+                group[key] = value.astype(h5py.string_dtype())
+            elif value.size > 64:
+                group.create_dataset(key, data=value, compression="gzip", shuffle=True)
+            else:
+                group[key] = value
+        for key, value in list(attrs.items()) + list(provenance(source).items()):
+            group.attrs[key] = attribute(value)
+        return group
+
+    def close(self):
+        self.file.close()
+        os.replace(self.partial, self.path)
+        print("wrote", self.path, "(%d kB)" % (os.path.getsize(self.path) // 1024))
+
+
+def save(figure, path):
+    figure.savefig(path, dpi=90, bbox_inches="tight")
+    plt.close(figure)
+    print("wrote", path)
+
+
+def label(attrs):
+    return r"r = %.3g, $\phi$ = %.3g" % (attrs["restitution"], attrs["phi"])
+
+
+# ---- the figures ----
+
+def cooling_attractive(run_dir, out_dir):
+    """T/T_Haff against tau for the wells at r = 0.99, with the mean field of each."""
+    sweep, points = sweep_points(run_dir)
+    points.sort(key=lambda p: abs(p[0]["phi"]))
+    summary = Summary(os.path.join(out_dir, "cooling-attractive.h5"), "coolingAtt",
+                      "onset of the deviation from Haff well predicted; later the particles cool faster "
+                      "than the mean field; the curves saturate near q = 0.1 around tau = 100")
+    figure, ax = plt.subplots(figsize=(6.5, 4.8))
+    print("| phi | q = 0.9 reached at tau: particles | theory | q at tau = 50: particles | theory | q at tau = 100: particles | theory | states |")
+    for index, (attrs, comparison) in enumerate(points):
+        colour = plt.cm.viridis(index / max(len(points) - 1, 1))
+        c = comparison.cooling
+        tau, q = positive(c["particles_tau"], c["particles_q_haff"])
+        ttau, tq = positive(c["theory_tau"], c["theory_q_haff"])
+        ax.plot(tau, q, "o-", ms=2.5, lw=1, color=colour, label=r"$|\phi|$ = %.0e" % abs(attrs["phi"]))
+        ax.plot(ttau, tq, "--", lw=0.9, color=colour)
+        summary.series("phi_%g" % attrs["phi"], attrs, comparison, particles_tau=tau, particles_q_haff=q,
+                       theory_tau=ttau, theory_q_haff=tq)
+        print("| %g | %.3g | %.3g | %.3g | %.3g | %.3g | %.3g | %s |" % (
+            attrs["phi"], first_crossing(tau, q, 0.9, above=False), first_crossing(ttau, tq, 0.9, above=False),
+            interpolate_log(tau, q, 50.0), interpolate_log(ttau, tq, 50.0),
+            interpolate_log(tau, q, 100.0), interpolate_log(ttau, tq, 100.0), attrs.get("state_sequence", "")))
+    for key, value in provenance(sweep.sweep).items():
+        summary.file.attrs[key] = attribute(value)
+    summary.close()
+    ax.axhline(1.0, color="k", lw=1.2, label="Haff")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel(r"$\tau$")
+    ax.set_ylabel(r"$T_g/T_{\rm Haff}$")
+    ax.set_title("r = 0.99, wells; dashed: mean-field theory of each", fontsize=10)
+    ax.legend(fontsize=8, loc="lower left")
+    save(figure, os.path.join(out_dir, "cooling-attractive.png"))
+
+
+def kurtosis_figure(run_dir, out_dir, name, claim, peak):
+    """Speed kurtosis against 1/Gamma for every point of a sweep (the x axis runs from large
+    1/Gamma, early, to small, late, as in the paper)."""
+    sweep, points = sweep_points(run_dir)
+    points.sort(key=lambda p: (-p[0]["restitution"], -abs(p[0]["phi"])))
+    summary = Summary(os.path.join(out_dir, name + ".h5"), name, claim)
+    figure, ax = plt.subplots(figsize=(6.5, 4.8))
+    styles = {0: "-", 1: "--", 2: ":"}
+    restitutions = sorted({p[0]["restitution"] for p in points}, reverse=True)
+    magnitudes = sorted({abs(p[0]["phi"]) for p in points}, reverse=True)
+    maxwell = None
+    if peak:
+        print("| r | phi | peak kurtosis | at 1/Gamma | at tau | kurtosis at the end | 1/Gamma at the end | states |")
+    else:
+        print("| r | phi | kurtosis reaches 4 at 1/Gamma | at tau | maximum | kurtosis at the end | 1/Gamma at the end | states |")
+    for attrs, comparison in points:
+        k = comparison.kurtosis
+        maxwell = k.attrs.get("maxwell_speed", maxwell)
+        x, y, tau = positive(k["inverse_gamma"], k["speed"], k["tau"])
+        colour = plt.cm.tab10(restitutions.index(attrs["restitution"]))
+        ax.plot(x, y, styles.get(magnitudes.index(abs(attrs["phi"])), "-."), lw=1.2, color=colour, label=label(attrs))
+        summary.series("r_%g_phi_%g" % (attrs["restitution"], attrs["phi"]), attrs, comparison,
+                       inverse_gamma=x, speed_kurtosis=y, tau=tau)
+        sequence = attrs.get("state_sequence", "")
+        if peak:
+            i = int(np.argmax(y))
+            print("| %g | %g | %.3g | %.3g | %.3g | %.3g | %.3g | %s |" % (
+                attrs["restitution"], attrs["phi"], y[i], x[i], tau[i], y[-1], x[-1], sequence))
+        else:
+            hit = first_crossing(tau, y, 4.0)
+            at = float(np.interp(np.log(hit), np.log(tau), np.log(x))) if np.isfinite(hit) else float("nan")
+            print("| %g | %g | %.3g | %.3g | %.3g | %.3g | %.3g | %s |" % (
+                attrs["restitution"], attrs["phi"], np.exp(at), hit, y.max(), y[-1], x[-1], sequence))
+    if "kurtosis_collapse" in sweep.sweep:
+        collapse = sweep.sweep["kurtosis_collapse"]
+        for r, ratio in zip(np.asarray(collapse["restitution"]), np.asarray(collapse["ratio"])):
+            print("collapse r = %g: spread against 1/Gamma / against tau = %.3g" % (r, ratio))
+        summary.file.create_group("kurtosis_collapse")
+        for key in ("restitution", "phi_sign", "spread_inverse_gamma", "spread_tau", "ratio"):
+            summary.file["kurtosis_collapse"][key] = np.asarray(collapse[key])
+    for key, value in provenance(sweep.sweep).items():
+        summary.file.attrs[key] = attribute(value)
+    summary.close()
+    if maxwell is not None:
+        ax.axhline(maxwell, color="k", lw=0.7, ls=":", label="Maxwell (%.3f)" % maxwell)
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.invert_xaxis()
+    ax.set_xlabel(r"$\Gamma^{-1} = T_g/|\phi|$ (time runs to the right)")
+    ax.set_ylabel(r"speed kurtosis $\beta_2 = \mu_4/\mu_2^2$")
+    ax.legend(fontsize=7)
+    save(figure, os.path.join(out_dir, name + ".png"))
+
+
+def temperature_series(run):
+    """(tau, T) of the particles, the hydro and the theory, and T_Haff on the theory's samples."""
+    p = run.particles.timeseries
+    series = {"particles": positive(p["tau"], p["granular_temperature"])}
+    if run.hydro is not None:
+        h = run.hydro.timeseries
+        series["hydro"] = positive(h["tau"], h["granular_temperature"])
+    t = run.theory.cooling
+    tau, temperature, q = positive(t["tau"], t["granular_temperature"], t["q_haff"])
+    series["theory"] = (tau, temperature)
+    series["haff"] = (tau, temperature / q)
+    return series
+
+
+def cooling_repulsive(dir_3d, dir_2d, out_dir):
+    """T against tau (top) and T/T_Haff (bottom) of the homogeneous shoulders, 3D left, 2D right."""
+    summary = Summary(os.path.join(out_dir, "cooling-repulsive.h5"), "cooling2and3d",
+                      "the mean field with psi = exp(-Gamma) fits the homogeneous 3D cooling; in 2D the "
+                      "theory under-predicts the cooling at long times")
+    figure, axes = plt.subplots(2, 2, figsize=(11, 7), sharex="col", gridspec_kw={"height_ratios": [2, 1]})
+    style = {"particles": dict(ls=":", marker="o", ms=2.5, color="tab:blue"),
+             "hydro": dict(ls="-", lw=1, color="tab:green"),
+             "theory": dict(ls="--", lw=1.4, color="m"),
+             "haff": dict(ls="-", lw=1.2, color="k")}
+    names = {"particles": "particles", "hydro": "hydro (with psi)", "theory": "mean field (with psi)", "haff": "Haff"}
+    print("| D | phi | nu | T/T_Haff at the end: particles | hydro | theory | max abs(T_theory/T_particles - 1) | at the end | max abs(T_hydro/T_particles - 1) | states |")
+    for column, run_dir in enumerate((dir_3d, dir_2d)):
+        run = load_compare(run_dir)
+        case = run.case
+        series = temperature_series(run)
+        haff_tau, haff = series["haff"]
+        ptau, ptemp = series["particles"]
+        deviations = {}
+        for key, (tau, temperature) in series.items():
+            axes[0, column].plot(tau, temperature, label=names[key], **style[key])
+            if key != "haff":
+                reference = np.interp(np.log(tau), np.log(haff_tau), np.log(haff))
+                axes[1, column].plot(tau, temperature / np.exp(reference), **style[key])
+            if key in ("hydro", "theory"):
+                other = np.exp(np.interp(np.log(ptau), np.log(tau), np.log(temperature)))
+                inside = (ptau >= tau[0]) & (ptau <= tau[-1])
+                ratio = other[inside] / ptemp[inside] - 1.0
+                deviations[key] = (np.abs(ratio).max(), ratio[-1])
+            summary.series("D%d/%s" % (case["system"]["dimension"], key), {}, run.particles if key == "particles"
+                           else run.hydro if key == "hydro" else run.theory, tau=tau, granular_temperature=temperature)
+        q_end = {key: series[key][1][-1] / np.exp(np.interp(np.log(series[key][0][-1]), np.log(haff_tau), np.log(haff)))
+                 for key in ("particles", "hydro", "theory") if key in series}
+        phi = case["potential"]["phi"]
+        print("| %d | %g | %g | %.3g | %s | %.3g | %.3g | %+.3g | %s | %s |" % (
+            case["system"]["dimension"], phi, case["system"]["packing_fraction"], q_end["particles"],
+            "%.3g" % q_end["hydro"] if "hydro" in q_end else "-", q_end["theory"], deviations["theory"][0],
+            deviations["theory"][1], "%.3g" % deviations["hydro"][0] if "hydro" in deviations else "-",
+            run.comparison.state_sequence))
+        axes[0, column].set_title(r"%dD, $\nu$ = %g, r = %g, $\phi$ = %g" % (
+            case["system"]["dimension"], case["system"]["packing_fraction"], case["system"]["restitution"], phi), fontsize=10)
+        axes[0, column].set_yscale("log")
+        axes[0, column].set_ylabel(r"$T_g$")
+        axes[1, column].set_ylabel(r"$T_g/T_{\rm Haff}$")
+        axes[1, column].set_yscale("log")
+        axes[1, column].set_xlabel(r"$\tau$")
+        axes[1, column].set_xscale("log")
+    axes[0, 0].legend(fontsize=8)
+    summary.close()
+    save(figure, os.path.join(out_dir, "cooling-repulsive.png"))
+
+
+def kinetic_colours(velocity):
+    """Each particle's kinetic energy over the mean, for the colour scale of the paper's
+    snapshots (blue slow, yellow average, red fast)."""
+    energy = (np.asarray(velocity, dtype=float) ** 2).sum(axis=1)
+    mean = energy.mean()
+    return np.clip(energy / mean if mean > 0 else np.ones_like(energy), 1e-2, 1e2)
+
+
+def draw_frame(ax, snapshot, phi, state):
+    """One snapshot: each disk at its size, coloured by kinetic energy; returns the scatter
+    and the frame's 1/Gamma."""
+    position = snapshot.position
+    side = snapshot.box.side
+    size = (72.0 * 4.0 / side) ** 2  # marker area of a disk one diameter wide in a ~4 inch panel
+    image = ax.scatter(position[:, 0], position[:, 1], s=max(size, 0.3), c=kinetic_colours(snapshot.velocity),
+                       cmap="jet", norm=LogNorm(1e-2, 1e2), linewidths=0)
+    inverse_gamma = snapshot.granular_temperature / phi if phi > 0 else float("inf")
+    ax.set_title(r"$\tau$ = %.3g, $\Gamma^{-1}$ = %.3g, %s" % (snapshot.tau, inverse_gamma, state), fontsize=10)
+    ax.set_xlim(0, side)
+    ax.set_ylim(0, side)
+    ax.set_aspect("equal")
+    ax.set_xticks([])
+    ax.set_yticks([])
+    return image, inverse_gamma
+
+
+def history_panel(ax, comparison, frame_tau):
+    """Density enhancement (left axis) and speed kurtosis (right axis) against tau, with the
+    cluster threshold and the frames marked."""
+    classification = comparison.classification
+    tau, enhancement = positive(classification["tau"], classification["density_enhancement"])
+    ax.plot(tau, enhancement, "o-", ms=3, color="tab:red", label="density enhancement")
+    threshold = classification.attrs.get("cluster_threshold", 4.0)
+    ax.axhline(threshold, color="tab:red", lw=0.7, ls=":", label="cluster threshold")
+    for at in frame_tau:
+        ax.axvline(at, color="0.5", lw=0.8)
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel(r"$\tau$")
+    ax.set_ylabel("density enhancement", color="tab:red")
+    right = ax.twinx()
+    ktau, kurtosis = positive(comparison.kurtosis["tau"], comparison.kurtosis["speed"])
+    right.plot(ktau, kurtosis, "-", color="tab:blue", lw=1)
+    right.set_ylabel(r"speed kurtosis $\beta_2$", color="tab:blue")
+    ax.set_title("states: %s" % comparison.state_sequence, fontsize=10)
+    ax.legend(fontsize=8, loc="upper left")
+    return ktau, kurtosis
+
+
+def snapshots(run_dir, out_dir, name, claim):
+    """Three particle snapshots of a compare run (transient_frames), coloured by kinetic
+    energy, above the density enhancement and the kurtosis against tau."""
+    run = load_compare(run_dir)
+    classification = run.comparison.classification
+    tau = np.asarray(classification["tau"])
+    states = list(classification["state"])
+    frames = transient_frames(tau, states, classification["density_enhancement"])
+    available = run.particles.snapshots
+    chosen = [available[nearest_log([s.tau for s in available], tau[f]) if tau[f] > 0 else 0] for f in frames]
+    phi = abs(run.case["potential"]["phi"])
+    clusters = run.comparison.clusters
+    summary = Summary(os.path.join(out_dir, name + ".h5"), name, claim)
+    figure = plt.figure(figsize=(13.5, 7.6))
+    grid = figure.add_gridspec(2, 3, height_ratios=[1.6, 1])
+    print("| frame | tau | 1/Gamma | state | density enhancement | largest contact cluster | densest 10%: local packing |")
+    for column, (frame, snapshot) in enumerate(zip(frames, chosen)):
+        ax = figure.add_subplot(grid[0, column])
+        image, inverse_gamma = draw_frame(ax, snapshot, phi, states[frame])
+        at = nearest_log(np.asarray(clusters["tau"]), snapshot.tau) if snapshot.tau > 0 else 0
+        summary.series("frame_%d" % column, {"tau": snapshot.tau, "inverse_gamma": inverse_gamma, "state": states[frame],
+                                             "box_side": snapshot.box.side},
+                       run.particles, position=snapshot.position.astype(np.float32),
+                       kinetic_energy_over_mean=kinetic_colours(snapshot.velocity).astype(np.float32))
+        print("| %d | %.3g | %.3g | %s | %.3g | %d | %.3g |" % (
+            column, snapshot.tau, inverse_gamma, states[frame], classification["density_enhancement"][frame],
+            int(clusters["largest"][at]), float(clusters["local_packing_p90"][at])))
+    bar = figure.colorbar(image, ax=[figure.axes[i] for i in range(3)], fraction=0.02, pad=0.01)
+    bar.set_label("kinetic energy / mean")
+    ktau, kurtosis = history_panel(figure.add_subplot(grid[1, :]), run.comparison, [s.tau for s in chosen])
+    i = int(np.argmax(kurtosis))
+    print("speed kurtosis: peak %.3g at tau = %.3g, at the end %.3g; states %s" % (
+        kurtosis[i], ktau[i], kurtosis[-1], run.comparison.state_sequence))
+    summary.series("history", {"state_sequence": run.comparison.state_sequence}, run.comparison, tau=tau,
+                   state=np.array(states), density_enhancement=classification["density_enhancement"],
+                   shear_enhancement=classification["shear_enhancement"],
+                   granular_temperature=classification["granular_temperature"], kurtosis_tau=ktau,
+                   speed_kurtosis=kurtosis)
+    summary.close()
+    save(figure, os.path.join(out_dir, name + ".png"))
+
+
+def cluster_sizes(dir_left, dir_right, out_dir, stages=5):
+    """The cumulative cluster-size distribution P(size <= n) at several stages of two runs,
+    against n (top) and against n / N_max (bottom)."""
+    summary = Summary(os.path.join(out_dir, "cluster-sizes.h5"), "CDFatt",
+                      "homogeneous aggregation (left) has a broader size distribution and about ten times fewer "
+                      "single particles than inelastic clustering (right) at a similar largest cluster; "
+                      "normalised by N_max the homogeneous case approaches a straight line in log n")
+    figure, axes = plt.subplots(2, 2, figsize=(11, 8))
+    print("| run | tau | 1/Gamma | clusters | single particles | largest cluster | P(size <= 1) | P(size <= N_max/10) |")
+    for column, run_dir in enumerate((dir_left, dir_right)):
+        run = load_compare(run_dir)
+        clusters = run.comparison.clusters
+        tau = np.asarray(clusters["tau"])
+        phi = abs(run.case["potential"]["phi"])
+        temperature = np.asarray(run.comparison.classification["granular_temperature"])
+        chosen = [i for i in np.unique(np.geomspace(1, len(tau) - 1, stages).round().astype(int))]
+        for stage, i in enumerate(chosen):
+            group = clusters.groups["%04d" % i]
+            size, cumulative, count = np.asarray(group["size"]), np.asarray(group["cumulative"]), np.asarray(group["count"])
+            colour = plt.cm.plasma(stage / max(len(chosen) - 1, 1))
+            text = r"$\tau$ = %.3g" % tau[i]
+            axes[0, column].step(size, cumulative, where="post", color=colour, label=text)
+            axes[1, column].step(size / size.max(), cumulative, where="post", color=colour, label=text)
+            inverse_gamma = temperature[i] / phi if phi > 0 else float("inf")
+            summary.series("%s/stage_%d" % ("left" if column == 0 else "right", stage),
+                           {"tau": tau[i], "inverse_gamma": inverse_gamma}, run.comparison,
+                           size=size, count=count, cumulative=cumulative)
+            singles = count[size == 1].sum() if (size == 1).any() else 0
+            print("| %s | %.3g | %.3g | %d | %d | %d | %.3g | %.3g |" % (
+                os.path.basename(os.path.normpath(run_dir)), tau[i], inverse_gamma, count.sum(), singles, size.max(),
+                cumulative[0] if size[0] == 1 else 0.0, np.interp(size.max() / 10.0, size, cumulative)))
+        case = run.case
+        axes[0, column].set_title(r"r = %g, $\phi$ = %g" % (case["system"]["restitution"], case["potential"]["phi"]), fontsize=10)
+        for row in range(2):
+            axes[row, column].set_xscale("log")
+            axes[row, column].set_ylabel(r"$P(N_c \leq n)$")
+        axes[0, column].set_xlabel(r"cluster size $n$")
+        axes[1, column].set_xlabel(r"$n / N_{\rm max}$")
+        axes[0, column].legend(fontsize=8, loc="lower right")
+    summary.close()
+    save(figure, os.path.join(out_dir, "cluster-sizes.png"))
+
+
+def parse_arguments(arguments):
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("figure", choices=("cooling-attractive", "kurtosis-attractive", "kurtosis-repulsive",
+                                           "cooling-repulsive", "snapshots", "cluster-sizes"))
+    parser.add_argument("folders", nargs="+", help="the run folder(s), then the output folder")
+    parser.add_argument("--name", help="snapshots: the figure's file name (without .png)")
+    parser.add_argument("--claim", help="snapshots: the paper's claim, stored in the .h5 (default: the "
+                        "claim of the figure of that name)")
+    args = parser.parse_args(arguments)
+    wanted = 3 if args.figure in ("cooling-repulsive", "cluster-sizes") else 2
+    if len(args.folders) != wanted:
+        parser.error("%s takes %d folders (the run folder(s), then the output folder), got %d"
+                     % (args.figure, wanted, len(args.folders)))
+    if args.figure == "snapshots" and not args.name:
+        parser.error("snapshots needs --name NAME (the figure's file name)")
+    return args
+
+
+def main(arguments):
+    args = parse_arguments(arguments)
+    *runs, out_dir = args.folders
+    os.makedirs(out_dir, exist_ok=True)
+    if args.figure == "cooling-attractive":
+        cooling_attractive(runs[0], out_dir)
+    elif args.figure == "kurtosis-attractive":
+        kurtosis_figure(runs[0], out_dir, "kurtosis-attractive",
+                        "different wells collapse on one curve against 1/Gamma for large r, departing from "
+                        "Maxwell once 1/Gamma < 1; below r_c dissipative clusters raise the kurtosis first", peak=False)
+    elif args.figure == "kurtosis-repulsive":
+        kurtosis_figure(runs[0], out_dir, "kurtosis-repulsive",
+                        "a kurtosis peak near 1/Gamma = 10 from transient clusters; the kurtosis falls as Gamma "
+                        "approaches 1", peak=True)
+    elif args.figure == "cooling-repulsive":
+        cooling_repulsive(runs[0], runs[1], out_dir)
+    elif args.figure == "snapshots":
+        snapshots(runs[0], out_dir, args.name, args.claim if args.claim is not None else SNAPSHOT_CLAIMS.get(args.name, ""))
+    else:
+        cluster_sizes(runs[0], runs[1], out_dir)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
