@@ -192,7 +192,8 @@ def cooling_attractive(run_dir, out_dir):
                       "onset of the deviation from Haff well predicted; later the particles cool faster "
                       "than the mean field; the curves saturate near q = 0.1 around tau = 100")
     figure, ax = plt.subplots(figsize=(6.5, 4.8))
-    print("| phi | q = 0.9 reached at tau: particles | theory | q at tau = 50: particles | theory | q at tau = 100: particles | theory | states |")
+    print("| phi | q = 0.9 reached at tau: particles | theory | q at tau = 50: particles | theory "
+          "| q at tau = 100: particles | theory | smallest q of the particles (at tau) | states |")
     for index, (attrs, comparison) in enumerate(points):
         colour = plt.cm.viridis(index / max(len(points) - 1, 1))
         c = comparison.cooling
@@ -202,10 +203,11 @@ def cooling_attractive(run_dir, out_dir):
         ax.plot(ttau, tq, "--", lw=0.9, color=colour)
         summary.series("phi_%g" % attrs["phi"], attrs, comparison, particles_tau=tau, particles_q_haff=q,
                        theory_tau=ttau, theory_q_haff=tq)
-        print("| %g | %.3g | %.3g | %.3g | %.3g | %.3g | %.3g | %s |" % (
+        print("| %g | %.3g | %.3g | %.3g | %.3g | %.3g | %.3g | %.3g (%.3g) | %s |" % (
             attrs["phi"], first_crossing(tau, q, 0.9, above=False), first_crossing(ttau, tq, 0.9, above=False),
             interpolate_log(tau, q, 50.0), interpolate_log(ttau, tq, 50.0),
-            interpolate_log(tau, q, 100.0), interpolate_log(ttau, tq, 100.0), attrs.get("state_sequence", "")))
+            interpolate_log(tau, q, 100.0), interpolate_log(ttau, tq, 100.0), q.min(), tau[np.argmin(q)],
+            attrs.get("state_sequence", "")))
     for key, value in provenance(sweep.sweep).items():
         summary.file.attrs[key] = attribute(value)
     summary.close()
@@ -236,6 +238,8 @@ def kurtosis_figure(run_dir, out_dir, name, claim, peak):
         print("| r | phi | kurtosis reaches 4 at 1/Gamma | at tau | maximum | kurtosis at the end | 1/Gamma at the end | states |")
     for attrs, comparison in points:
         k = comparison.kurtosis
+        if "inverse_gamma" not in k:  # the hard core has no Gamma
+            continue
         maxwell = k.attrs.get("maxwell_speed", maxwell)
         x, y, tau = positive(k["inverse_gamma"], k["speed"], k["tau"])
         colour = plt.cm.tab10(restitutions.index(attrs["restitution"]))
@@ -265,7 +269,8 @@ def kurtosis_figure(run_dir, out_dir, name, claim, peak):
     if maxwell is not None:
         ax.axhline(maxwell, color="k", lw=0.7, ls=":", label="Maxwell (%.3f)" % maxwell)
     ax.set_xscale("log")
-    ax.set_yscale("log")
+    low, high = ax.get_ylim()
+    ax.set_yscale("log" if high > 3.0 * max(low, 1.0) else "linear")
     ax.invert_xaxis()
     ax.set_xlabel(r"$\Gamma^{-1} = T_g/|\phi|$ (time runs to the right)")
     ax.set_ylabel(r"speed kurtosis $\beta_2 = \mu_4/\mu_2^2$")
@@ -287,53 +292,57 @@ def temperature_series(run):
     return series
 
 
+def ratio_to(tau, temperature, reference_tau, reference):
+    """temperature / reference at the samples of tau inside the reference's range, the
+    reference interpolated in (log tau, log T)."""
+    inside = (tau >= reference_tau[0]) & (tau <= reference_tau[-1])
+    at = np.exp(np.interp(np.log(tau[inside]), np.log(reference_tau), np.log(reference)))
+    return tau[inside], temperature[inside] / at
+
+
+COOLING_STYLE = {"particles": dict(ls=":", marker="o", ms=2.5, color="tab:blue", label="particles"),
+                 "hydro": dict(ls="-", lw=1, color="tab:green", label="hydro (with psi)"),
+                 "theory": dict(ls="--", lw=1.4, color="m", label="mean field (with psi)"),
+                 "haff": dict(ls="-", lw=1.2, color="k", label="Haff")}
+
+
 def cooling_repulsive(dir_3d, dir_2d, out_dir):
-    """T against tau (top) and T/T_Haff (bottom) of the homogeneous shoulders, 3D left, 2D right."""
+    """T against tau (top) and T over the mean field's T (bottom) of the homogeneous
+    shoulders, 3D left, 2D right, with the hydro and Haff's law."""
     summary = Summary(os.path.join(out_dir, "cooling-repulsive.h5"), "cooling2and3d",
                       "the mean field with psi = exp(-Gamma) fits the homogeneous 3D cooling; in 2D the "
                       "theory under-predicts the cooling at long times")
     figure, axes = plt.subplots(2, 2, figsize=(11, 7), sharex="col", gridspec_kw={"height_ratios": [2, 1]})
-    style = {"particles": dict(ls=":", marker="o", ms=2.5, color="tab:blue"),
-             "hydro": dict(ls="-", lw=1, color="tab:green"),
-             "theory": dict(ls="--", lw=1.4, color="m"),
-             "haff": dict(ls="-", lw=1.2, color="k")}
-    names = {"particles": "particles", "hydro": "hydro (with psi)", "theory": "mean field (with psi)", "haff": "Haff"}
-    print("| D | phi | nu | T/T_Haff at the end: particles | hydro | theory | max abs(T_theory/T_particles - 1) | at the end | max abs(T_hydro/T_particles - 1) | states |")
+    print("| D | phi | T/T_Haff at the end: particles | T_theory/T_particles - 1: largest, at the end "
+          "| T_hydro/T_particles - 1: largest, at the end | states |")
     for column, run_dir in enumerate((dir_3d, dir_2d)):
         run = load_compare(run_dir)
-        case = run.case
+        system, phi = run.case["system"], run.case["potential"]["phi"]
         series = temperature_series(run)
-        haff_tau, haff = series["haff"]
         ptau, ptemp = series["particles"]
-        deviations = {}
+        deviation = {}
         for key, (tau, temperature) in series.items():
-            axes[0, column].plot(tau, temperature, label=names[key], **style[key])
-            if key != "haff":
-                reference = np.interp(np.log(tau), np.log(haff_tau), np.log(haff))
-                axes[1, column].plot(tau, temperature / np.exp(reference), **style[key])
+            axes[0, column].plot(tau, temperature, **COOLING_STYLE[key])
+            if key in ("particles", "hydro"):
+                axes[1, column].plot(*ratio_to(tau, temperature, *series["theory"]), **COOLING_STYLE[key])
             if key in ("hydro", "theory"):
-                other = np.exp(np.interp(np.log(ptau), np.log(tau), np.log(temperature)))
-                inside = (ptau >= tau[0]) & (ptau <= tau[-1])
-                ratio = other[inside] / ptemp[inside] - 1.0
-                deviations[key] = (np.abs(ratio).max(), ratio[-1])
-            summary.series("D%d/%s" % (case["system"]["dimension"], key), {}, run.particles if key == "particles"
-                           else run.hydro if key == "hydro" else run.theory, tau=tau, granular_temperature=temperature)
-        q_end = {key: series[key][1][-1] / np.exp(np.interp(np.log(series[key][0][-1]), np.log(haff_tau), np.log(haff)))
-                 for key in ("particles", "hydro", "theory") if key in series}
-        phi = case["potential"]["phi"]
-        print("| %d | %g | %g | %.3g | %s | %.3g | %.3g | %+.3g | %s | %s |" % (
-            case["system"]["dimension"], phi, case["system"]["packing_fraction"], q_end["particles"],
-            "%.3g" % q_end["hydro"] if "hydro" in q_end else "-", q_end["theory"], deviations["theory"][0],
-            deviations["theory"][1], "%.3g" % deviations["hydro"][0] if "hydro" in deviations else "-",
-            run.comparison.state_sequence))
+                _, ratio = ratio_to(ptau, 1.0 / ptemp, tau, 1.0 / temperature)  # T_other / T_particles
+                ratio = ratio - 1.0
+                deviation[key] = "%+.3g, %+.3g" % (ratio[np.argmax(np.abs(ratio))], ratio[-1])
+            source = {"particles": run.particles, "hydro": run.hydro}.get(key, run.theory)
+            summary.series("%s/%s" % (("left", "right")[column], key), {"dimension": system["dimension"]},
+                           source, tau=tau, granular_temperature=temperature)
+        _, q = ratio_to(ptau, ptemp, *series["haff"])
+        print("| %d | %g | %.3g | %s | %s | %s |" % (system["dimension"], phi, q[-1], deviation["theory"],
+                                                  deviation.get("hydro", "-"), run.comparison.state_sequence))
         axes[0, column].set_title(r"%dD, $\nu$ = %g, r = %g, $\phi$ = %g" % (
-            case["system"]["dimension"], case["system"]["packing_fraction"], case["system"]["restitution"], phi), fontsize=10)
-        axes[0, column].set_yscale("log")
-        axes[0, column].set_ylabel(r"$T_g$")
-        axes[1, column].set_ylabel(r"$T_g/T_{\rm Haff}$")
-        axes[1, column].set_yscale("log")
+            system["dimension"], system["packing_fraction"], system["restitution"], phi), fontsize=10)
+        axes[1, column].axhline(1.0, color="m", ls="--", lw=1)
+        for row, text in enumerate((r"$T_g$", r"$T_g/T_{\rm mean\ field}$")):
+            axes[row, column].set_xscale("log")
+            axes[row, column].set_yscale("log" if row == 0 else "linear")
+            axes[row, column].set_ylabel(text)
         axes[1, column].set_xlabel(r"$\tau$")
-        axes[1, column].set_xscale("log")
     axes[0, 0].legend(fontsize=8)
     summary.close()
     save(figure, os.path.join(out_dir, "cooling-repulsive.png"))
@@ -444,8 +453,11 @@ def cluster_sizes(dir_left, dir_right, out_dir, stages=5):
         clusters = run.comparison.clusters
         tau = np.asarray(clusters["tau"])
         phi = abs(run.case["potential"]["phi"])
-        temperature = np.asarray(run.comparison.classification["granular_temperature"])
-        chosen = [i for i in np.unique(np.geomspace(1, len(tau) - 1, stages).round().astype(int))]
+        classification = run.comparison.classification
+        if not np.allclose(np.asarray(classification["tau"]), tau):
+            raise SystemExit("%s: the cluster and classification samples differ" % run_dir)
+        first = transient_frames(tau, list(classification["state"]), classification["density_enhancement"])[0]
+        chosen = np.unique(np.linspace(max(first, 1), len(tau) - 1, stages).round().astype(int))
         for stage, i in enumerate(chosen):
             group = clusters.groups["%04d" % i]
             size, cumulative, count = np.asarray(group["size"]), np.asarray(group["cumulative"]), np.asarray(group["count"])
@@ -453,7 +465,7 @@ def cluster_sizes(dir_left, dir_right, out_dir, stages=5):
             text = r"$\tau$ = %.3g" % tau[i]
             axes[0, column].step(size, cumulative, where="post", color=colour, label=text)
             axes[1, column].step(size / size.max(), cumulative, where="post", color=colour, label=text)
-            inverse_gamma = temperature[i] / phi if phi > 0 else float("inf")
+            inverse_gamma = classification["granular_temperature"][i] / phi if phi > 0 else float("inf")
             summary.series("%s/stage_%d" % ("left" if column == 0 else "right", stage),
                            {"tau": tau[i], "inverse_gamma": inverse_gamma}, run.comparison,
                            size=size, count=count, cumulative=cumulative)

@@ -91,3 +91,12 @@ def test_summary_carries_series_and_provenance(tmp_path):
         assert np.array_equal(group["tau"][()], np.arange(100.0))
         assert [s.decode() for s in group["state"][()]] == ["HC", "CL"]
         assert f.attrs["paper_claim"] == "a claim"
+
+
+def test_ratio_to_a_reference_interpolates_it_in_log_and_drops_samples_outside():
+    tau = np.array([0.5, 1.0, 3.0, 10.0, 40.0])
+    reference_tau = np.array([1.0, 10.0, 30.0])
+    reference = 2.0 * reference_tau ** -2.0  # a power law: exact under log-log interpolation
+    at, ratio = figures.ratio_to(tau, 3.0 * tau ** -1.0, reference_tau, reference)
+    assert np.array_equal(at, [1.0, 3.0, 10.0])
+    assert ratio == pytest.approx(1.5 * at)
