@@ -221,9 +221,14 @@ def cooling_attractive(run_dir, out_dir):
     save(figure, os.path.join(out_dir, "cooling-attractive.png"))
 
 
-def kurtosis_figure(run_dir, out_dir, name, claim, peak):
+# The (r, phi) pairs the paper's repulsive kurtosis figure draws (solid, dashed, dotted).
+REPULSIVE_KURTOSIS_PAIRS = ((0.99, 1e-3), (0.95, 1e-4), (0.9, 1e-5))
+
+
+def kurtosis_figure(run_dir, out_dir, name, claim, peak, highlight=()):
     """Speed kurtosis against 1/Gamma for every point of a sweep (the x axis runs from large
-    1/Gamma, early, to small, late, as in the paper)."""
+    1/Gamma, early, to small, late, as in the paper); the (r, phi) pairs in highlight are
+    drawn bold, the others thin."""
     sweep, points = sweep_points(run_dir)
     points.sort(key=lambda p: (-p[0]["restitution"], -abs(p[0]["phi"])))
     summary = Summary(os.path.join(out_dir, name + ".h5"), name, claim)
@@ -243,7 +248,9 @@ def kurtosis_figure(run_dir, out_dir, name, claim, peak):
         maxwell = k.attrs.get("maxwell_speed", maxwell)
         x, y, tau = positive(k["inverse_gamma"], k["speed"], k["tau"])
         colour = plt.cm.tab10(restitutions.index(attrs["restitution"]))
-        ax.plot(x, y, styles.get(magnitudes.index(abs(attrs["phi"])), "-."), lw=1.2, color=colour, label=label(attrs))
+        bold = not highlight or any(np.isclose(attrs["restitution"], r) and np.isclose(attrs["phi"], f) for r, f in highlight)
+        ax.plot(x, y, styles.get(magnitudes.index(abs(attrs["phi"])), "-."), lw=1.8 if bold else 0.7,
+                alpha=1.0 if bold else 0.5, color=colour, label=label(attrs))
         summary.series("r_%g_phi_%g" % (attrs["restitution"], attrs["phi"]), attrs, comparison,
                        inverse_gamma=x, speed_kurtosis=y, tau=tau)
         sequence = attrs.get("state_sequence", "")
@@ -516,7 +523,7 @@ def main(arguments):
     elif args.figure == "kurtosis-repulsive":
         kurtosis_figure(runs[0], out_dir, "kurtosis-repulsive",
                         "a kurtosis peak near 1/Gamma = 10 from transient clusters; the kurtosis falls as Gamma "
-                        "approaches 1", peak=True)
+                        "approaches 1", peak=True, highlight=REPULSIVE_KURTOSIS_PAIRS)
     elif args.figure == "cooling-repulsive":
         cooling_repulsive(runs[0], runs[1], out_dir)
     elif args.figure == "snapshots":
