@@ -225,54 +225,32 @@ def cooling_attractive(run_dir, out_dir):
 REPULSIVE_KURTOSIS_PAIRS = ((0.99, 1e-3), (0.95, 1e-4), (0.9, 1e-5))
 
 
-def kurtosis_figure(run_dir, out_dir, name, claim, peak, highlight=()):
-    """Speed kurtosis against 1/Gamma for every point of a sweep (the x axis runs from large
-    1/Gamma, early, to small, late, as in the paper); the (r, phi) pairs in highlight are
-    drawn bold, the others thin."""
-    sweep, points = sweep_points(run_dir)
-    points.sort(key=lambda p: (-p[0]["restitution"], -abs(p[0]["phi"])))
-    summary = Summary(os.path.join(out_dir, name + ".h5"), name, claim)
-    figure, ax = plt.subplots(figsize=(6.5, 4.8))
-    styles = {0: "-", 1: "--", 2: ":"}
-    restitutions = sorted({p[0]["restitution"] for p in points}, reverse=True)
-    magnitudes = sorted({abs(p[0]["phi"]) for p in points}, reverse=True)
-    maxwell = None
+def kurtosis_at(inverse_gamma, kurtosis, at):
+    """The kurtosis where 1/Gamma first falls to at (time order), interpolated in log 1/Gamma
+    between the two samples around it; nan when the run never gets there or starts below it."""
+    x, y = positive(inverse_gamma, kurtosis)
+    below = np.flatnonzero(x <= at)
+    if len(below) == 0:
+        return float("nan")
+    i = below[0]
+    if i == 0:
+        return float(y[0]) if np.isclose(x[0], at) else float("nan")
+    fraction = (np.log(at) - np.log(x[i - 1])) / (np.log(x[i]) - np.log(x[i - 1]))
+    return float(y[i - 1] + fraction * (y[i] - y[i - 1]))
+
+
+def kurtosis_row(attrs, x, y, tau, peak):
+    """The table row of one point: its peak (repulsive) or its kurtosis at 1/Gamma = 10, 1,
+    0.1 (attractive), and its end."""
+    head = "| %g | %g | " % (attrs["restitution"], attrs["phi"])
+    tail = " | %.3g | %.3g | %s |" % (y[-1], x[-1], attrs.get("state_sequence", ""))
     if peak:
-        print("| r | phi | peak kurtosis | at 1/Gamma | at tau | kurtosis at the end | 1/Gamma at the end | states |")
-    else:
-        print("| r | phi | kurtosis reaches 4 at 1/Gamma | at tau | maximum | kurtosis at the end | 1/Gamma at the end | states |")
-    for attrs, comparison in points:
-        k = comparison.kurtosis
-        if "inverse_gamma" not in k:  # the hard core has no Gamma
-            continue
-        maxwell = k.attrs.get("maxwell_speed", maxwell)
-        x, y, tau = positive(k["inverse_gamma"], k["speed"], k["tau"])
-        colour = plt.cm.tab10(restitutions.index(attrs["restitution"]))
-        bold = not highlight or any(np.isclose(attrs["restitution"], r) and np.isclose(attrs["phi"], f) for r, f in highlight)
-        ax.plot(x, y, styles.get(magnitudes.index(abs(attrs["phi"])), "-."), lw=1.8 if bold else 0.7,
-                alpha=1.0 if bold else 0.5, color=colour, label=label(attrs))
-        summary.series("r_%g_phi_%g" % (attrs["restitution"], attrs["phi"]), attrs, comparison,
-                       inverse_gamma=x, speed_kurtosis=y, tau=tau)
-        sequence = attrs.get("state_sequence", "")
-        if peak:
-            i = int(np.argmax(y))
-            print("| %g | %g | %.3g | %.3g | %.3g | %.3g | %.3g | %s |" % (
-                attrs["restitution"], attrs["phi"], y[i], x[i], tau[i], y[-1], x[-1], sequence))
-        else:
-            hit = first_crossing(tau, y, 4.0)
-            at = float(np.interp(np.log(hit), np.log(tau), np.log(x))) if np.isfinite(hit) else float("nan")
-            print("| %g | %g | %.3g | %.3g | %.3g | %.3g | %.3g | %s |" % (
-                attrs["restitution"], attrs["phi"], np.exp(at), hit, y.max(), y[-1], x[-1], sequence))
-    if "kurtosis_collapse" in sweep.sweep:
-        collapse = sweep.sweep["kurtosis_collapse"]
-        for r, ratio in zip(np.asarray(collapse["restitution"]), np.asarray(collapse["ratio"])):
-            print("collapse r = %g: spread against 1/Gamma / against tau = %.3g" % (r, ratio))
-        summary.file.create_group("kurtosis_collapse")
-        for key in ("restitution", "phi_sign", "spread_inverse_gamma", "spread_tau", "ratio"):
-            summary.file["kurtosis_collapse"][key] = np.asarray(collapse[key])
-    for key, value in provenance(sweep.sweep).items():
-        summary.file.attrs[key] = attribute(value)
-    summary.close()
+        i = int(np.argmax(y))
+        return head + "%.3g | %.3g | %.3g" % (y[i], x[i], tau[i]) + tail
+    return head + " | ".join("%.3g" % kurtosis_at(x, y, at) for at in (10.0, 1.0, 0.1)) + tail
+
+
+def kurtosis_axes(ax, maxwell):
     if maxwell is not None:
         ax.axhline(maxwell, color="k", lw=0.7, ls=":", label="Maxwell (%.3f)" % maxwell)
     ax.set_xscale("log")
@@ -282,6 +260,46 @@ def kurtosis_figure(run_dir, out_dir, name, claim, peak, highlight=()):
     ax.set_xlabel(r"$\Gamma^{-1} = T_g/|\phi|$ (time runs to the right)")
     ax.set_ylabel(r"speed kurtosis $\beta_2 = \mu_4/\mu_2^2$")
     ax.legend(fontsize=7)
+
+
+def kurtosis_figure(run_dir, out_dir, name, claim, peak, highlight=()):
+    """Speed kurtosis against 1/Gamma for every point of a sweep (the x axis runs from large
+    1/Gamma, early, to small, late, as in the paper); the (r, phi) pairs in highlight are
+    drawn bold, the others thin."""
+    sweep, points = sweep_points(run_dir)
+    points.sort(key=lambda p: (-p[0]["restitution"], -abs(p[0]["phi"])))
+    summary = Summary(os.path.join(out_dir, name + ".h5"), name, claim)
+    figure, ax = plt.subplots(figsize=(6.5, 4.8))
+    restitutions = sorted({p[0]["restitution"] for p in points}, reverse=True)
+    magnitudes = sorted({abs(p[0]["phi"]) for p in points}, reverse=True)
+    maxwell = None
+    print("| r | phi | %s | kurtosis at the end | 1/Gamma at the end | states |" % (
+        "peak kurtosis | at 1/Gamma | at tau" if peak else "kurtosis at 1/Gamma = 10 | 1 | 0.1"))
+    for attrs, comparison in points:
+        k = comparison.kurtosis
+        if "inverse_gamma" not in k:  # the hard core has no Gamma
+            continue
+        maxwell = k.attrs.get("maxwell_speed", maxwell)
+        x, y, tau = positive(k["inverse_gamma"], k["speed"], k["tau"])
+        bold = not highlight or any(np.isclose(attrs["restitution"], r) and np.isclose(attrs["phi"], f)
+                                    for r, f in highlight)
+        ax.plot(x, y, ("-", "--", ":", "-.")[min(magnitudes.index(abs(attrs["phi"])), 3)], lw=1.8 if bold else 0.7,
+                alpha=1.0 if bold else 0.5, color=plt.cm.tab10(restitutions.index(attrs["restitution"])),
+                label=label(attrs))
+        summary.series("r_%g_phi_%g" % (attrs["restitution"], attrs["phi"]), attrs, comparison,
+                       inverse_gamma=x, speed_kurtosis=y, tau=tau)
+        print(kurtosis_row(attrs, x, y, tau, peak))
+    if "kurtosis_collapse" in sweep.sweep:
+        collapse = sweep.sweep["kurtosis_collapse"]
+        group = summary.file.create_group("kurtosis_collapse")
+        for key in ("restitution", "phi_sign", "spread_inverse_gamma", "spread_tau", "ratio"):
+            group[key] = np.asarray(collapse[key])
+        for row in zip(*(np.asarray(collapse[key]) for key in ("restitution", "phi_sign", "ratio"))):
+            print("collapse r = %g, sign of phi %+d: spread against 1/Gamma over against tau = %.3g" % row)
+    for key, value in provenance(sweep.sweep).items():
+        summary.file.attrs[key] = attribute(value)
+    summary.close()
+    kurtosis_axes(ax, maxwell)
     save(figure, os.path.join(out_dir, name + ".png"))
 
 

@@ -100,3 +100,14 @@ def test_ratio_to_a_reference_interpolates_it_in_log_and_drops_samples_outside()
     at, ratio = figures.ratio_to(tau, 3.0 * tau ** -1.0, reference_tau, reference)
     assert np.array_equal(at, [1.0, 3.0, 10.0])
     assert ratio == pytest.approx(1.5 * at)
+
+
+def test_kurtosis_at_an_inverse_gamma_follows_time_order_and_interpolates_in_log():
+    # 1/Gamma falls as time runs: 100, 10, 1, 0.1; the kurtosis rises 3, 4, 6, 9
+    x = np.array([100.0, 10.0, 1.0, 0.1])
+    y = np.array([3.0, 4.0, 6.0, 9.0])
+    assert figures.kurtosis_at(x, y, 10.0) == pytest.approx(4.0)
+    assert figures.kurtosis_at(x, y, math.sqrt(10.0)) == pytest.approx(5.0)  # halfway in log
+    assert figures.kurtosis_at(x, y, 100.0) == 3.0  # the first sample
+    assert math.isnan(figures.kurtosis_at(x, y, 1000.0))  # the run starts below it
+    assert math.isnan(figures.kurtosis_at(x, y, 0.01))  # and never gets there
