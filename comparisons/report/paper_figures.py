@@ -239,14 +239,23 @@ def kurtosis_at(inverse_gamma, kurtosis, at):
     return float(y[i - 1] + fraction * (y[i] - y[i - 1]))
 
 
-def kurtosis_row(attrs, x, y, tau, peak):
-    """The table row of one point: its peak (repulsive) or its kurtosis at 1/Gamma = 10, 1,
-    0.1 (attractive), and its end."""
+def structure_peak(classification, phi):
+    """(largest density enhancement, 1/Gamma there) of a classification series."""
+    tau, enhancement, temperature = positive(classification["tau"], classification["density_enhancement"],
+                                             classification["granular_temperature"])
+    i = int(np.argmax(enhancement))
+    return enhancement[i], temperature[i] / abs(phi)
+
+
+def kurtosis_row(attrs, x, y, tau, peak, classification):
+    """The table row of one point: its kurtosis peak and density-enhancement peak (repulsive)
+    or its kurtosis at 1/Gamma = 10, 1, 0.1 (attractive), and its end."""
     head = "| %g | %g | " % (attrs["restitution"], attrs["phi"])
     tail = " | %.3g | %.3g | %s |" % (y[-1], x[-1], attrs.get("state_sequence", ""))
     if peak:
         i = int(np.argmax(y))
-        return head + "%.3g | %.3g | %.3g" % (y[i], x[i], tau[i]) + tail
+        return head + "%.3g | %.3g | %.3g | %.3g (%.3g)" % (y[i], x[i], tau[i], *structure_peak(
+            classification, attrs["phi"])) + tail
     return head + " | ".join("%.3g" % kurtosis_at(x, y, at) for at in (10.0, 1.0, 0.1)) + tail
 
 
@@ -274,13 +283,13 @@ def kurtosis_figure(run_dir, out_dir, name, claim, peak, highlight=()):
     magnitudes = sorted({abs(p[0]["phi"]) for p in points}, reverse=True)
     maxwell = None
     print("| r | phi | %s | kurtosis at the end | 1/Gamma at the end | states |" % (
-        "peak kurtosis | at 1/Gamma | at tau" if peak else "kurtosis at 1/Gamma = 10 | 1 | 0.1"))
+        "peak kurtosis | at 1/Gamma | at tau | peak density enhancement (at 1/Gamma)" if peak else "kurtosis at 1/Gamma = 10 | 1 | 0.1"))
     for attrs, comparison in points:
         k = comparison.kurtosis
         if "inverse_gamma" not in k:  # the hard core has no Gamma
             continue
         maxwell = k.attrs.get("maxwell_speed", maxwell)
-        x, y, tau = positive(k["inverse_gamma"], k["speed"], k["tau"])
+        tau, x, y = positive(k["tau"], k["inverse_gamma"], k["speed"])  # from the first sample after tau = 0
         bold = not highlight or any(np.isclose(attrs["restitution"], r) and np.isclose(attrs["phi"], f)
                                     for r, f in highlight)
         ax.plot(x, y, ("-", "--", ":", "-.")[min(magnitudes.index(abs(attrs["phi"])), 3)], lw=1.8 if bold else 0.7,
@@ -288,7 +297,7 @@ def kurtosis_figure(run_dir, out_dir, name, claim, peak, highlight=()):
                 label=label(attrs))
         summary.series("r_%g_phi_%g" % (attrs["restitution"], attrs["phi"]), attrs, comparison,
                        inverse_gamma=x, speed_kurtosis=y, tau=tau)
-        print(kurtosis_row(attrs, x, y, tau, peak))
+        print(kurtosis_row(attrs, x, y, tau, peak, comparison.classification))
     if "kurtosis_collapse" in sweep.sweep:
         collapse = sweep.sweep["kurtosis_collapse"]
         group = summary.file.create_group("kurtosis_collapse")
