@@ -8,7 +8,7 @@ and prints the numbers the figure's section in docs/paper/README.md quotes.
     paper_figures.py kurtosis-attractive RUN OUT         # fig. gammaKurtosisAtt: a sweep folder
     paper_figures.py kurtosis-repulsive RUN OUT          # fig. gammaKurtosisRep: a sweep folder
     paper_figures.py cooling-repulsive RUN3D RUN2D OUT   # fig. cooling2and3d: two compare folders
-    paper_figures.py snapshots RUN OUT --name NAME       # figs. 55, 56, 57: a compare folder
+    paper_figures.py snapshots RUN OUT --name NAME       # figs. 55, 56, 57 (the paper's labels): a compare folder
     paper_figures.py cluster-sizes RUN_LEFT RUN_RIGHT OUT   # fig. CDFatt: two compare folders
 
 Results are read through the freecool package (docs/python.md) only."""
@@ -107,6 +107,20 @@ def transient_frames(tau, states, enhancement):
 
 # ---- reading ----
 
+def fail(message):
+    """Bad input: the message on stderr, exit status 2."""
+    print("paper_figures.py: " + message, file=sys.stderr)
+    sys.exit(2)
+
+
+def load_folder(run_dir):
+    if not os.path.isdir(run_dir):
+        fail("%s: no such run folder" % run_dir)
+    try:
+        return freecool.load(run_dir)
+    except FileNotFoundError as error:
+        fail(str(error))
+
 def provenance(result):
     """The provenance attributes of a result object (run file or sweep.h5)."""
     return {key: result.attrs[key] for key in PROVENANCE if key in result.attrs}
@@ -114,9 +128,9 @@ def provenance(result):
 
 def sweep_points(run_dir):
     """(point attributes, comparison) of each finished point of a sweep folder."""
-    run = freecool.load(run_dir)
+    run = load_folder(run_dir)
     if run.sweep is None:
-        raise SystemExit("%s: no sweep.h5 (expected a `freecool sweep` folder)" % run_dir)
+        fail("%s: no sweep.h5 (expected a `freecool sweep` folder)" % run_dir)
     points = []
     for name in run.sweep.point_names:
         point = run.points[name]
@@ -126,9 +140,9 @@ def sweep_points(run_dir):
 
 
 def load_compare(run_dir):
-    run = freecool.load(run_dir)
+    run = load_folder(run_dir)
     if run.particles is None or run.comparison is None:
-        raise SystemExit("%s: no particles.h5 and comparison.h5 (expected a `freecool compare` folder)" % run_dir)
+        fail("%s: no particles.h5 and comparison.h5 (expected a `freecool compare` folder)" % run_dir)
     return run
 
 
@@ -489,7 +503,7 @@ def cluster_sizes(dir_left, dir_right, out_dir, stages=5):
         phi = abs(run.case["potential"]["phi"])
         classification = run.comparison.classification
         if not np.allclose(np.asarray(classification["tau"]), tau):
-            raise SystemExit("%s: the cluster and classification samples differ" % run_dir)
+            fail("%s: the cluster and classification samples differ" % run_dir)
         first = transient_frames(tau, list(classification["state"]), classification["density_enhancement"])[0]
         chosen = np.unique(np.linspace(max(first, 1), len(tau) - 1, stages).round().astype(int))
         for stage, i in enumerate(chosen):

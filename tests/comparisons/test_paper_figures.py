@@ -111,3 +111,15 @@ def test_kurtosis_at_an_inverse_gamma_follows_time_order_and_interpolates_in_log
     assert figures.kurtosis_at(x, y, 100.0) == 3.0  # the first sample
     assert math.isnan(figures.kurtosis_at(x, y, 1000.0))  # the run starts below it
     assert math.isnan(figures.kurtosis_at(x, y, 0.01))  # and never gets there
+
+
+def test_bad_folders_exit_two_naming_them(tmp_path, capsys):
+    with pytest.raises(SystemExit) as stop:
+        figures.main(["snapshots", str(tmp_path / "absent"), str(tmp_path / "out"), "--name", "x"])
+    assert stop.value.code == 2 and "absent: no such run folder" in capsys.readouterr().err
+    with pytest.raises(SystemExit) as stop:
+        figures.main(["kurtosis-repulsive", str(tmp_path), str(tmp_path / "out")])
+    assert stop.value.code == 2 and "holds no freecool result file" in capsys.readouterr().err
+    with pytest.raises(SystemExit) as stop:
+        figures.main(["cooling-repulsive", str(tmp_path), str(tmp_path / "out")])
+    assert stop.value.code == 2 and "takes 3 folders" in capsys.readouterr().err
