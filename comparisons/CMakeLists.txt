@@ -17,7 +17,7 @@ set_property(SOURCE python_environment.cpp APPEND PROPERTY COMPILE_DEFINITIONS
   FREECOOL_INSTALL_BINDIR="${CMAKE_INSTALL_BINDIR}"
   FREECOOL_INSTALL_PYTHONDIR="${FREECOOL_INSTALL_PYTHONDIR}"
   FREECOOL_INSTALL_REPORTDIR="${FREECOOL_INSTALL_REPORTDIR}")
-install(FILES report/make_report.py report/phase_diagram.py report/report_common.py
+install(FILES report/make_report.py report/phase_diagram.py report/report_common.py report/paper_figures.py
               report/classification_robustness.py report/phase_diagram_table.py
-              report/validation_table.py report/validation_knobs.py report/paper_figures.py
+              report/validation_table.py report/validation_knobs.py
         DESTINATION ${FREECOOL_INSTALL_REPORTDIR})
