@@ -10,9 +10,11 @@ and prints the numbers the figure's section in docs/paper/README.md quotes.
     paper_figures.py cooling-repulsive RUN3D RUN2D OUT   # fig. cooling2and3d: two compare folders
     paper_figures.py snapshots RUN OUT --name NAME       # figs. 55, 56, 57 (the paper's labels): a compare folder
     paper_figures.py cluster-sizes RUN_LEFT RUN_RIGHT OUT   # fig. CDFatt: two compare folders
+    paper_figures.py dense-widths RUN OUT                # fig. denseCoolingW: a sweep over the width
 
 Results are read through the freecool package (docs/python.md) only."""
 import argparse
+import math
 import os
 import sys
 
@@ -84,6 +86,23 @@ def nearest_log(values, target):
     values = np.asarray(values, dtype=float)
     distance = np.where(values > 0, np.abs(np.log(np.where(values > 0, values, 1.0)) - np.log(target)), np.inf)
     return int(np.argmin(distance))
+
+
+def smallest_cooling_exponent(tau, energy, floor, span=0.25, after_tau=0.1):
+    """(smallest -d ln E / d ln(1 + tau) over a span of 10^span in tau, tau at its end) over the
+    samples after after_tau whose E and E(tau / 10^span) both exceed floor: 2 for Haff's law,
+    0 on a plateau, below 0 on a rise; (nan, nan) when no sample qualifies."""
+    tau, energy = positive(tau, energy)
+    best = (math.nan, math.nan)
+    for t, e in zip(tau, energy):
+        earlier_tau = t / 10.0 ** span
+        earlier = interpolate_log(tau, energy, earlier_tau)
+        if t < after_tau or not (e > floor and earlier > floor):
+            continue
+        exponent = -math.log(e / earlier) / math.log((1.0 + t) / (1.0 + earlier_tau))
+        if not (best[0] <= exponent):
+            best = (exponent, t)
+    return best
 
 
 def transient_frames(tau, states, enhancement):
@@ -533,10 +552,55 @@ def cluster_sizes(dir_left, dir_right, out_dir, stages=5):
     save(figure, os.path.join(out_dir, "cluster-sizes.png"))
 
 
+def dense_widths(run_dir, out_dir):
+    """The kinetic energy over its start against tau for each well width of a dense 3D sweep,
+    every seed drawn; the table gives each run's bump (comparison.h5 /energy) and its smallest
+    cooling exponent over a quarter decade while the kinetic energy exceeds N |phi|."""
+    sweep, points = sweep_points(run_dir)
+    points.sort(key=lambda p: (p[0]["width"], p[0].get("seed", 0)))
+    widths = sorted({p[0]["width"] for p in points})
+    summary = Summary(os.path.join(out_dir, "dense-widths.h5"), "denseCoolingW",
+                      "dense 3D (nu = 0.157, r = 0.85, |phi| = 0.1): the kinetic energy decays monotonically for "
+                      "narrow wells and shows a peak from omega_p ~ 2.25, earlier for wider wells")
+    figure, ax = plt.subplots(figsize=(6.5, 4.8))
+    print("| width | seed | bump: found, height (onset tau, peak tau) | smallest cooling exponent "
+          "-d ln E / d ln(1 + tau) (at tau) | states |")
+    for attrs, comparison in points:
+        energy = comparison.energy
+        tau, kinetic = positive(energy["tau"], energy["kinetic_energy"])
+        start = np.asarray(energy["kinetic_energy"], float)[0]
+        colour = plt.cm.viridis(widths.index(attrs["width"]) / max(len(widths) - 1, 1))
+        seed = int(attrs.get("seed", 1))
+        ax.plot(tau, kinetic / start, "-", lw=1, color=colour,
+                label=r"$\omega$ = %g" % attrs["width"] if seed == 1 else None)
+        floor = comparison.attrs["particles"] * abs(attrs["phi"])
+        flat, flat_tau = smallest_cooling_exponent(tau, kinetic, floor)
+        bump = energy.attrs
+        summary.series("width_%g_seed_%d" % (attrs["width"], seed), attrs, comparison, tau=tau,
+                       kinetic_energy=kinetic, potential_energy=np.asarray(energy["potential_energy"], float)[
+                           np.asarray(energy["tau"], float) > 0])
+        print("| %g | %d | %s, %.3g (%.3g, %.3g) | %.2f (%.3g) | %s |" % (
+            attrs["width"], seed, "yes" if bump["bump_found"] else "no", bump["bump_height"],
+            bump["bump_onset_tau"], bump["bump_peak_tau"], flat, flat_tau, attrs.get("state_sequence", "")))
+    for key, value in provenance(sweep.sweep).items():
+        summary.file.attrs[key] = attribute(value)
+    summary.close()
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlim(left=0.1)
+    ax.set_ylim(bottom=1e-5)
+    ax.set_xlabel(r"$\tau$")
+    ax.set_ylabel(r"$E_{\rm kin}/E_{\rm kin}(0)$")
+    ax.set_title(r"3D, $\nu$ = 0.157, r = 0.85, well $|\phi|$ = 0.1", fontsize=10)
+    ax.legend(fontsize=8, loc="lower left")
+    save(figure, os.path.join(out_dir, "dense-widths.png"))
+
+
 def parse_arguments(arguments):
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("figure", choices=("cooling-attractive", "kurtosis-attractive", "kurtosis-repulsive",
-                                           "cooling-repulsive", "snapshots", "cluster-sizes"))
+                                           "cooling-repulsive", "snapshots", "cluster-sizes",
+                                           "dense-widths"))
     parser.add_argument("folders", nargs="+", help="the run folder(s), then the output folder")
     parser.add_argument("--name", help="snapshots: the figure's file name (without .png)")
     parser.add_argument("--claim", help="snapshots: the paper's claim, stored in the .h5 (default: the "
@@ -569,6 +633,8 @@ def main(arguments):
         cooling_repulsive(runs[0], runs[1], out_dir)
     elif args.figure == "snapshots":
         snapshots(runs[0], out_dir, args.name, args.claim if args.claim is not None else SNAPSHOT_CLAIMS.get(args.name, ""))
+    elif args.figure == "dense-widths":
+        dense_widths(runs[0], out_dir)
     else:
         cluster_sizes(runs[0], runs[1], out_dir)
     return 0

@@ -123,3 +123,17 @@ def test_bad_folders_exit_two_naming_them(tmp_path, capsys):
     with pytest.raises(SystemExit) as stop:
         figures.main(["cooling-repulsive", str(tmp_path), str(tmp_path / "out")])
     assert stop.value.code == 2 and "takes 3 folders" in capsys.readouterr().err
+
+
+def test_cooling_exponent_of_haff_a_plateau_and_a_rise():
+    tau = np.logspace(-1, 2, 49)  # 16 samples per decade: a quarter decade is 4 samples
+    haff = 1e4 / (1.0 + tau) ** 2
+    exponent, at = figures.smallest_cooling_exponent(tau, haff, floor=1.0)
+    assert exponent == pytest.approx(2.0, rel=1e-9)
+    flat = np.where(tau >= 1, 1e4 / 4.0, haff)  # constant from tau = 1 on
+    exponent, at = figures.smallest_cooling_exponent(tau, flat, floor=1.0)
+    assert exponent == pytest.approx(0.0, abs=1e-12) and at >= 10 ** 0.25
+    rise = np.where(tau >= 1, 1e4 / 4.0 * tau, haff)
+    assert figures.smallest_cooling_exponent(tau, rise, floor=1.0)[0] < 0.0
+    # Below the floor nothing qualifies.
+    assert all(math.isnan(x) for x in figures.smallest_cooling_exponent(tau, haff, floor=1e5))
