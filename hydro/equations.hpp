@@ -101,9 +101,10 @@ class GranularGas {
   }
 
   // True if (n, T) is a state the constitutive relations accept.
+  // (Without short-circuits, so that a row of faces vectorises.)
   bool admissible(double n, double T) const {
-    return std::isfinite(n) && std::isfinite(T) && n > 0.0 && T > 0.0 &&
-           n * particle_volume_ < packing_fraction_limit;
+    return std::isfinite(n) & std::isfinite(T) & (n > 0.0) & (T > 0.0) &
+           (n * particle_volume_ < packing_fraction_limit);
   }
 
   // Equation of state: p = n T p*(nu) (physics.md 5) and the adiabatic sound speed of a gas
@@ -175,10 +176,16 @@ class GranularGas {
   // (Harten-Lax-van Leer with Davis wave-speed bounds, or Rusanov's local Lax-Friedrichs).
   void riemann_flux(int a, RiemannSolver solver, double nL, const double* uL, double TL,
                     double nR, const double* uR, double TR, double* flux) const {
+    const auto along = [&]<int D>() {
+      if (solver == RiemannSolver::hll)
+        riemann_flux_of<D, RiemannSolver::hll>(a, nL, uL, TL, nR, uR, TR, flux);
+      else
+        riemann_flux_of<D, RiemannSolver::rusanov>(a, nL, uL, TL, nR, uR, TR, flux);
+    };
     if (dimension_ == 2)
-      riemann_flux_of<2>(a, solver, nL, uL, TL, nR, uR, TR, flux);
+      along.template operator()<2>();
     else
-      riemann_flux_of<3>(a, solver, nL, uL, TL, nR, uR, TR, flux);
+      along.template operator()<3>();
   }
 
   void conserved(double n, const double* u, double T, double* U) const {
@@ -209,31 +216,45 @@ class GranularGas {
   // (with the parabolic part).
   double pressure_work(const CellState& cell,
                        const double grad_u[max_dimension][max_dimension]) const {
-    double divergence = 0.0;
-    for (int c = 0; c < dimension_; ++c) divergence += grad_u[c][c];
-    return -cell.p * divergence;
+    return dimension_ == 2 ? pressure_work_of<2>(cell.p, grad_u)
+                           : pressure_work_of<3>(cell.p, grad_u);
   }
   double viscous_heating(const CellState& cell,
                          const double grad_u[max_dimension][max_dimension]) const {
-    double divergence = 0.0, heating = 0.0;
-    for (int a = 0; a < dimension_; ++a) {
-      divergence += grad_u[a][a];
-      for (int b = 0; b < dimension_; ++b)
-        heating += (grad_u[a][b] + grad_u[b][a]) * grad_u[a][b];
-    }
-    return cell.eta * (heating - 2.0 / dimension_ * divergence * divergence) +
-           cell.gamma_b * divergence * divergence;
+    return dimension_ == 2 ? viscous_heating_of<2>(cell.eta, cell.gamma_b, grad_u)
+                           : viscous_heating_of<3>(cell.eta, cell.gamma_b, grad_u);
   }
 
- private:
-  // The members above for a dimension known at compile time, so the loops over components
-  // unroll in the face loop.
+  // The members above for a dimension (and Riemann solver) known at compile time, so that the
+  // loops over components unroll and a row of faces or cells vectorises (face_kernel.hpp).
+  template <int D>
+  static double pressure_work_of(double p, const double grad_u[max_dimension][max_dimension]) {
+    double divergence = 0.0;
+    #pragma GCC unroll 8
+    for (int c = 0; c < D; ++c) divergence += grad_u[c][c];
+    return -p * divergence;
+  }
+  template <int D>
+  static double viscous_heating_of(double eta, double gamma_b,
+                                   const double grad_u[max_dimension][max_dimension]) {
+    double divergence = 0.0, heating = 0.0;
+#pragma GCC unroll 8
+    for (int a = 0; a < D; ++a) {
+      divergence += grad_u[a][a];
+      #pragma GCC unroll 8
+      for (int b = 0; b < D; ++b) heating += (grad_u[a][b] + grad_u[b][a]) * grad_u[a][b];
+    }
+    return eta * (heating - 2.0 / D * divergence * divergence) + gamma_b * divergence * divergence;
+  }
+
   template <int D>
   static void euler_flux_of(int a, double n, const double* u, double T, double p, double* flux) {
     double u2 = 0.0;
+    #pragma GCC unroll 8
     for (int j = 0; j < D; ++j) u2 += u[j] * u[j];
     const double energy = 0.5 * n * u2 + 0.5 * D * n * T;
     flux[0] = n * u[a];
+    #pragma GCC unroll 8
     for (int j = 0; j < D; ++j) flux[1 + j] = n * u[a] * u[j] + (j == a ? p : 0.0);
     flux[D + 1] = (energy + p) * u[a];
     flux[D + 2] = 0.5 * D * n * T * u[a];  // e u; -p div u is a cell source
@@ -243,6 +264,7 @@ class GranularGas {
   static void conserved_of(double n, const double* u, double T, double* U) {
     double u2 = 0.0;
     U[0] = n;
+    #pragma GCC unroll 8
     for (int j = 0; j < D; ++j) {
       U[1 + j] = n * u[j];
       u2 += u[j] * u[j];
@@ -251,9 +273,11 @@ class GranularGas {
     U[D + 2] = 0.5 * D * n * T;
   }
 
-  template <int D>
-  void riemann_flux_of(int a, RiemannSolver solver, double nL, const double* uL, double TL,
-                       double nR, const double* uR, double TR, double* flux) const {
+  // Branch-free (the HLL flux picks FL, FR or the star flux by the signs of the wave
+  // speeds), so that a row of faces vectorises.
+  template <int D, RiemannSolver solver>
+  void riemann_flux_of(int a, double nL, const double* uL, double TL, double nR,
+                       const double* uR, double TR, double* flux) const {
     constexpr int dof = dof_count(D);
     double pL, cL, pR, cR;
     equation_of_state(nL, TL, pL, cL);
@@ -263,21 +287,20 @@ class GranularGas {
     euler_flux_of<D>(a, nR, uR, TR, pR, FR);
     conserved_of<D>(nL, uL, TL, UL);
     conserved_of<D>(nR, uR, TR, UR);
-    if (solver == RiemannSolver::rusanov) {
+    if constexpr (solver == RiemannSolver::rusanov) {
       const double s = std::max(std::abs(uL[a]) + cL, std::abs(uR[a]) + cR);
+      #pragma GCC unroll 8
       for (int v = 0; v < dof; ++v) flux[v] = 0.5 * (FL[v] + FR[v]) - 0.5 * s * (UR[v] - UL[v]);
-      return;
-    }
-    const double sL = std::min(uL[a] - cL, uR[a] - cR);
-    const double sR = std::max(uL[a] + cL, uR[a] + cR);
-    if (sL >= 0.0) {
-      for (int v = 0; v < dof; ++v) flux[v] = FL[v];
-    } else if (sR <= 0.0) {
-      for (int v = 0; v < dof; ++v) flux[v] = FR[v];
     } else {
+      // sR - sL >= cL + cR > 0: the star flux is finite even where it is not taken.
+      const double sL = std::min(uL[a] - cL, uR[a] - cR);
+      const double sR = std::max(uL[a] + cL, uR[a] + cR);
       const double inverse = 1.0 / (sR - sL);
-      for (int v = 0; v < dof; ++v)
-        flux[v] = (sR * FL[v] - sL * FR[v] + sL * sR * (UR[v] - UL[v])) * inverse;
+      #pragma GCC unroll 8
+      for (int v = 0; v < dof; ++v) {
+        const double star = (sR * FL[v] - sL * FR[v] + sL * sR * (UR[v] - UL[v])) * inverse;
+        flux[v] = sL >= 0.0 ? FL[v] : (sR <= 0.0 ? FR[v] : star);
+      }
     }
   }
 
@@ -286,8 +309,10 @@ class GranularGas {
                                       double dT, double dn, const double* u, double eta,
                                       double gamma_b, double kappa, double mu_q, double* flux) {
     double divergence = 0.0;
+    #pragma GCC unroll 8
     for (int c = 0; c < D; ++c) divergence += grad_u[c][c];
     double work = 0.0;
+    #pragma GCC unroll 8
     for (int j = 0; j < D; ++j) {
       double stress = eta * (grad_u[a][j] + grad_u[j][a]);
       if (j == a) stress += (gamma_b - 2.0 / D * eta) * divergence;
@@ -298,6 +323,7 @@ class GranularGas {
     flux[D + 2] += -kappa * dT - mu_q * dn;
   }
 
+ private:
   int dimension_;
   double phi_;
   transport::GasTransport transport_;

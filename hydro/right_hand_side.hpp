@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "hydro/equations.hpp"
+#include "hydro/face_kernel.hpp"
 #include "hydro/grid.hpp"
 
 namespace freecool::hydro {
@@ -51,28 +52,37 @@ class RightHandSide {
   std::int64_t evaluations() const { return evaluations_; }
 
  private:
+  // The cell fields of every ghosted cell, one array each (face_kernel.hpp's CellColumns).
+  enum class Column { n, u0, u1, u2, T, p, eta, gamma_b, kappa, mu_q, sink, count };
+  double* column(Column q) { return &columns_[std::size_t(q) * grid_.ghosted_count()]; }
+  const double* column(Column q) const {
+    return &columns_[std::size_t(q) * grid_.ghosted_count()];
+  }
+  // The owned cells' dU/dt, one array per dof, while it is summed.
+  double* rate(int v) { return &rates_[std::size_t(v) * grid_.owned_count()]; }
+
   // Primitive states and coefficients of every ghosted cell from the local vector.
   void fill_cell_states();
-  // The flux along a through the face between ghosted cells L and R (= L + stride along a).
-  void face_flux(int a, std::size_t L, std::size_t R, double inverse_h, Terms terms,
-                 double* flux) const;
-  // The Euler (Riemann) flux of the limited face states.
-  void euler_flux(int a, std::size_t L, std::size_t R, double* flux) const;
-  // Adds the viscous and heat flux of central face gradients.
-  void add_dissipative_flux(int a, std::size_t L, std::size_t R, double inverse_h,
-                            double* flux) const;
-  // Adds the divergence of the fluxes along a to the owned cells of f.
-  void add_flux_divergence(int a, Terms terms, PetscScalar* f) const;
-  // Adds the cell sources of the terms to every owned cell of f: the sink I (in E and e), the
+  // Adds the divergence of the fluxes along a to the rates of the owned cells.
+  void add_flux_divergence(int a, Terms terms);
+  // The fluxes of the terms through a row of faces (into row_.flux).
+  void row_fluxes(int a, std::size_t first, int count, Terms terms);
+  // Adds the cell sources of the terms to every owned cell: the sink I (in E and e), the
   // pressure work and the viscous heating (in e).
-  void add_cell_sources(Terms terms, PetscScalar* f) const;
+  template <int D>
+  void add_cell_sources(Terms terms);
 
   const Grid& grid_;
   const GranularGas& gas_;
   FluxScheme scheme_;
   Vec U_local_ = nullptr;
-  std::vector<CellState> cells_;  // ghosted primitive states
-  std::vector<double> primitives_;  // the same (n, u_1..u_D, T), packed for the reconstruction
+  CellColumns cells_;
+  std::vector<double> columns_;  // Column::count x ghosted cells
+  std::vector<double> rates_;    // dof x owned cells
+  std::vector<double> row_flux_;  // max_dof x faces of a row
+  FaceRow row_;
+  EulerRowKernel euler_[max_dimension] = {};
+  DissipativeRowKernel dissipative_[max_dimension] = {};
   bool domain_error_ = false;
   Terms ts_terms_ = Terms::all;
   std::int64_t evaluations_ = 0;
