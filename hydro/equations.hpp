@@ -115,19 +115,39 @@ class GranularGas {
     transport_.pressure_and_sound_speed(nu, T, transport_.contact(nu), p, c);
   }
 
+  // What a cell holds besides (n, u, T), from n and T (assumed admissible); the sink without
+  // its factor psi (fill() multiplies it last).
+  struct Coefficients {
+    double p = 0.0, c = 0.0, eta = 0.0, gamma_b = 0.0, kappa = 0.0, mu_q = 0.0;
+    double sink_without_psi = 0.0;  // (D/2) n zeta T
+  };
+  Coefficients coefficients(double n, double T) const {
+    const double nu = n * particle_volume_;
+    const auto contact = transport_.contact(nu);
+    const auto coefficients = transport_.coefficients(nu, T, contact);
+    Coefficients k;
+    transport_.pressure_and_sound_speed(nu, T, contact, k.p, k.c);
+    k.eta = coefficients.shear_viscosity;
+    k.gamma_b = coefficients.bulk_viscosity;
+    k.kappa = coefficients.heat_conductivity;
+    k.mu_q = coefficients.density_heat_coefficient;
+    k.sink_without_psi = 0.5 * dimension_ * n * coefficients.cooling_rate * T;
+    return k;
+  }
+  // physics.md 5: I = (D/2) n zeta T psi(|phi|/T); psi modifies only the sink.
+  bool has_potential() const { return phi_ != 0.0; }
+  double psi(double T) const { return phi_ == 0.0 ? 1.0 : kinetic::psi(phi_, T); }
+
   // Fills every field of `cell` from (n, u, T) (assumed admissible).
   void fill(CellState& cell) const {
-    const double nu = cell.n * particle_volume_;
-    const auto contact = transport_.contact(nu);
-    const auto coefficients = transport_.coefficients(nu, cell.T, contact);
-    transport_.pressure_and_sound_speed(nu, cell.T, contact, cell.p, cell.c);
-    cell.eta = coefficients.shear_viscosity;
-    cell.gamma_b = coefficients.bulk_viscosity;
-    cell.kappa = coefficients.heat_conductivity;
-    cell.mu_q = coefficients.density_heat_coefficient;
-    // physics.md 5: I = (D/2) n zeta T psi(|phi|/T); psi modifies only the sink.
-    const double psi = phi_ == 0.0 ? 1.0 : kinetic::psi(phi_, cell.T);
-    cell.sink = 0.5 * dimension_ * cell.n * coefficients.cooling_rate * cell.T * psi;
+    const Coefficients k = coefficients(cell.n, cell.T);
+    cell.p = k.p;
+    cell.c = k.c;
+    cell.eta = k.eta;
+    cell.gamma_b = k.gamma_b;
+    cell.kappa = k.kappa;
+    cell.mu_q = k.mu_q;
+    cell.sink = k.sink_without_psi * psi(cell.T);
     const double inverse_n = 1.0 / cell.n;
     cell.diffusivity = std::max((2.0 * cell.eta + cell.gamma_b) * inverse_n,
                                 2.0 / dimension_ * cell.kappa * inverse_n);
@@ -135,23 +155,31 @@ class GranularGas {
 
   // Primitive (n, u, T) from conserved U; returns false if the state is not admissible.
   bool primitive(const double* U, CellState& cell) const {
+    return dimension_ == 2 ? primitive_of<2>(U, cell) : primitive_of<3>(U, cell);
+  }
+  template <int D>
+  bool primitive_of(const double* U, CellState& cell) const {
     cell.n = U[0];
     const double inverse_n = 1.0 / U[0];
     double kinetic = 0.0;
-    for (int a = 0; a < dimension_; ++a) {
+#pragma GCC unroll 8
+    for (int a = 0; a < D; ++a) {
       cell.u[a] = U[0] != 0.0 ? U[1 + a] * inverse_n : 0.0;
       kinetic += 0.5 * U[1 + a] * cell.u[a];
     }
-    cell.T = internal_energy(U, kinetic) * (2.0 / dimension_) * inverse_n;
+    cell.T = internal_energy_of<D>(U, kinetic) * (2.0 / D) * inverse_n;
     return admissible(cell.n, cell.T);
   }
 
   // The internal energy density of U whose flow energy is `kinetic` (see the file comment).
   double internal_energy(const double* U, double kinetic) const {
-    const double E = U[energy_index()];
+    return dimension_ == 2 ? internal_energy_of<2>(U, kinetic) : internal_energy_of<3>(U, kinetic);
+  }
+  template <int D>
+  double internal_energy_of(const double* U, double kinetic) const {
+    const double E = U[D + 1], e = U[D + 2];
     const double from_total = E - kinetic;
-    return !dual_energy_ || from_total > dual_energy_switch * E ? from_total
-                                                                : U[internal_energy_index()];
+    return !dual_energy_ | (from_total > dual_energy_switch * E) ? from_total : e;
   }
 
   // After a step: e = E - n|u|^2/2 wherever that difference is resolved, so that e follows the

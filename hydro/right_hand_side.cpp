@@ -25,6 +25,7 @@ FluxScheme flux_scheme_from_options() {
 RightHandSide::RightHandSide(const Grid& grid, const GranularGas& gas, FluxScheme scheme)
     : grid_(grid), gas_(gas), scheme_(scheme),
       columns_(std::size_t(Column::count) * grid.ghosted_count()),
+      conserved_(std::size_t(grid.dof()) * grid.ghosted_count()),
       rates_(std::size_t(grid.dof()) * grid.owned_count()),
       row_flux_(std::size_t(max_dof) * (grid.owned_size()[0] + 1)) {
   check(DMCreateLocalVector(grid_.dm(), &U_local_), "DMCreateLocalVector");
@@ -79,27 +80,21 @@ void RightHandSide::evaluate(Vec U, Vec F, Terms terms) {
   fill_cell_states();
   std::fill(rates_.begin(), rates_.end(), 0.0);
   for (int a = 0; a < grid_.dimension(); ++a) add_flux_divergence(a, terms);
-  if (grid_.dimension() == 2)
-    add_cell_sources<2>(terms);
-  else
-    add_cell_sources<3>(terms);
-  // The owned rates into F, dof fastest.
   PetscScalar* f;
   check(VecGetArray(F, &f), "VecGetArray");
-  const int dof = grid_.dof();
-  const std::size_t owned = grid_.owned_count();
-  for (int v = 0; v < dof; ++v) {
-    const double* r = rate(v);
-    for (std::size_t c = 0; c < owned; ++c) f[c * dof + v] = r[c];
-  }
+  if (grid_.dimension() == 2)
+    add_cell_sources<2>(terms, f);
+  else
+    add_cell_sources<3>(terms, f);
   check(VecRestoreArray(F, &f), "VecRestoreArray");
 }
 
 template <int D>
-void RightHandSide::add_cell_sources(Terms terms) {
+void RightHandSide::add_cell_sources(Terms terms, PetscScalar* f) {
   // The sink of physics.md 5, I = (D/2) n zeta T psi(|phi|/T), in E and e; the pressure work
-  // and the viscous heating in e (equations.hpp), from central cell gradients.
-  const int E = gas_.energy_index(), e = gas_.internal_energy_index();
+  // and the viscous heating in e (equations.hpp), from central cell gradients. Each owned
+  // cell's rates then go to f, dof fastest.
+  constexpr int dof = dof_count(D), E = D + 1, e = D + 2;
   const auto stride = grid_.ghost_stride();
   const int* xs = grid_.owned_begin();
   const int* xm = grid_.owned_size();
@@ -111,65 +106,125 @@ void RightHandSide::add_cell_sources(Terms terms) {
   const double* sink = column(Column::sink);
   double* rate_E = rate(E);
   double* rate_e = rate(e);
+  const bool hyperbolic = terms != Terms::parabolic, parabolic = terms != Terms::hyperbolic;
+  std::ptrdiff_t s[max_dimension];
+  for (int b = 0; b < D; ++b) s[b] = stride[b];
   for (int k = xs[2]; k < xs[2] + xm[2]; ++k)
     for (int j = xs[1]; j < xs[1] + xm[1]; ++j) {
-      const std::size_t g0 = grid_.ghost_index(xs[0], j, k), o0 = grid_.owned_index(xs[0], j, k);
+      const std::ptrdiff_t g0 = grid_.ghost_index(xs[0], j, k);
+      const std::ptrdiff_t o0 = grid_.owned_index(xs[0], j, k);
 #pragma GCC ivdep
       for (int i = 0; i < xm[0]; ++i) {
-        const std::size_t g = g0 + i, o = o0 + i;
+        const std::ptrdiff_t g = g0 + i, o = o0 + i;
         double grad_u[max_dimension][max_dimension] = {};
+#pragma GCC unroll 8
         for (int b = 0; b < D; ++b)
-          for (int c = 0; c < D; ++c)
-            grad_u[b][c] = (u[c][g + stride[b]] - u[c][g - stride[b]]) * scale[b];
-        if (terms != Terms::parabolic) {
-          rate_E[o] -= sink[g];
-          rate_e[o] += GranularGas::pressure_work_of<D>(pressure[g], grad_u) - sink[g];
-        }
-        if (terms != Terms::hyperbolic)
-          rate_e[o] += GranularGas::viscous_heating_of<D>(cells_.eta[g], cells_.gamma_b[g], grad_u);
+#pragma GCC unroll 8
+          for (int c = 0; c < D; ++c) grad_u[b][c] = (u[c][g + s[b]] - u[c][g - s[b]]) * scale[b];
+        // Both parts computed, the terms' selected (no branch in the loop).
+        const double work = GranularGas::pressure_work_of<D>(pressure[g], grad_u) - sink[g];
+        const double heating =
+            GranularGas::viscous_heating_of<D>(cells_.eta[g], cells_.gamma_b[g], grad_u);
+        rate_E[o] = hyperbolic ? rate_E[o] - sink[g] : rate_E[o];
+        const double with_work = hyperbolic ? rate_e[o] + work : rate_e[o];
+        rate_e[o] = parabolic ? with_work + heating : with_work;
       }
     }
+  // The owned rates into f, dof fastest.
+  const std::size_t owned = grid_.owned_count();
+  for (std::size_t c = 0; c < owned; ++c)
+#pragma GCC unroll 8
+    for (int v = 0; v < dof; ++v) f[c * dof + v] = rates_[v * owned + c];
 }
 
 void RightHandSide::fill_cell_states() {
   const PetscScalar* local;
   check(VecGetArrayRead(U_local_, &local), "VecGetArrayRead");
+  const bool inadmissible =
+      grid_.dimension() == 2 ? fill_cell_states_of<2>(local) : fill_cell_states_of<3>(local);
+  check(VecRestoreArrayRead(U_local_, &local), "VecRestoreArrayRead");
+  // A cell that is no admissible state (in a stage, or a ghost): the step is retried.
+  if (inadmissible) domain_error_ = true;
+  if (gas_.has_potential()) {
+    // psi(|phi|/T) last, as GranularGas::fill multiplies it (a loop of its own: exp does not
+    // vectorise).
+    double* sink = column(Column::sink);
+    const double* T = cells_.T;
+    for (std::size_t c = 0; c < grid_.ghosted_count(); ++c) sink[c] *= gas_.psi(T[c]);
+  }
+}
+
+template <int D>
+bool RightHandSide::fill_cell_states_of(const PetscScalar* local) {
+  constexpr int dof = dof_count(D);
+  const std::size_t count = grid_.ghosted_count();
+  // The conserved dofs one array each first: the loops below then read every quantity
+  // contiguously (a stride of D + 3 does not vectorise).
+  for (int v = 0; v < dof; ++v) {
+    double* target = &conserved_[v * count];
+    for (std::size_t c = 0; c < count; ++c) target[c] = local[c * dof + v];
+  }
+  const double* conserved = conserved_.data();
+  double* n = column(Column::n);
+  double* u = column(Column::u0);  // u_a of cell c at u[a * count + c]
+  double* T = column(Column::T);
+  int inadmissible = 0;
+#pragma GCC ivdep
+  for (std::size_t c = 0; c < count; ++c) {
+    double U[dof];
+#pragma GCC unroll 8
+    for (int v = 0; v < dof; ++v) U[v] = conserved[v * count + c];
+    CellState cell;
+    inadmissible |= int(!gas_.primitive_of<D>(U, cell));
+    n[c] = cell.n;
+#pragma GCC unroll 8
+    for (int a = 0; a < D; ++a) u[a * count + c] = cell.u[a];
+    T[c] = cell.T;
+  }
+  if (inadmissible) replace_inadmissible_cells();
+  // The coefficients of Enskog's model are inline and vectorise where the loop is small
+  // enough for the compiler to move the test of the model out of it: two loops, each with a
+  // copy of the gas of its own (which no store in the loop can alias).
+  const GranularGas gas = gas_;
+  double* p = column(Column::p);
+  double* eta = column(Column::eta);
+  double* gamma_b = column(Column::gamma_b);
+#pragma GCC ivdep
+  for (std::size_t c = 0; c < count; ++c) {
+    const GranularGas::Coefficients k = gas.coefficients(n[c], T[c]);
+    p[c] = k.p;
+    eta[c] = k.eta;
+    gamma_b[c] = k.gamma_b;
+  }
+  double* kappa = column(Column::kappa);
+  double* mu_q = column(Column::mu_q);
+  double* sink = column(Column::sink);
+#pragma GCC ivdep
+  for (std::size_t c = 0; c < count; ++c) {
+    const GranularGas::Coefficients k = gas.coefficients(n[c], T[c]);
+    kappa[c] = k.kappa;
+    mu_q[c] = k.mu_q;
+    sink[c] = k.sink_without_psi;
+  }
+  return inadmissible != 0;
+}
+
+void RightHandSide::replace_inadmissible_cells() {
+  // An inadmissible stage (the step is retried): such a cell continues with a harmless state,
+  // so that nothing below produces NaN or throws.
   const double V = gas_.particle_volume();
-  const int dof = grid_.dof(), dimension = grid_.dimension();
   const std::size_t count = grid_.ghosted_count();
   double* n = column(Column::n);
   double* u = column(Column::u0);
   double* T = column(Column::T);
-  double* p = column(Column::p);
-  double* eta = column(Column::eta);
-  double* gamma_b = column(Column::gamma_b);
-  double* kappa = column(Column::kappa);
-  double* mu_q = column(Column::mu_q);
-  double* sink = column(Column::sink);
   for (std::size_t c = 0; c < count; ++c) {
-    CellState cell;
-    if (!gas_.primitive(&local[c * dof], cell)) {
-      // An inadmissible stage: flag it (the step is retried) and continue with a harmless
-      // state so that nothing below produces NaN or throws.
-      domain_error_ = true;
-      if (!(cell.n > 0.0) || !std::isfinite(cell.n)) cell.n = 1e-6;
-      cell.n = std::min(cell.n, 0.99 * packing_fraction_limit / V);
-      if (!(cell.T > 0.0) || !std::isfinite(cell.T)) cell.T = 1e-12;
-      for (int a = 0; a < dimension; ++a)
-        if (!std::isfinite(cell.u[a])) cell.u[a] = 0.0;
-    }
-    gas_.fill(cell);
-    n[c] = cell.n;
-    for (int a = 0; a < dimension; ++a) u[a * count + c] = cell.u[a];
-    T[c] = cell.T;
-    p[c] = cell.p;
-    eta[c] = cell.eta;
-    gamma_b[c] = cell.gamma_b;
-    kappa[c] = cell.kappa;
-    mu_q[c] = cell.mu_q;
-    sink[c] = cell.sink;
+    if (gas_.admissible(n[c], T[c])) continue;
+    if (!(n[c] > 0.0) || !std::isfinite(n[c])) n[c] = 1e-6;
+    n[c] = std::min(n[c], 0.99 * packing_fraction_limit / V);
+    if (!(T[c] > 0.0) || !std::isfinite(T[c])) T[c] = 1e-12;
+    for (int a = 0; a < grid_.dimension(); ++a)
+      if (!std::isfinite(u[a * count + c])) u[a * count + c] = 0.0;
   }
-  check(VecRestoreArrayRead(U_local_, &local), "VecRestoreArrayRead");
 }
 
 void RightHandSide::row_fluxes(int a, std::size_t first, int count, Terms terms) {

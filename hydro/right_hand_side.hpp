@@ -63,14 +63,19 @@ class RightHandSide {
 
   // Primitive states and coefficients of every ghosted cell from the local vector.
   void fill_cell_states();
+  // The same but psi, for a dimension known at compile time; true if a cell was inadmissible.
+  template <int D>
+  [[gnu::flatten]] bool fill_cell_states_of(const PetscScalar* local);
+  // Harmless states in the cells whose (n, T) are not admissible.
+  void replace_inadmissible_cells();
   // Adds the divergence of the fluxes along a to the rates of the owned cells.
   void add_flux_divergence(int a, Terms terms);
   // The fluxes of the terms through a row of faces (into row_.flux).
   void row_fluxes(int a, std::size_t first, int count, Terms terms);
   // Adds the cell sources of the terms to every owned cell: the sink I (in E and e), the
-  // pressure work and the viscous heating (in e).
+  // pressure work and the viscous heating (in e); writes the rates to f.
   template <int D>
-  void add_cell_sources(Terms terms);
+  void add_cell_sources(Terms terms, PetscScalar* f);
 
   const Grid& grid_;
   const GranularGas& gas_;
@@ -78,6 +83,7 @@ class RightHandSide {
   Vec U_local_ = nullptr;
   CellColumns cells_;
   std::vector<double> columns_;  // Column::count x ghosted cells
+  std::vector<double> conserved_;  // dof x ghosted cells
   std::vector<double> rates_;    // dof x owned cells
   std::vector<double> row_flux_;  // max_dof x faces of a row
   FaceRow row_;
