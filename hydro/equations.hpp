@@ -101,9 +101,10 @@ class GranularGas {
   }
 
   // True if (n, T) is a state the constitutive relations accept.
+  // (Without short-circuits, so that a row of faces vectorises.)
   bool admissible(double n, double T) const {
-    return std::isfinite(n) && std::isfinite(T) && n > 0.0 && T > 0.0 &&
-           n * particle_volume_ < packing_fraction_limit;
+    return std::isfinite(n) & std::isfinite(T) & (n > 0.0) & (T > 0.0) &
+           (n * particle_volume_ < packing_fraction_limit);
   }
 
   // Equation of state: p = n T p*(nu) (physics.md 5) and the adiabatic sound speed of a gas
@@ -114,19 +115,39 @@ class GranularGas {
     transport_.pressure_and_sound_speed(nu, T, transport_.contact(nu), p, c);
   }
 
+  // What a cell holds besides (n, u, T), from n and T (assumed admissible); the sink without
+  // its factor psi (fill() multiplies it last).
+  struct Coefficients {
+    double p = 0.0, c = 0.0, eta = 0.0, gamma_b = 0.0, kappa = 0.0, mu_q = 0.0;
+    double sink_without_psi = 0.0;  // (D/2) n zeta T
+  };
+  Coefficients coefficients(double n, double T) const {
+    const double nu = n * particle_volume_;
+    const auto contact = transport_.contact(nu);
+    const auto coefficients = transport_.coefficients(nu, T, contact);
+    Coefficients k;
+    transport_.pressure_and_sound_speed(nu, T, contact, k.p, k.c);
+    k.eta = coefficients.shear_viscosity;
+    k.gamma_b = coefficients.bulk_viscosity;
+    k.kappa = coefficients.heat_conductivity;
+    k.mu_q = coefficients.density_heat_coefficient;
+    k.sink_without_psi = 0.5 * dimension_ * n * coefficients.cooling_rate * T;
+    return k;
+  }
+  // physics.md 5: I = (D/2) n zeta T psi(|phi|/T); psi modifies only the sink.
+  bool has_potential() const { return phi_ != 0.0; }
+  double psi(double T) const { return phi_ == 0.0 ? 1.0 : kinetic::psi(phi_, T); }
+
   // Fills every field of `cell` from (n, u, T) (assumed admissible).
   void fill(CellState& cell) const {
-    const double nu = cell.n * particle_volume_;
-    const auto contact = transport_.contact(nu);
-    const auto coefficients = transport_.coefficients(nu, cell.T, contact);
-    transport_.pressure_and_sound_speed(nu, cell.T, contact, cell.p, cell.c);
-    cell.eta = coefficients.shear_viscosity;
-    cell.gamma_b = coefficients.bulk_viscosity;
-    cell.kappa = coefficients.heat_conductivity;
-    cell.mu_q = coefficients.density_heat_coefficient;
-    // physics.md 5: I = (D/2) n zeta T psi(|phi|/T); psi modifies only the sink.
-    const double psi = phi_ == 0.0 ? 1.0 : kinetic::psi(phi_, cell.T);
-    cell.sink = 0.5 * dimension_ * cell.n * coefficients.cooling_rate * cell.T * psi;
+    const Coefficients k = coefficients(cell.n, cell.T);
+    cell.p = k.p;
+    cell.c = k.c;
+    cell.eta = k.eta;
+    cell.gamma_b = k.gamma_b;
+    cell.kappa = k.kappa;
+    cell.mu_q = k.mu_q;
+    cell.sink = k.sink_without_psi * psi(cell.T);
     const double inverse_n = 1.0 / cell.n;
     cell.diffusivity = std::max((2.0 * cell.eta + cell.gamma_b) * inverse_n,
                                 2.0 / dimension_ * cell.kappa * inverse_n);
@@ -134,23 +155,31 @@ class GranularGas {
 
   // Primitive (n, u, T) from conserved U; returns false if the state is not admissible.
   bool primitive(const double* U, CellState& cell) const {
+    return dimension_ == 2 ? primitive_of<2>(U, cell) : primitive_of<3>(U, cell);
+  }
+  template <int D>
+  bool primitive_of(const double* U, CellState& cell) const {
     cell.n = U[0];
     const double inverse_n = 1.0 / U[0];
     double kinetic = 0.0;
-    for (int a = 0; a < dimension_; ++a) {
+#pragma GCC unroll 8
+    for (int a = 0; a < D; ++a) {
       cell.u[a] = U[0] != 0.0 ? U[1 + a] * inverse_n : 0.0;
       kinetic += 0.5 * U[1 + a] * cell.u[a];
     }
-    cell.T = internal_energy(U, kinetic) * (2.0 / dimension_) * inverse_n;
+    cell.T = internal_energy_of<D>(U, kinetic) * (2.0 / D) * inverse_n;
     return admissible(cell.n, cell.T);
   }
 
   // The internal energy density of U whose flow energy is `kinetic` (see the file comment).
   double internal_energy(const double* U, double kinetic) const {
-    const double E = U[energy_index()];
+    return dimension_ == 2 ? internal_energy_of<2>(U, kinetic) : internal_energy_of<3>(U, kinetic);
+  }
+  template <int D>
+  double internal_energy_of(const double* U, double kinetic) const {
+    const double E = U[D + 1], e = U[D + 2];
     const double from_total = E - kinetic;
-    return !dual_energy_ || from_total > dual_energy_switch * E ? from_total
-                                                                : U[internal_energy_index()];
+    return !dual_energy_ | (from_total > dual_energy_switch * E) ? from_total : e;
   }
 
   // After a step: e = E - n|u|^2/2 wherever that difference is resolved, so that e follows the
@@ -175,10 +204,16 @@ class GranularGas {
   // (Harten-Lax-van Leer with Davis wave-speed bounds, or Rusanov's local Lax-Friedrichs).
   void riemann_flux(int a, RiemannSolver solver, double nL, const double* uL, double TL,
                     double nR, const double* uR, double TR, double* flux) const {
+    const auto along = [&]<int D>() {
+      if (solver == RiemannSolver::hll)
+        riemann_flux_of<D, RiemannSolver::hll>(a, nL, uL, TL, nR, uR, TR, flux);
+      else
+        riemann_flux_of<D, RiemannSolver::rusanov>(a, nL, uL, TL, nR, uR, TR, flux);
+    };
     if (dimension_ == 2)
-      riemann_flux_of<2>(a, solver, nL, uL, TL, nR, uR, TR, flux);
+      along.template operator()<2>();
     else
-      riemann_flux_of<3>(a, solver, nL, uL, TL, nR, uR, TR, flux);
+      along.template operator()<3>();
   }
 
   void conserved(double n, const double* u, double T, double* U) const {
@@ -209,31 +244,45 @@ class GranularGas {
   // (with the parabolic part).
   double pressure_work(const CellState& cell,
                        const double grad_u[max_dimension][max_dimension]) const {
-    double divergence = 0.0;
-    for (int c = 0; c < dimension_; ++c) divergence += grad_u[c][c];
-    return -cell.p * divergence;
+    return dimension_ == 2 ? pressure_work_of<2>(cell.p, grad_u)
+                           : pressure_work_of<3>(cell.p, grad_u);
   }
   double viscous_heating(const CellState& cell,
                          const double grad_u[max_dimension][max_dimension]) const {
-    double divergence = 0.0, heating = 0.0;
-    for (int a = 0; a < dimension_; ++a) {
-      divergence += grad_u[a][a];
-      for (int b = 0; b < dimension_; ++b)
-        heating += (grad_u[a][b] + grad_u[b][a]) * grad_u[a][b];
-    }
-    return cell.eta * (heating - 2.0 / dimension_ * divergence * divergence) +
-           cell.gamma_b * divergence * divergence;
+    return dimension_ == 2 ? viscous_heating_of<2>(cell.eta, cell.gamma_b, grad_u)
+                           : viscous_heating_of<3>(cell.eta, cell.gamma_b, grad_u);
   }
 
- private:
-  // The members above for a dimension known at compile time, so the loops over components
-  // unroll in the face loop.
+  // The members above for a dimension (and Riemann solver) known at compile time, so that the
+  // loops over components unroll and a row of faces or cells vectorises (face_kernel.hpp).
+  template <int D>
+  static double pressure_work_of(double p, const double grad_u[max_dimension][max_dimension]) {
+    double divergence = 0.0;
+    #pragma GCC unroll 8
+    for (int c = 0; c < D; ++c) divergence += grad_u[c][c];
+    return -p * divergence;
+  }
+  template <int D>
+  static double viscous_heating_of(double eta, double gamma_b,
+                                   const double grad_u[max_dimension][max_dimension]) {
+    double divergence = 0.0, heating = 0.0;
+#pragma GCC unroll 8
+    for (int a = 0; a < D; ++a) {
+      divergence += grad_u[a][a];
+      #pragma GCC unroll 8
+      for (int b = 0; b < D; ++b) heating += (grad_u[a][b] + grad_u[b][a]) * grad_u[a][b];
+    }
+    return eta * (heating - 2.0 / D * divergence * divergence) + gamma_b * divergence * divergence;
+  }
+
   template <int D>
   static void euler_flux_of(int a, double n, const double* u, double T, double p, double* flux) {
     double u2 = 0.0;
+    #pragma GCC unroll 8
     for (int j = 0; j < D; ++j) u2 += u[j] * u[j];
     const double energy = 0.5 * n * u2 + 0.5 * D * n * T;
     flux[0] = n * u[a];
+    #pragma GCC unroll 8
     for (int j = 0; j < D; ++j) flux[1 + j] = n * u[a] * u[j] + (j == a ? p : 0.0);
     flux[D + 1] = (energy + p) * u[a];
     flux[D + 2] = 0.5 * D * n * T * u[a];  // e u; -p div u is a cell source
@@ -243,6 +292,7 @@ class GranularGas {
   static void conserved_of(double n, const double* u, double T, double* U) {
     double u2 = 0.0;
     U[0] = n;
+    #pragma GCC unroll 8
     for (int j = 0; j < D; ++j) {
       U[1 + j] = n * u[j];
       u2 += u[j] * u[j];
@@ -251,9 +301,11 @@ class GranularGas {
     U[D + 2] = 0.5 * D * n * T;
   }
 
-  template <int D>
-  void riemann_flux_of(int a, RiemannSolver solver, double nL, const double* uL, double TL,
-                       double nR, const double* uR, double TR, double* flux) const {
+  // Branch-free (the HLL flux picks FL, FR or the star flux by the signs of the wave
+  // speeds), so that a row of faces vectorises.
+  template <int D, RiemannSolver solver>
+  void riemann_flux_of(int a, double nL, const double* uL, double TL, double nR,
+                       const double* uR, double TR, double* flux) const {
     constexpr int dof = dof_count(D);
     double pL, cL, pR, cR;
     equation_of_state(nL, TL, pL, cL);
@@ -263,21 +315,20 @@ class GranularGas {
     euler_flux_of<D>(a, nR, uR, TR, pR, FR);
     conserved_of<D>(nL, uL, TL, UL);
     conserved_of<D>(nR, uR, TR, UR);
-    if (solver == RiemannSolver::rusanov) {
+    if constexpr (solver == RiemannSolver::rusanov) {
       const double s = std::max(std::abs(uL[a]) + cL, std::abs(uR[a]) + cR);
+      #pragma GCC unroll 8
       for (int v = 0; v < dof; ++v) flux[v] = 0.5 * (FL[v] + FR[v]) - 0.5 * s * (UR[v] - UL[v]);
-      return;
-    }
-    const double sL = std::min(uL[a] - cL, uR[a] - cR);
-    const double sR = std::max(uL[a] + cL, uR[a] + cR);
-    if (sL >= 0.0) {
-      for (int v = 0; v < dof; ++v) flux[v] = FL[v];
-    } else if (sR <= 0.0) {
-      for (int v = 0; v < dof; ++v) flux[v] = FR[v];
     } else {
+      // sR - sL >= cL + cR > 0: the star flux is finite even where it is not taken.
+      const double sL = std::min(uL[a] - cL, uR[a] - cR);
+      const double sR = std::max(uL[a] + cL, uR[a] + cR);
       const double inverse = 1.0 / (sR - sL);
-      for (int v = 0; v < dof; ++v)
-        flux[v] = (sR * FL[v] - sL * FR[v] + sL * sR * (UR[v] - UL[v])) * inverse;
+      #pragma GCC unroll 8
+      for (int v = 0; v < dof; ++v) {
+        const double star = (sR * FL[v] - sL * FR[v] + sL * sR * (UR[v] - UL[v])) * inverse;
+        flux[v] = sL >= 0.0 ? FL[v] : (sR <= 0.0 ? FR[v] : star);
+      }
     }
   }
 
@@ -286,8 +337,10 @@ class GranularGas {
                                       double dT, double dn, const double* u, double eta,
                                       double gamma_b, double kappa, double mu_q, double* flux) {
     double divergence = 0.0;
+    #pragma GCC unroll 8
     for (int c = 0; c < D; ++c) divergence += grad_u[c][c];
     double work = 0.0;
+    #pragma GCC unroll 8
     for (int j = 0; j < D; ++j) {
       double stress = eta * (grad_u[a][j] + grad_u[j][a]);
       if (j == a) stress += (gamma_b - 2.0 / D * eta) * divergence;
@@ -298,6 +351,7 @@ class GranularGas {
     flux[D + 2] += -kappa * dT - mu_q * dn;
   }
 
+ private:
   int dimension_;
   double phi_;
   transport::GasTransport transport_;
