@@ -234,7 +234,7 @@ TEST(HydroCommand, SignalledRunLeavesACheckpointAndResumesBitIdentically) {
   for (int signal : {SIGTERM, SIGINT}) {
     const auto dir = scratch("signal" + std::to_string(signal));
     const auto case_file = write_case(dir, "");
-    const std::string set = "--set run.stop_tau=20 --set hydro.cells=48";
+    const std::string set = "--set run.stop_tau=20 --set hydro.cells=96";
     ASSERT_EQ(run(hydro(case_file, dir / "whole", set), dir / "log1"), 0)
         << read_text(dir / "log1");
     const auto log = dir / "log2";
