@@ -98,8 +98,7 @@ def size_table(grid, coordinates, reference):
             cells = []
             for view in states:
                 labels = states[view]
-                changed, unclassified, shift = boundary_shift([labels[g] for g in theirs], [labels[g] for g in mine], sub)
-                cells.append("%-16s" % ("%d / %s%s" % (changed, text_of_shift(shift), " +%d" % unclassified if unclassified else "")))
+                cells.append(cell_text(*boundary_shift([labels[g] for g in theirs], [labels[g] for g in mine], sub)))
             lines.append("N %d -> %d, %-24s %s" % (smallest, n, title + ":", "  ".join(cells)))
     return lines
 
@@ -137,10 +136,14 @@ def table(reference, variants, coordinates):
     for name, states in variants:
         cells = []
         for view in reference:
-            changed, unclassified, shift = boundary_shift(reference[view], states[view], coordinates)
-            cells.append("%-16s" % ("%d / %s%s" % (changed, text_of_shift(shift), " +%d" % unclassified if unclassified else "")))
+            cells.append(cell_text(*boundary_shift(reference[view], states[view], coordinates)))
         lines.append("%-18s %s" % (name, "  ".join(cells)))
     return lines
+
+
+def cell_text(changed, unclassified, shift):
+    """One table cell: "changed / shift", with " +n" for n grid points that gained or lost a state."""
+    return "%-16s" % ("%d / %s%s" % (changed, text_of_shift(shift), " +%d" % unclassified if unclassified else ""))
 
 
 def text_of_shift(shift):

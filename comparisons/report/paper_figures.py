@@ -27,6 +27,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.colors import LogNorm  # noqa: E402
 
 import freecool  # noqa: E402
+from validation_table import interpolate_log  # noqa: E402,F401  (y at x, linear in log-log)
 
 PROVENANCE = ("freecool_version", "git_commit", "created", "command_line", "host", "case",
               "hdf5_version", "petsc_version", "sundials_version", "fftw_version")
@@ -53,16 +54,6 @@ def positive(x, *series):
     for s in series:
         keep &= np.isfinite(s)
     return (x[keep],) + tuple(s[keep] for s in series)
-
-
-def interpolate_log(x, y, at):
-    """y at x = at, linear in (log x, log y) between the bracketing samples; nan outside."""
-    x, y = positive(x, y)
-    keep = y > 0
-    x, y = x[keep], y[keep]
-    if len(x) == 0 or at < x[0] or at > x[-1]:
-        return float("nan")
-    return float(np.exp(np.interp(np.log(at), np.log(x), np.log(y))))
 
 
 def first_crossing(x, y, level, above=True):
